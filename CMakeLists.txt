@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(ftquad VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FTQ_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+option(FTQ_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FTQ_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(FTQ_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+option(FTQ_MPI "Build the MPI engine of montecarlo/verify when MPI is found" ON)
+if(FTQ_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+set(FTQ_WITH_MPI ${MPI_CXX_FOUND})
+
+# Libraries, dependencies one way: core <- tuning, verify <- experiments, bench, tests.
+add_subdirectory(core)
+foreach(dir tuning verify)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(experiments)
+if(FTQ_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(FTQ_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,13 @@
+# ftq::core — model, controller, trajectories, integrator, batched simulator, metrics, scenario I/O.
+# Knows nothing of NLopt, Ceres, MPI or the command line.
+add_library(ftq_core
+  src/params.cc
+  src/trajectory.cc
+  src/simulate.cc
+  src/scenario_io.cc
+  src/yaml_fields.cc
+  src/fixed_time_bound.cc
+)
+add_library(ftq::core ALIAS ftq_core)
+target_include_directories(ftq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ftq_core PUBLIC TBB::tbb yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,305 @@
+// The closed loop of SPEC §2–§4, written once for any scalar-like type T.
+//
+//   T = double (or ceres::Jet)  → the reference path, one instance;
+//   T = Pack<kLanes>            → the batched path, kLanes instances per evaluation.
+//
+// Closed-loop state, 24 numbers per instance:
+//   [0,3) p  [3,6) v  [6,9) Θ = (φ, θ, ψ)  [9,12) Ω = (p, q, r)
+//   [12,15) ϑ̂ (position NN)  [15,18) θ̂ (attitude NN)  [18,21) ζ1  [21,24) ζ2 (command filter)
+//
+// Two numerical policies evaluate the same equations:
+//   ReferenceMath: sig^a(x) by pow, ‖S(X)‖² as the plain sum over the 25 Gaussian nodes (eq. 9);
+//   FastMath:      sig^(2μ−1) and sig^(2ν−1) of one value share one logarithm, and ‖S(X)‖² uses the
+//                  tensor-grid factorisation Σ_k s_k² = (Σ_a g(e1 − c_a)) (Σ_b g(e2 − c_b)),
+//                  g(u) = exp(−2u²/η²) = exp(−u²) for η = √2, where neighbouring centres differ by
+//                  the factor exp(2u − 1): 2 exponentials per axis instead of 25 per network.
+// Tests hold the two to each other (tests/core/batch_test.cc).
+#pragma once
+
+#include <cmath>
+
+#include "ftq/pack.h"
+#include "ftq/params.h"
+
+namespace ftq {
+
+inline constexpr int kStateSize = 24;
+enum StateIndex : int {
+  kPos = 0, kVel = 3, kAtt = 6, kRate = 9, kVarthetaHat = 12, kThetaHat = 15, kZeta1 = 18, kZeta2 = 21
+};
+
+/// Parameters as the equations consume them: every field a P (double, or one value per lane), with
+/// the constants of the control law precomputed (MakeKernelParams). Flags are 1.0 / 0.0.
+/// The struct is a flat array of P (static_assert in batch.cc), which is how lanes are filled.
+template <class P>
+struct KernelParams {
+  // plant (SPEC §2)
+  P mass, inv_mass, gravity;
+  P inertia[3], inv_inertia[3];
+  P coriolis[3];  ///< ((Jy − Jz)/Jx, (Jz − Jx)/Jy, (Jx − Jy)/Jz), eq. (4)
+  P rotor_inertia, inv_4ct, inv_2lct, inv_4cq, thrust_coefficient, arm_ct, torque_coefficient;
+  P drag_over_mass;
+  P gyro_paper;       ///< flag: Ω_r = Σϖi instead of ϖ1 − ϖ2 + ϖ3 − ϖ4
+  P actuator_limits;  ///< flag
+  P max_rotor_speed_sq;
+  P wind_accel[3];      ///< wind force / m
+  P body_torque[3];
+  // controller (SPEC §4)
+  P rho11[3], rho12[3], rho21[3], rho22[3];
+  P lambda11[3], lambda12[3], lambda21[3], lambda22[3];
+  P beta_att[3], beta_pos[3];
+  P exp_mu, exp_nu;  ///< 2μ − 1 and 2ν − 1
+  P eps1, eps2;
+  P att_beta1[3], att_beta2[3];  ///< β̄1, β̄2 of eq. (19) per attitude axis
+  P pos_beta1[3], pos_beta2[3];  ///< β̃1, β̃2 of eq. (43) per position axis
+  P inv_2a, inv_2a_tilde;
+  P norm_switching;  ///< flag
+  P safeguard;       ///< flag
+  P kappa_g;         ///< κ g
+  P tan_tilt_max;
+  P filter_s, filter_2s, filter_2s2;
+};
+
+KernelParams<double> MakeKernelParams(const PlantParams& plant, const Gains& gains,
+                                      const ControllerOptions& controller);
+
+/// Desired signals as the equations consume them (trajectory already evaluated at the stage time).
+template <class T>
+struct DesiredT {
+  T p[3], v[3], yaw;
+};
+
+/// What one evaluation of the controller produces besides the derivatives.
+template <class T>
+struct ControlOutput {
+  T u[4];          ///< U1..U4 commanded (before actuator limits)
+  T xi1[3];        ///< position error ξ1 [m]
+  T z1[3];         ///< attitude error Z1 [rad], yaw wrapped
+  T att_d[3];      ///< (φ_d, θ_d, ψ_d) [rad], unfiltered
+  T asin_ok;       ///< 1 where the eq. (3) arcsin argument was in [−1, 1] up to rounding, else 0
+};
+
+// ---- numerical policies -------------------------------------------------------------------------
+
+/// RBF grid of Lemma 2 as used in Section IV: centres {−2, −1, 0, 1, 2}² and width η = √2.
+inline constexpr double kRbfCenters[5] = {-2.0, -1.0, 0.0, 1.0, 2.0};
+inline constexpr double kRbfWidthSq = 2.0;  // η²
+
+struct ReferenceMath {
+  /// sig^a(x) = sign(x)|x|^a for the two exponents.
+  template <class T, class P>
+  static void SigPair(const T& x, const P& a_mu, const P& a_nu, T& s_mu, T& s_nu) {
+    using std::pow;
+    const T m = Abs(x);
+    s_mu = CopySign(pow(m, a_mu), x);
+    s_nu = CopySign(pow(m, a_nu), x);
+  }
+  /// ‖S(X)‖² = Σ_k s_k(X)², s_k = exp(−‖X − c_k‖²/η²) (eq. 9), summed node by node.
+  template <class T>
+  static T RbfNormSq(const T& e1, const T& e2) {
+    T sum = T(0.0);
+    for (double ca : kRbfCenters) {
+      for (double cb : kRbfCenters) {
+        const T d1 = e1 - ca, d2 = e2 - cb;
+        const T s = Exp(-(d1 * d1 + d2 * d2) / kRbfWidthSq);
+        sum = sum + s * s;
+      }
+    }
+    return sum;
+  }
+};
+
+struct FastMath {
+  template <class T, class P>
+  static void SigPair(const T& x, const P& a_mu, const P& a_nu, T& s_mu, T& s_nu) {
+    // |x| = 0 gives log = −inf and exp(−inf) = 0: sig(0) = 0 without a branch.
+    const T l = Log(Abs(x));
+    s_mu = CopySign(Exp(a_mu * l), x);
+    s_nu = CopySign(Exp(a_nu * l), x);
+  }
+  /// Σ_c exp(−(u − c)²) over c ∈ {−2..2} = e^{−u²}(1 + e^{−1}(r + 1/r) + e^{−4}(r² + 1/r²)),
+  /// r = e^{2u}. |u| is clamped to 30 where every term is below the smallest double anyway.
+  template <class T>
+  static T AxisSum(const T& u_raw) {
+    const T u = Min(Max(u_raw, T(-30.0)), T(30.0));
+    const T base = Exp(-u * u);
+    const T r = Exp(2.0 * u);
+    const T ir = 1.0 / r;
+    constexpr double kE1 = 0.36787944117144233;   // e^{-1}
+    constexpr double kE4 = 0.018315638888734179;  // e^{-4}
+    return base * (1.0 + kE1 * (r + ir) + kE4 * (r * r + ir * ir));
+  }
+  template <class T>
+  static T RbfNormSq(const T& e1, const T& e2) {
+    static_assert(kRbfWidthSq == 2.0, "AxisSum assumes 2/η² = 1");
+    return AxisSum(e1) * AxisSum(e2);
+  }
+};
+
+// ---- the equations ------------------------------------------------------------------------------
+
+/// Switched term A(z) of eqs. (19) / (43): z β1 + z³ β2 inside the ε-region, −k2 sig^(2ν−1)(z)
+/// outside. `inside` decides the region (per component or on the norm).
+template <class T, class P, class M>
+inline T SwitchedTerm(const T& z, const T& sig_nu, const P& k2, const P& beta1, const P& beta2,
+                      const M& inside) {
+  return Select(inside, z * beta1 + z * z * z * beta2, -k2 * sig_nu);
+}
+
+/// Trigonometry of the attitude, shared by controller and plant.
+template <class T>
+struct AttitudeTrig {
+  T sphi, cphi, stheta, ctheta, spsi, cpsi, ttheta;
+  explicit AttitudeTrig(const T* att) {
+    sphi = Sin(att[0]);
+    cphi = Cos(att[0]);
+    stheta = Sin(att[1]);
+    ctheta = Cos(att[1]);
+    spsi = Sin(att[2]);
+    cpsi = Cos(att[2]);
+    ttheta = stheta / ctheta;
+  }
+};
+
+/// Controller of SPEC §4: writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2) into dx[12..24).
+template <class Math, class T, class P>
+inline void EvaluateController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
+                               const DesiredT<T>& d, T* dx, ControlOutput<T>& out) {
+  // ---- position loop, eqs. (42)–(45) ----
+  T ut[3];
+  const T* pos = x + kPos;
+  const T* vel = x + kVel;
+  for (int i = 0; i < 3; ++i) out.xi1[i] = pos[i] - d.p[i];
+  const T xi1_norm = Sqrt(out.xi1[0] * out.xi1[0] + out.xi1[1] * out.xi1[1] + out.xi1[2] * out.xi1[2]);
+  const auto norm_sw = IsSet(k.norm_switching);
+  for (int i = 0; i < 3; ++i) {
+    const T xi1 = out.xi1[i];
+    T s1_mu, s1_nu;
+    Math::SigPair(xi1, k.exp_mu, k.exp_nu, s1_mu, s1_nu);
+    const T region = Select(norm_sw, xi1_norm, Abs(xi1));
+    const T a_term = SwitchedTerm(xi1, s1_nu, k.lambda12[i], k.pos_beta1[i], k.pos_beta2[i],
+                                  region < k.eps2);
+    const T alpha2 = -k.lambda11[i] * s1_mu + a_term + d.v[i];  // eq. (42)
+    const T xi2 = vel[i] - alpha2;
+    T s2_mu, s2_nu;
+    Math::SigPair(xi2, k.exp_mu, k.exp_nu, s2_mu, s2_nu);
+    const T s_sq = Math::RbfNormSq(xi1, xi2);
+    const T vh = x[kVarthetaHat + i];
+    // eq. (44): Ũ_i
+    ut[i] = -k.lambda21[i] * s2_mu - k.lambda22[i] * s2_nu - xi2 * k.inv_2a_tilde - xi1 -
+            s_sq * xi2 * vh * k.inv_2a_tilde;
+    T v_mu, v_nu;
+    Math::SigPair(vh, k.exp_mu, k.exp_nu, v_mu, v_nu);
+    dx[kVarthetaHat + i] = k.beta_pos[i] * (s_sq * xi2 * xi2 * k.inv_2a_tilde - v_mu - v_nu);  // (45)
+  }
+
+  // ---- thrust-direction safeguard (SPEC §4), then eq. (3) ----
+  const auto guard = IsSet(k.safeguard);
+  T uz_g = ut[2] + k.gravity;
+  uz_g = Select(guard, Max(uz_g, T(k.kappa_g)), uz_g);
+  const T horiz = Sqrt(ut[0] * ut[0] + ut[1] * ut[1]);
+  const T horiz_max = uz_g * k.tan_tilt_max;
+  const T scale = Select(guard && (horiz > horiz_max), horiz_max / horiz, T(1.0));
+  ut[0] = ut[0] * scale;
+  ut[1] = ut[1] * scale;
+  const T spsi_d = Sin(d.yaw), cpsi_d = Cos(d.yaw);
+  const T u1 = k.mass * Sqrt(ut[0] * ut[0] + ut[1] * ut[1] + uz_g * uz_g);
+  T sin_arg = k.mass * (ut[0] * spsi_d - ut[1] * cpsi_d) / u1;
+  // |arg| ≤ 1 by construction; allow rounding excess only. NaN (U1 = 0) fails the test too.
+  constexpr double kAsinRounding = 1e-12;
+  out.asin_ok = Select(Abs(sin_arg) <= 1.0 + kAsinRounding, T(1.0), T(0.0));
+  sin_arg = Min(Max(sin_arg, T(-1.0)), T(1.0));
+  out.att_d[0] = Asin(sin_arg);
+  out.att_d[1] = Atan((ut[0] * cpsi_d + ut[1] * spsi_d) / uz_g);
+  out.att_d[2] = d.yaw;
+  out.u[0] = u1;
+
+  // ---- attitude loop, eqs. (15)–(19), (31), (33) ----
+  const T* att = x + kAtt;
+  const T* rate = x + kRate;
+  const T* zeta1 = x + kZeta1;
+  const T* zeta2 = x + kZeta2;  // Θ̇_d := ζ2 (command filter, Remark 3)
+  const T q_s_r_c = rate[1] * tr.sphi + rate[2] * tr.cphi;
+  const T f1[3] = {tr.ttheta * q_s_r_c, -rate[2] * tr.sphi, tr.sphi / tr.ctheta * rate[1]};  // F1, eq. (4)
+  const T inv_cphi = 1.0 / tr.cphi;
+  const T lambda1_inv[3] = {T(1.0), inv_cphi, tr.ctheta * inv_cphi};  // Λ1⁻¹ = diag(1, 1/cφ, cθ/cφ)
+  out.z1[0] = att[0] - out.att_d[0];
+  out.z1[1] = att[1] - out.att_d[1];
+  {
+    // yaw error wrapped to (−π, π]
+    const T e = att[2] - out.att_d[2];
+    out.z1[2] = e - (2.0 * M_PI) * Ceil((e - M_PI) / (2.0 * M_PI));
+  }
+  const T z1_norm = Sqrt(out.z1[0] * out.z1[0] + out.z1[1] * out.z1[1] + out.z1[2] * out.z1[2]);
+  for (int j = 0; j < 3; ++j) {
+    const T z1 = out.z1[j];
+    T s1_mu, s1_nu;
+    Math::SigPair(z1, k.exp_mu, k.exp_nu, s1_mu, s1_nu);
+    const T region = Select(norm_sw, z1_norm, Abs(z1));
+    const T a_term =
+        SwitchedTerm(z1, s1_nu, k.rho12[j], k.att_beta1[j], k.att_beta2[j], region < k.eps1);
+    // eq. (18): virtual control α1
+    const T alpha1 = -k.rho11[j] * s1_mu + a_term - lambda1_inv[j] * f1[j] + lambda1_inv[j] * zeta2[j];
+    const T z2 = rate[j] - alpha1;
+    T s2_mu, s2_nu;
+    Math::SigPair(z2, k.exp_mu, k.exp_nu, s2_mu, s2_nu);
+    const T s_sq = Math::RbfNormSq(z1, z2);
+    const T th = x[kThetaHat + j];
+    // eq. (31) with S̃1⁻¹ = J
+    out.u[1 + j] = k.inertia[j] * (-k.rho21[j] * s2_mu - k.rho22[j] * s2_nu - z1 -
+                                   s_sq * z2 * th * k.inv_2a - z2 * k.inv_2a);
+    T t_mu, t_nu;
+    Math::SigPair(th, k.exp_mu, k.exp_nu, t_mu, t_nu);
+    dx[kThetaHat + j] = k.beta_att[j] * (s_sq * z2 * z2 * k.inv_2a - t_mu - t_nu);  // eq. (33)
+    // command filter: ζ̇1 = ζ2, ζ̇2 = −2sζ2 − 2s²(ζ1 − u)
+    dx[kZeta1 + j] = zeta2[j];
+    dx[kZeta2 + j] = -k.filter_2s * zeta2[j] - k.filter_2s2 * (zeta1[j] - out.att_d[j]);
+  }
+}
+
+/// Plant of SPEC §2: writes the derivatives of (p, v, Θ, Ω) into dx[0..12) for the commanded
+/// u = (U1..U4); `applied` receives the controls after actuator limits.
+template <class T, class P>
+inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
+                          const T* u, T* dx, T* applied) {
+  // eq. (46) with C_T, C_Q in the denominators (SPEC §2)
+  const T base = u[0] * k.inv_4ct;
+  T w_sq[4] = {base - u[2] * k.inv_2lct + u[3] * k.inv_4cq, base + u[1] * k.inv_2lct - u[3] * k.inv_4cq,
+               base + u[2] * k.inv_2lct + u[3] * k.inv_4cq, base - u[1] * k.inv_2lct - u[3] * k.inv_4cq};
+  const auto limited = IsSet(k.actuator_limits);
+  for (T& w : w_sq) w = Select(limited, Min(Max(w, T(0.0)), T(k.max_rotor_speed_sq)), w);
+  // allocation, the inverse of eq. (46); the identity when nothing was clamped
+  applied[0] = Select(limited, k.thrust_coefficient * (w_sq[0] + w_sq[1] + w_sq[2] + w_sq[3]), u[0]);
+  applied[1] = Select(limited, k.arm_ct * (w_sq[1] - w_sq[3]), u[1]);
+  applied[2] = Select(limited, k.arm_ct * (w_sq[2] - w_sq[0]), u[2]);
+  applied[3] = Select(limited, k.torque_coefficient * (w_sq[0] - w_sq[1] + w_sq[2] - w_sq[3]), u[3]);
+  T w[4];
+  for (int i = 0; i < 4; ++i) w[i] = Sqrt(Max(w_sq[i], T(0.0)));
+  const T omega_r = Select(IsSet(k.gyro_paper), w[0] + w[1] + w[2] + w[3], w[0] - w[1] + w[2] - w[3]);
+
+  const T* vel = x + kVel;
+  const T* rate = x + kRate;
+  // translational: m v̇ = U1 R e3 − m g e3 − C_da ‖v‖ v + wind
+  const T re3[3] = {tr.cphi * tr.stheta * tr.cpsi + tr.sphi * tr.spsi,
+                    tr.cphi * tr.stheta * tr.spsi - tr.sphi * tr.cpsi, tr.cphi * tr.ctheta};
+  const T speed = Sqrt(vel[0] * vel[0] + vel[1] * vel[1] + vel[2] * vel[2]);
+  const T thrust_acc = applied[0] * k.inv_mass;
+  for (int i = 0; i < 3; ++i) {
+    dx[kPos + i] = vel[i];
+    dx[kVel + i] = thrust_acc * re3[i] - k.drag_over_mass * speed * vel[i] + k.wind_accel[i];
+  }
+  dx[kVel + 2] = dx[kVel + 2] - k.gravity;
+  // Euler-angle kinematics, eq. (4): Θ̇ = F1 + Λ1 Ω
+  const T q_s_r_c = rate[1] * tr.sphi + rate[2] * tr.cphi;
+  dx[kAtt + 0] = rate[0] + tr.ttheta * q_s_r_c;
+  dx[kAtt + 1] = rate[1] * tr.cphi - rate[2] * tr.sphi;
+  dx[kAtt + 2] = q_s_r_c / tr.ctheta;
+  // rotational, eq. (4) with τ_uc = J_rz Ω_r (q, −p, 0) (Remark 3)
+  const T tau[3] = {k.rotor_inertia * omega_r * rate[1] + k.body_torque[0],
+                    -k.rotor_inertia * omega_r * rate[0] + k.body_torque[1], T(k.body_torque[2])};
+  dx[kRate + 0] = k.coriolis[0] * rate[1] * rate[2] + (applied[1] + tau[0]) * k.inv_inertia[0];
+  dx[kRate + 1] = k.coriolis[1] * rate[0] * rate[2] + (applied[2] + tau[1]) * k.inv_inertia[1];
+  dx[kRate + 2] = k.coriolis[2] * rate[0] * rate[1] + (applied[3] + tau[2]) * k.inv_inertia[2];
+}
+
+}  // namespace ftq

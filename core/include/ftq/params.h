@@ -1,0 +1,228 @@
+// Scenario configuration: plain aggregates with in-class defaults (SPEC §2–§4, Table 1 of the paper).
+//
+// One field list per struct (the Visit* functions at the bottom) serves the YAML reader, the YAML and
+// JSON writers and `--set` overrides; Validate() names the field, the value and the broken rule.
+#pragma once
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace ftq {
+
+using Vec3 = std::array<double, 3>;
+
+/// A configuration value that breaks a rule. `path` is the dotted key ("gains.mu") so that the
+/// scenario reader can point at the line that set it.
+class FieldError : public std::invalid_argument {
+ public:
+  FieldError(std::string path, const std::string& message)
+      : std::invalid_argument(message), path_(std::move(path)) {}
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+enum class GyroModel {
+  kSigned,  ///< Ω_r = ϖ1 − ϖ2 + ϖ3 − ϖ4 (rotor pairs spin in opposite senses), SPEC §2 default
+  kPaper,   ///< Ω_r = Σ ϖi, the unsigned sum printed in Remark 3
+};
+
+struct PlantParams {
+  double mass = 0.5;                                  ///< m [kg], > 0
+  double gravity = 9.806;                             ///< g [m/s²], > 0
+  Vec3 inertia{4.6235e-3, 4.6235e-3, 6.2546e-3};      ///< (Jx, Jy, Jz) [kg m²], > 0
+  double rotor_inertia = 6.0354e-5;                   ///< J_rz [kg m²], ≥ 0
+  double thrust_coefficient = 4.0298e-5;              ///< C_T [N s²], > 0
+  double torque_coefficient = 3.531e-7;               ///< C_Q [N m s²], > 0
+  double arm_length = 0.2;                            ///< l [m], > 0
+  double drag_coefficient = 5.623e-4;                 ///< C_da [kg/m], ≥ 0: f_uc = −C_da ‖v‖ v
+  GyroModel gyro = GyroModel::kSigned;                ///< rotor speed sum in τ_uc (SPEC §2)
+  bool actuator_limits = false;                       ///< clamp ϖi² to [0, ϖ_max²]
+  double max_rotor_speed = 400.0;                     ///< ϖ_max [rad/s], > 0 (hover needs ≈ 174)
+  Vec3 wind_force{0.0, 0.0, 0.0};                     ///< constant force added to m v̇ [N], world frame
+  Vec3 body_torque{0.0, 0.0, 0.0};                    ///< constant torque added to J Ω̇ [N m], body frame
+  void Validate(const std::string& prefix = "plant") const;
+};
+
+/// Every gain of SPEC §4. Per-axis gains are (x, y, z) for the position loop and (φ, θ, ψ) for the
+/// attitude loop. Defaults are Table 1.
+struct Gains {
+  Vec3 rho11{21, 21, 21}, rho12{3, 3, 3}, rho21{21, 21, 21}, rho22{3, 3, 3};              ///< attitude, > 0
+  Vec3 lambda11{21, 21, 21}, lambda12{3, 3, 3}, lambda21{21, 21, 21}, lambda22{3, 3, 3};  ///< position, > 0
+  Vec3 beta_att{7, 7, 7};  ///< attitude adaptation gains β (multiply the law, eq. 33), > 0
+  Vec3 beta_pos{7, 7, 7};  ///< position adaptation gains β (eq. 45), > 0
+  double mu = 1.01;        ///< μ > 1
+  double nu = 0.99;        ///< 0 < ν < 1
+  double eps1 = 0.1;       ///< ε1 > 0, switching radius of the attitude virtual control (eq. 19)
+  double eps2 = 0.1;       ///< ε2 > 0, switching radius of the position virtual control (eq. 43)
+  double a = 1.0;          ///< a > 0 (eqs. 28–33)
+  double a_tilde = 1.0;    ///< ã > 0 (eqs. 44–45)
+  void Validate(const std::string& prefix = "gains") const;
+};
+
+enum class Switching {
+  kPerComponent,  ///< switch each component on |z_i| < ε: α is C¹ as Remark 2 intends (default)
+  kNorm,          ///< switch all components on ‖Z‖ < ε, as printed in eqs. (19), (43)
+};
+
+struct ControllerOptions {
+  Switching switching = Switching::kPerComponent;
+  bool safeguard = true;            ///< thrust-direction safeguard before eq. (3) (SPEC §4)
+  double kappa = 0.1;               ///< safeguard: Ũz + g ≥ κ g, 0 < κ ≤ 1
+  double tilt_max = 0.6;            ///< safeguard: commanded tilt ≤ tilt_max [rad], in (0, π/2)
+  double filter_bandwidth = 60.0;   ///< command filter s [1/s], > 0 (Remark 3; the paper's "n = 60")
+  double control_rate = 0.0;        ///< [Hz]; 0 = control evaluated inside the RK4 stages; > 0 = ZOH
+  void Validate(const std::string& prefix = "controller") const;
+};
+
+enum class TrajectoryType { kPaper, kSetpoint, kHelix, kFigureEight };
+
+/// Desired trajectory. `paper` is SPEC §3. The others are the project's own:
+///  setpoint:     p_d = position
+///  helix:        p_d = position + (r cos ωt, r sin ωt, v_z t)
+///  figure_eight: p_d = position + (r sin ωt, (r/2) sin 2ωt, 0)   (lemniscate of Gerono)
+/// ψ_d = yaw for every type (the paper uses ψ_d = 0, the default).
+struct TrajectorySpec {
+  TrajectoryType type = TrajectoryType::kPaper;
+  Vec3 position{0.0, 0.0, 0.0};  ///< set-point, or centre of the helix / figure eight [m]
+  double yaw = 0.0;              ///< ψ_d [rad]
+  double radius = 1.0;           ///< r [m], > 0 (helix, figure_eight)
+  double angular_rate = 0.5;     ///< ω [rad/s], ≠ 0 (helix, figure_eight)
+  double climb_rate = 0.0;       ///< v_z [m/s] (helix)
+  void Validate(const std::string& prefix = "trajectory") const;
+};
+
+/// Initial closed-loop state. Plant state zero and ϑ̂(0) = θ̂(0) = 0 is the paper's (Section IV).
+struct InitialState {
+  Vec3 position{0, 0, 0};      ///< [m]
+  Vec3 velocity{0, 0, 0};      ///< [m/s]
+  Vec3 attitude{0, 0, 0};      ///< (φ, θ, ψ) [rad], |φ|, |θ| < divergence angle
+  Vec3 body_rates{0, 0, 0};    ///< (p, q, r) [rad/s]
+  Vec3 vartheta_hat{0, 0, 0};  ///< position NN estimates ϑ̂(0), ≥ 0
+  Vec3 theta_hat{0, 0, 0};     ///< attitude NN estimates θ̂(0), ≥ 0
+  void Validate(const std::string& prefix = "initial") const;
+};
+
+struct SimOptions {
+  double t_start = 0.0;                ///< t_0 [s]
+  double t_end = 50.0;                 ///< [s], > t_start, (t_end − t_start)/dt a whole number
+  double dt = 1e-3;                    ///< RK4 step [s], > 0
+  double record_interval = 0.01;       ///< [s], a whole multiple of dt
+  double max_position_error = 100.0;   ///< divergence when ‖ξ1‖ exceeds this [m], > 0
+  double divergence_angle_deg = 89.0;  ///< divergence when |φ| or |θ| reaches this [deg], in (0, 90)
+  void Validate(const std::string& prefix = "simulation") const;
+
+  long long steps() const;            ///< number of RK4 steps from t_start to t_end
+  long long record_every() const;     ///< steps between recorded samples
+};
+
+struct Scenario {
+  std::string name = "paper";
+  PlantParams plant;
+  Gains gains;
+  ControllerOptions controller;
+  TrajectorySpec trajectory;
+  InitialState initial;
+  SimOptions simulation;
+  void Validate() const;
+};
+
+/// Steps of the controller's zero-order hold (1 when control_rate = 0).
+long long ControlEvery(const ControllerOptions& c, const SimOptions& s);
+
+// ---- field lists -------------------------------------------------------------------------------
+// A visitor V provides:
+//   Field(const char* key, double&), Field(const char* key, Vec3&), Field(const char* key, bool&),
+//   Field(const char* key, std::string&), Enum(const char* key, E&, names) and
+//   Section(const char* key, F visit_children).
+// Enum names are listed once here.
+
+inline constexpr std::array<const char*, 2> kGyroNames{"signed", "paper"};
+inline constexpr std::array<const char*, 2> kSwitchingNames{"component", "norm"};
+inline constexpr std::array<const char*, 4> kTrajectoryNames{"paper", "setpoint", "helix",
+                                                             "figure_eight"};
+
+template <class V, class P> void VisitPlant(V& v, P& p) {
+  v.Field("mass", p.mass);
+  v.Field("gravity", p.gravity);
+  v.Field("inertia", p.inertia);
+  v.Field("rotor_inertia", p.rotor_inertia);
+  v.Field("thrust_coefficient", p.thrust_coefficient);
+  v.Field("torque_coefficient", p.torque_coefficient);
+  v.Field("arm_length", p.arm_length);
+  v.Field("drag_coefficient", p.drag_coefficient);
+  v.Enum("gyro", p.gyro, kGyroNames);
+  v.Field("actuator_limits", p.actuator_limits);
+  v.Field("max_rotor_speed", p.max_rotor_speed);
+  v.Field("wind_force", p.wind_force);
+  v.Field("body_torque", p.body_torque);
+}
+
+template <class V, class G> void VisitGains(V& v, G& g) {
+  v.Field("rho11", g.rho11);
+  v.Field("rho12", g.rho12);
+  v.Field("rho21", g.rho21);
+  v.Field("rho22", g.rho22);
+  v.Field("lambda11", g.lambda11);
+  v.Field("lambda12", g.lambda12);
+  v.Field("lambda21", g.lambda21);
+  v.Field("lambda22", g.lambda22);
+  v.Field("beta_att", g.beta_att);
+  v.Field("beta_pos", g.beta_pos);
+  v.Field("mu", g.mu);
+  v.Field("nu", g.nu);
+  v.Field("eps1", g.eps1);
+  v.Field("eps2", g.eps2);
+  v.Field("a", g.a);
+  v.Field("a_tilde", g.a_tilde);
+}
+
+template <class V, class C> void VisitController(V& v, C& c) {
+  v.Enum("switching", c.switching, kSwitchingNames);
+  v.Field("safeguard", c.safeguard);
+  v.Field("kappa", c.kappa);
+  v.Field("tilt_max", c.tilt_max);
+  v.Field("filter_bandwidth", c.filter_bandwidth);
+  v.Field("control_rate", c.control_rate);
+}
+
+template <class V, class T> void VisitTrajectory(V& v, T& t) {
+  v.Enum("type", t.type, kTrajectoryNames);
+  v.Field("position", t.position);
+  v.Field("yaw", t.yaw);
+  v.Field("radius", t.radius);
+  v.Field("angular_rate", t.angular_rate);
+  v.Field("climb_rate", t.climb_rate);
+}
+
+template <class V, class I> void VisitInitial(V& v, I& i) {
+  v.Field("position", i.position);
+  v.Field("velocity", i.velocity);
+  v.Field("attitude", i.attitude);
+  v.Field("body_rates", i.body_rates);
+  v.Field("vartheta_hat", i.vartheta_hat);
+  v.Field("theta_hat", i.theta_hat);
+}
+
+template <class V, class S> void VisitSim(V& v, S& s) {
+  v.Field("t_start", s.t_start);
+  v.Field("t_end", s.t_end);
+  v.Field("dt", s.dt);
+  v.Field("record_interval", s.record_interval);
+  v.Field("max_position_error", s.max_position_error);
+  v.Field("divergence_angle_deg", s.divergence_angle_deg);
+}
+
+template <class V, class S> void VisitScenario(V& v, S& s) {
+  v.Field("name", s.name);
+  v.Section("plant", [&](V& c) { VisitPlant(c, s.plant); });
+  v.Section("gains", [&](V& c) { VisitGains(c, s.gains); });
+  v.Section("controller", [&](V& c) { VisitController(c, s.controller); });
+  v.Section("trajectory", [&](V& c) { VisitTrajectory(c, s.trajectory); });
+  v.Section("initial", [&](V& c) { VisitInitial(c, s.initial); });
+  v.Section("simulation", [&](V& c) { VisitSim(c, s.simulation); });
+}
+
+}  // namespace ftq

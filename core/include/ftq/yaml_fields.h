@@ -1,0 +1,135 @@
+// Reading configuration files with errors that point at the line: "file:line: key = value: reason".
+// Shared by scenario files (core) and the tuning, verify and study files of the other libraries.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ftq/params.h"
+
+namespace ftq {
+
+/// A rejected configuration file. what() is the complete message; the parts are kept for tests.
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(const std::string& where, const std::string& key, const std::string& message)
+      : std::runtime_error(where + ": " + message), where_(where), key_(key) {}
+  const std::string& where() const { return where_; }  ///< "file:line" or "--set key=value"
+  const std::string& key() const { return key_; }      ///< dotted key path
+
+ private:
+  std::string where_, key_;
+};
+
+/// The document being read: its name, and the keys that came from --set overrides.
+struct YamlSource {
+  std::string file;
+  std::set<std::string> overridden;  ///< dotted paths set on the command line
+  /// "file:line" of a node, or "--set path" when the value came from the command line.
+  std::string Where(const YAML::Node& node, const std::string& path) const;
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
+                         const std::string& message) const;
+};
+
+/// Parses a YAML document; a syntax error becomes a ConfigError with the line.
+YAML::Node LoadYamlText(const std::string& text, const std::string& file);
+YAML::Node LoadYamlFile(const std::string& path);
+
+/// Applies "a.b.c=value" to the tree (value parsed as YAML, so lists work: "gains.rho11=[1,2,3]").
+/// Records the path in source.overridden.
+void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source);
+
+/// Text of a scalar node, or a short description of a non-scalar one, for messages.
+std::string Describe(const YAML::Node& node);
+
+// Typed reads: each fails with a ConfigError naming file:line, key, value and what was expected.
+double ReadDouble(const YAML::Node& n, const std::string& path, const YamlSource& src);
+long long ReadInteger(const YAML::Node& n, const std::string& path, const YamlSource& src);
+bool ReadBool(const YAML::Node& n, const std::string& path, const YamlSource& src);
+std::string ReadString(const YAML::Node& n, const std::string& path, const YamlSource& src);
+/// A number (all three axes) or a list of exactly three numbers.
+Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& src);
+template <class E, size_t N>
+E ReadEnum(const YAML::Node& n, const std::string& path, const YamlSource& src,
+           const std::array<const char*, N>& names) {
+  const std::string s = ReadString(n, path, src);
+  for (size_t i = 0; i < N; ++i) {
+    if (s == names[i]) return static_cast<E>(i);
+  }
+  std::string list;
+  for (size_t i = 0; i < N; ++i) list += (i ? ", " : "") + std::string(names[i]);
+  src.Fail(n, path, path + " = '" + s + "': not one of " + list);
+}
+
+/// Fails on the first key of `map` that is not in `known` (with the list of known keys).
+void CheckKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& known,
+               const YamlSource& src);
+/// Fails unless the node is a mapping (an absent node is fine).
+void RequireMap(const YAML::Node& n, const std::string& path, const YamlSource& src);
+
+/// Field-list visitor that reads a mapping into a struct (see VisitScenario in params.h).
+class YamlReader {
+ public:
+  YamlReader(const YAML::Node& map, std::string prefix, const YamlSource& src);
+  void Field(const char* key, double& v);
+  void Field(const char* key, Vec3& v);
+  void Field(const char* key, bool& v);
+  void Field(const char* key, std::string& v);
+  template <class E, size_t N>
+  void Enum(const char* key, E& v, const std::array<const char*, N>& names) {
+    keys_.push_back(key);
+    if (const auto n = Child(key)) v = ReadEnum<E>(*n, Path(key), src_, names);
+  }
+  template <class F>
+  void Section(const char* key, F&& visit) {
+    keys_.push_back(key);
+    const auto n = Child(key);
+    if (!n) return;
+    RequireMap(*n, Path(key), src_);
+    YamlReader child(*n, Path(key), src_);
+    visit(child);
+    child.Finish();
+  }
+  /// Rejects keys that no Field/Enum/Section asked for.
+  void Finish() const;
+
+ private:
+  /// The value under key, or nothing when the key is absent (a present null is an error).
+  std::optional<YAML::Node> Child(const char* key) const;
+  std::string Path(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  YAML::Node map_;
+  std::string prefix_;
+  const YamlSource& src_;
+  std::vector<std::string> keys_;
+};
+
+/// Field-list visitor that writes a struct as YAML.
+class YamlWriter {
+ public:
+  explicit YamlWriter(YAML::Emitter& out) : out_(out) {}
+  void Field(const char* key, double v);
+  void Field(const char* key, const Vec3& v);
+  void Field(const char* key, bool v);
+  void Field(const char* key, const std::string& v);
+  template <class E, size_t N>
+  void Enum(const char* key, E v, const std::array<const char*, N>& names) {
+    out_ << YAML::Key << key << YAML::Value << names[static_cast<size_t>(v)];
+  }
+  template <class F>
+  void Section(const char* key, F&& visit) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    visit(*this);
+    out_ << YAML::EndMap;
+  }
+
+ private:
+  YAML::Emitter& out_;
+};
+
+}  // namespace ftq

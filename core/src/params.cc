@@ -1,0 +1,143 @@
+#include "ftq/params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace ftq {
+namespace {
+
+std::string Num(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+
+/// Throws FieldError "path = value violates rule" unless ok (a NaN never passes).
+void Require(bool ok, const std::string& path, double value, const std::string& rule) {
+  if (!ok || std::isnan(value)) throw FieldError(path, path + " = " + Num(value) + " violates " + rule);
+}
+
+void RequireAll(const Vec3& v, const std::string& path, bool (*ok)(double), const std::string& rule) {
+  for (int i = 0; i < 3; ++i) {
+    Require(ok(v[i]), path, v[i], rule + " (component " + std::to_string(i) + ")");
+  }
+}
+
+bool Positive(double x) { return x > 0.0 && std::isfinite(x); }
+bool NonNegative(double x) { return x >= 0.0 && std::isfinite(x); }
+bool Finite(double x) { return std::isfinite(x); }
+
+/// n·step ≈ span for a whole n ≥ 1 (relative 1e-9), the rule for dt and every interval built on it.
+bool WholeMultiple(double span, double step) {
+  if (!(span > 0.0) || !(step > 0.0)) return false;
+  const double n = std::round(span / step);
+  return n >= 1.0 && std::fabs(n * step - span) <= 1e-9 * std::max(1.0, std::fabs(span));
+}
+
+}  // namespace
+
+void PlantParams::Validate(const std::string& p) const {
+  Require(Positive(mass), p + ".mass", mass, "mass > 0");
+  Require(Positive(gravity), p + ".gravity", gravity, "gravity > 0");
+  RequireAll(inertia, p + ".inertia", Positive, "inertia > 0");
+  Require(NonNegative(rotor_inertia), p + ".rotor_inertia", rotor_inertia, "rotor_inertia >= 0");
+  Require(Positive(thrust_coefficient), p + ".thrust_coefficient", thrust_coefficient,
+          "thrust_coefficient > 0");
+  Require(Positive(torque_coefficient), p + ".torque_coefficient", torque_coefficient,
+          "torque_coefficient > 0");
+  Require(Positive(arm_length), p + ".arm_length", arm_length, "arm_length > 0");
+  Require(NonNegative(drag_coefficient), p + ".drag_coefficient", drag_coefficient,
+          "drag_coefficient >= 0");
+  Require(Positive(max_rotor_speed), p + ".max_rotor_speed", max_rotor_speed, "max_rotor_speed > 0");
+  RequireAll(wind_force, p + ".wind_force", Finite, "a finite value");
+  RequireAll(body_torque, p + ".body_torque", Finite, "a finite value");
+}
+
+void Gains::Validate(const std::string& p) const {
+  const std::pair<const char*, const Vec3*> vectors[] = {
+      {"rho11", &rho11},       {"rho12", &rho12},       {"rho21", &rho21},
+      {"rho22", &rho22},       {"lambda11", &lambda11}, {"lambda12", &lambda12},
+      {"lambda21", &lambda21}, {"lambda22", &lambda22}, {"beta_att", &beta_att},
+      {"beta_pos", &beta_pos}};
+  for (const auto& [name, v] : vectors) {
+    RequireAll(*v, p + "." + name, Positive, std::string(name) + " > 0");
+  }
+  Require(mu > 1.0 && std::isfinite(mu), p + ".mu", mu, "mu > 1");
+  Require(nu > 0.0 && nu < 1.0, p + ".nu", nu, "0 < nu < 1");
+  // sig^(2ν−1) needs 2ν − 1 > 0 to vanish at 0 (otherwise the law is singular at the origin).
+  Require(nu > 0.5, p + ".nu", nu, "nu > 0.5 (the exponent 2nu-1 must be positive)");
+  Require(Positive(eps1), p + ".eps1", eps1, "eps1 > 0");
+  Require(Positive(eps2), p + ".eps2", eps2, "eps2 > 0");
+  Require(Positive(a), p + ".a", a, "a > 0");
+  Require(Positive(a_tilde), p + ".a_tilde", a_tilde, "a_tilde > 0");
+}
+
+void ControllerOptions::Validate(const std::string& p) const {
+  Require(kappa > 0.0 && kappa <= 1.0, p + ".kappa", kappa, "0 < kappa <= 1");
+  Require(tilt_max > 0.0 && tilt_max < M_PI / 2, p + ".tilt_max", tilt_max, "0 < tilt_max < pi/2");
+  Require(Positive(filter_bandwidth), p + ".filter_bandwidth", filter_bandwidth,
+          "filter_bandwidth > 0");
+  Require(NonNegative(control_rate), p + ".control_rate", control_rate,
+          "control_rate >= 0 (0 = continuous)");
+}
+
+void TrajectorySpec::Validate(const std::string& p) const {
+  RequireAll(position, p + ".position", Finite, "a finite value");
+  Require(Finite(yaw), p + ".yaw", yaw, "a finite value");
+  Require(Positive(radius), p + ".radius", radius, "radius > 0");
+  Require(Finite(angular_rate) && angular_rate != 0.0, p + ".angular_rate", angular_rate,
+          "angular_rate != 0");
+  Require(Finite(climb_rate), p + ".climb_rate", climb_rate, "a finite value");
+}
+
+void InitialState::Validate(const std::string& p) const {
+  RequireAll(position, p + ".position", Finite, "a finite value");
+  RequireAll(velocity, p + ".velocity", Finite, "a finite value");
+  RequireAll(attitude, p + ".attitude", Finite, "a finite value");
+  RequireAll(body_rates, p + ".body_rates", Finite, "a finite value");
+  RequireAll(vartheta_hat, p + ".vartheta_hat", NonNegative, "vartheta_hat >= 0");
+  RequireAll(theta_hat, p + ".theta_hat", NonNegative, "theta_hat >= 0");
+}
+
+void SimOptions::Validate(const std::string& p) const {
+  Require(Finite(t_start), p + ".t_start", t_start, "a finite value");
+  Require(Finite(t_end) && t_end > t_start, p + ".t_end", t_end, "t_end > t_start");
+  Require(Positive(dt), p + ".dt", dt, "dt > 0");
+  Require(WholeMultiple(t_end - t_start, dt), p + ".dt", dt,
+          "(t_end - t_start)/dt is a whole number");
+  Require(WholeMultiple(record_interval, dt), p + ".record_interval", record_interval,
+          "record_interval is a whole multiple of dt");
+  Require(Positive(max_position_error), p + ".max_position_error", max_position_error,
+          "max_position_error > 0");
+  Require(divergence_angle_deg > 0.0 && divergence_angle_deg < 90.0, p + ".divergence_angle_deg",
+          divergence_angle_deg, "0 < divergence_angle_deg < 90");
+}
+
+long long SimOptions::steps() const { return std::llround((t_end - t_start) / dt); }
+long long SimOptions::record_every() const { return std::llround(record_interval / dt); }
+
+long long ControlEvery(const ControllerOptions& c, const SimOptions& s) {
+  if (c.control_rate <= 0.0) return 1;
+  return std::llround(1.0 / (c.control_rate * s.dt));
+}
+
+void Scenario::Validate() const {
+  plant.Validate();
+  gains.Validate();
+  controller.Validate();
+  trajectory.Validate();
+  initial.Validate();
+  simulation.Validate();
+  const double limit = simulation.divergence_angle_deg * M_PI / 180.0;
+  for (int i = 0; i < 2; ++i) {
+    Require(std::fabs(initial.attitude[i]) < limit, "initial.attitude", initial.attitude[i],
+            "|roll|, |pitch| < simulation.divergence_angle_deg");
+  }
+  if (controller.control_rate > 0.0) {
+    Require(WholeMultiple(1.0 / controller.control_rate, simulation.dt), "controller.control_rate",
+            controller.control_rate, "1/control_rate is a whole multiple of simulation.dt");
+  }
+}
+
+}  // namespace ftq

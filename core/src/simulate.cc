@@ -1,0 +1,483 @@
+#include "ftq/simulate.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "ftq/trajectory.h"
+
+namespace ftq {
+
+const char* const kRecordHeader =
+    "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,xd,yd,zd,phid,thetad,psid,U1,U2,U3,U4";
+
+KernelParams<double> MakeKernelParams(const PlantParams& pl, const Gains& g,
+                                      const ControllerOptions& c) {
+  KernelParams<double> k{};
+  k.mass = pl.mass;
+  k.inv_mass = 1.0 / pl.mass;
+  k.gravity = pl.gravity;
+  const auto& J = pl.inertia;
+  for (int i = 0; i < 3; ++i) {
+    k.inertia[i] = J[i];
+    k.inv_inertia[i] = 1.0 / J[i];
+  }
+  k.coriolis[0] = (J[1] - J[2]) / J[0];
+  k.coriolis[1] = (J[2] - J[0]) / J[1];
+  k.coriolis[2] = (J[0] - J[1]) / J[2];
+  k.rotor_inertia = pl.rotor_inertia;
+  k.inv_4ct = 1.0 / (4.0 * pl.thrust_coefficient);
+  k.inv_2lct = 1.0 / (2.0 * pl.arm_length * pl.thrust_coefficient);
+  k.inv_4cq = 1.0 / (4.0 * pl.torque_coefficient);
+  k.thrust_coefficient = pl.thrust_coefficient;
+  k.arm_ct = pl.arm_length * pl.thrust_coefficient;
+  k.torque_coefficient = pl.torque_coefficient;
+  k.drag_over_mass = pl.drag_coefficient / pl.mass;
+  k.gyro_paper = pl.gyro == GyroModel::kPaper ? 1.0 : 0.0;
+  k.actuator_limits = pl.actuator_limits ? 1.0 : 0.0;
+  k.max_rotor_speed_sq = pl.max_rotor_speed * pl.max_rotor_speed;
+  for (int i = 0; i < 3; ++i) {
+    k.wind_accel[i] = pl.wind_force[i] / pl.mass;
+    k.body_torque[i] = pl.body_torque[i];
+  }
+  const double nu = g.nu;
+  for (int i = 0; i < 3; ++i) {
+    k.rho11[i] = g.rho11[i];
+    k.rho12[i] = g.rho12[i];
+    k.rho21[i] = g.rho21[i];
+    k.rho22[i] = g.rho22[i];
+    k.lambda11[i] = g.lambda11[i];
+    k.lambda12[i] = g.lambda12[i];
+    k.lambda21[i] = g.lambda21[i];
+    k.lambda22[i] = g.lambda22[i];
+    k.beta_att[i] = g.beta_att[i];
+    k.beta_pos[i] = g.beta_pos[i];
+    // eq. (19): β̄1 = −(2−ν) ε1^(2ν−2) ρ12, β̄2 = −(ν−1) ε1^(2ν−4) ρ12; eq. (43) likewise with ε2, λ12
+    k.att_beta1[i] = -(2.0 - nu) * std::pow(g.eps1, 2 * nu - 2) * g.rho12[i];
+    k.att_beta2[i] = -(nu - 1.0) * std::pow(g.eps1, 2 * nu - 4) * g.rho12[i];
+    k.pos_beta1[i] = -(2.0 - nu) * std::pow(g.eps2, 2 * nu - 2) * g.lambda12[i];
+    k.pos_beta2[i] = -(nu - 1.0) * std::pow(g.eps2, 2 * nu - 4) * g.lambda12[i];
+  }
+  k.exp_mu = 2.0 * g.mu - 1.0;
+  k.exp_nu = 2.0 * g.nu - 1.0;
+  k.eps1 = g.eps1;
+  k.eps2 = g.eps2;
+  k.inv_2a = 1.0 / (2.0 * g.a);
+  k.inv_2a_tilde = 1.0 / (2.0 * g.a_tilde);
+  k.norm_switching = c.switching == Switching::kNorm ? 1.0 : 0.0;
+  k.safeguard = c.safeguard ? 1.0 : 0.0;
+  k.kappa_g = c.kappa * pl.gravity;
+  k.tan_tilt_max = std::tan(c.tilt_max);
+  k.filter_s = c.filter_bandwidth;
+  k.filter_2s = 2.0 * c.filter_bandwidth;
+  k.filter_2s2 = 2.0 * c.filter_bandwidth * c.filter_bandwidth;
+  return k;
+}
+
+const char* CauseName(DivergenceCause c) {
+  switch (c) {
+    case DivergenceCause::kNone: return "none";
+    case DivergenceCause::kNonFinite: return "non_finite";
+    case DivergenceCause::kAttitudeLimit: return "attitude_limit";
+    case DivergenceCause::kPositionError: return "position_error";
+    case DivergenceCause::kArcsinDomain: return "arcsin_domain";
+  }
+  return "unknown";
+}
+
+std::string DescribeCause(const InstanceResult& r, const SimOptions& sim) {
+  std::ostringstream s;
+  s.precision(6);
+  switch (r.cause) {
+    case DivergenceCause::kNone: return "";
+    case DivergenceCause::kNonFinite: s << "non-finite state or control"; break;
+    case DivergenceCause::kAttitudeLimit:
+      s << "|roll| or |pitch| = " << r.cause_value << " deg reached the limit "
+        << sim.divergence_angle_deg << " deg";
+      break;
+    case DivergenceCause::kPositionError:
+      s << "position error " << r.cause_value << " m exceeded " << sim.max_position_error << " m";
+      break;
+    case DivergenceCause::kArcsinDomain:
+      s << "arcsin argument of eq. (3) outside [-1, 1] (thrust U1 = " << r.cause_value << " N)";
+      break;
+  }
+  return s.str();
+}
+
+namespace {
+
+/// Per-instance metric sums, updated once per step from lane values.
+struct MetricAccumulator {
+  double max_pos_sq = 0, max_att_sq = 0, min_cos_tilt = 1;
+  void Add(Metrics& m, double t_rel, double w, double pos_sq, double att_sq, const double* u,
+           double cos_tilt) {
+    const double ep = std::sqrt(pos_sq), ea = std::sqrt(att_sq);
+    m.ise_position += w * pos_sq;
+    m.iae_position += w * ep;
+    m.itae_position += w * t_rel * ep;
+    m.ise_attitude += w * att_sq;
+    m.iae_attitude += w * ea;
+    m.itae_attitude += w * t_rel * ea;
+    m.control_effort_thrust += w * u[0] * u[0];
+    m.control_effort_torque += w * (u[1] * u[1] + u[2] * u[2] + u[3] * u[3]);
+    m.max_thrust = std::max(m.max_thrust, u[0]);
+    max_pos_sq = std::max(max_pos_sq, pos_sq);
+    max_att_sq = std::max(max_att_sq, att_sq);
+    min_cos_tilt = std::min(min_cos_tilt, cos_tilt);
+  }
+  void Finish(Metrics& m, double duration) const {
+    m.duration = duration;
+    m.rms_position = duration > 0 ? std::sqrt(m.ise_position / duration) : 0.0;
+    m.rms_attitude = duration > 0 ? std::sqrt(m.ise_attitude / duration) : 0.0;
+    m.max_position = std::sqrt(max_pos_sq);
+    m.max_attitude = std::sqrt(max_att_sq);
+    m.max_tilt = std::acos(std::clamp(min_cos_tilt, -1.0, 1.0));
+  }
+};
+
+/// kLanesOf<T> instances flown together: parameters, state, and where their results go.
+template <class T>
+struct Block {
+  static constexpr int L = kLanesOf<T>;
+  KernelParams<T> k;
+  T x[kStateSize];
+  int active = 0;                        ///< lanes [0, active) are real instances
+  const TrajectorySpec* traj[L] = {};    ///< distinct trajectories of the block
+  int n_traj = 0;
+  int lane_traj[L] = {};                 ///< index into traj per lane
+  InstanceResult* result[L] = {};
+  Recording* recording[L] = {};
+
+  void DesiredAt(double t, DesiredT<T>& d) const {
+    ftq::Desired values[L];
+    for (int u = 0; u < n_traj; ++u) values[u] = EvaluateTrajectory(*traj[u], t);
+    for (int l = 0; l < L; ++l) {
+      const ftq::Desired& v = values[lane_traj[l]];
+      for (int i = 0; i < 3; ++i) {
+        LaneRef(d.p[i], l) = v.p[i];
+        LaneRef(d.v[i], l) = v.v[i];
+      }
+      LaneRef(d.yaw, l) = v.yaw;
+    }
+  }
+};
+
+/// One closed-loop right-hand side. With `live_control` the controller drives the plant and its
+/// own states; otherwise (zero-order hold) the plant sees `held` and the controller states rest.
+template <class Math, class T, class P>
+inline void Rhs(const KernelParams<P>& k, const T* x, const DesiredT<T>& d, bool live_control,
+                const T* held, T* dx, ControlOutput<T>& out, T* applied) {
+  const AttitudeTrig<T> tr(x + kAtt);
+  EvaluateController<Math>(k, x, tr, d, dx, out);
+  if (!live_control) {
+    for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
+  }
+  EvaluatePlant(k, x, tr, live_control ? out.u : held, dx, applied);
+}
+
+template <class Math, class T>
+void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every) {
+  constexpr int L = kLanesOf<T>;
+  const long long n_steps = sim.steps();
+  const long long rec_every = sim.record_every();
+  const double dt = sim.dt, t0 = sim.t_start;
+  const double angle_limit = sim.divergence_angle_deg * M_PI / 180.0;
+  const double pos_limit_sq = sim.max_position_error * sim.max_position_error;
+  const bool zoh = control_every > 1;
+  const double control_period = dt * static_cast<double>(control_every);
+
+  bool alive[L];
+  int n_alive = 0;
+  for (int l = 0; l < L; ++l) {
+    alive[l] = l < b.active;
+    n_alive += alive[l];
+  }
+  MetricAccumulator acc[L];
+  T k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], xs[kStateSize];
+  T x_prev[kStateSize];
+  T held[4], applied[4];
+  ControlOutput<T> out, stage_out;
+  DesiredT<T> d;
+  T stage_asin_ok = T(1.0);
+
+  // Command filter starts at the first command: ζ1 = Θ_d(t0), ζ2 = 0 (SPEC §4).
+  b.DesiredAt(t0, d);
+  {
+    const AttitudeTrig<T> tr(b.x + kAtt);
+    EvaluateController<Math>(b.k, b.x, tr, d, k1, out);
+    for (int j = 0; j < 3; ++j) {
+      b.x[kZeta1 + j] = out.att_d[j];
+      b.x[kZeta2 + j] = T(0.0);
+    }
+    for (int i = 0; i < 4; ++i) held[i] = out.u[i];
+  }
+  for (int i = 0; i < kStateSize; ++i) x_prev[i] = b.x[i];
+
+  long long last_step = 0;
+  for (long long step = 0;; ++step) {
+    const double t = t0 + static_cast<double>(step) * dt;
+    b.DesiredAt(t, d);
+    const bool sample = !zoh || step % control_every == 0;
+    Rhs<Math>(b.k, b.x, d, !zoh, held, k1, out, applied);
+    if (zoh && sample) {
+      // Zero-order hold: U sampled now and held for one controller period; the controller's own
+      // states advance by one forward-Euler step of their ODE over that period.
+      for (int i = 0; i < 4; ++i) held[i] = out.u[i];
+      for (int i = kVarthetaHat; i < kStateSize; ++i) b.x[i] = b.x[i] + control_period * k1[i];
+      EvaluatePlant(b.k, b.x, AttitudeTrig<T>(b.x + kAtt), held, k1, applied);
+    }
+
+    // ---- checks, per lane ----
+    T finite_probe = applied[0] + applied[1] + applied[2] + applied[3];
+    for (int i = 0; i < kStateSize; ++i) finite_probe = finite_probe + b.x[i];
+    const T pos_sq = out.xi1[0] * out.xi1[0] + out.xi1[1] * out.xi1[1] + out.xi1[2] * out.xi1[2];
+    const T att_sq = out.z1[0] * out.z1[0] + out.z1[1] * out.z1[1] + out.z1[2] * out.z1[2];
+    for (int l = 0; l < L; ++l) {
+      if (!alive[l]) continue;
+      DivergenceCause cause = DivergenceCause::kNone;
+      double value = 0;
+      const double phi = LaneOf(b.x[kAtt], l), theta = LaneOf(b.x[kAtt + 1], l);
+      if (!std::isfinite(LaneOf(finite_probe, l)) || !std::isfinite(LaneOf(pos_sq, l)) ||
+          !std::isfinite(LaneOf(att_sq, l))) {
+        cause = DivergenceCause::kNonFinite;
+      } else if (LaneOf(out.asin_ok, l) == 0.0 || LaneOf(stage_asin_ok, l) == 0.0) {
+        cause = DivergenceCause::kArcsinDomain;
+        value = LaneOf(out.u[0], l);
+      } else if (std::fabs(phi) >= angle_limit || std::fabs(theta) >= angle_limit) {
+        cause = DivergenceCause::kAttitudeLimit;
+        value = std::max(std::fabs(phi), std::fabs(theta)) * 180.0 / M_PI;
+      } else if (LaneOf(pos_sq, l) > pos_limit_sq) {
+        cause = DivergenceCause::kPositionError;
+        value = std::sqrt(LaneOf(pos_sq, l));
+      }
+      if (cause != DivergenceCause::kNone) {
+        InstanceResult& r = *b.result[l];
+        r.status = Status::kDiverged;
+        r.diverged_at = t;
+        r.cause = cause;
+        r.cause_value = value;
+        acc[l].Finish(r.metrics, t - t0);
+        for (int i = 0; i < kStateSize; ++i) {
+          r.final_state[i] = LaneOf(x_prev[i], l);
+          LaneRef(b.x[i], l) = LaneOf(x_prev[i], l);  // freeze the lane at its last good state
+        }
+        alive[l] = false;
+        --n_alive;
+      }
+    }
+    if (n_alive == 0) break;
+
+    // ---- metrics and recording at t_k ----
+    const double weight = step < n_steps ? dt : 0.0;
+    const bool record_now = step % rec_every == 0;
+    for (int l = 0; l < L; ++l) {
+      if (!alive[l]) continue;
+      double u[4];
+      for (int i = 0; i < 4; ++i) u[i] = LaneOf(applied[i], l);
+      const double cos_tilt = std::cos(LaneOf(b.x[kAtt], l)) * std::cos(LaneOf(b.x[kAtt + 1], l));
+      acc[l].Add(b.result[l]->metrics, t - t0, weight, LaneOf(pos_sq, l), LaneOf(att_sq, l), u,
+                 cos_tilt);
+      if (record_now && b.recording[l] != nullptr) {
+        RecordRow row;
+        row[0] = t;
+        for (int i = 0; i < 12; ++i) row[1 + i] = LaneOf(b.x[i], l);
+        for (int i = 0; i < 3; ++i) {
+          row[13 + i] = LaneOf(d.p[i], l);
+          row[16 + i] = LaneOf(out.att_d[i], l);
+        }
+        for (int i = 0; i < 4; ++i) row[19 + i] = u[i];
+        b.recording[l]->rows.push_back(row);  // capacity reserved: no allocation here
+      }
+    }
+    last_step = step;
+    if (step == n_steps) break;
+
+    // ---- classical RK4 ----
+    const double half = 0.5 * dt;
+    for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + half * k1[i];
+    b.DesiredAt(t + half, d);
+    Rhs<Math>(b.k, xs, d, !zoh, held, k2, stage_out, applied);
+    stage_asin_ok = stage_out.asin_ok;
+    for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + half * k2[i];
+    Rhs<Math>(b.k, xs, d, !zoh, held, k3, stage_out, applied);
+    stage_asin_ok = Min(stage_asin_ok, stage_out.asin_ok);
+    for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + dt * k3[i];
+    b.DesiredAt(t0 + static_cast<double>(step + 1) * dt, d);
+    Rhs<Math>(b.k, xs, d, !zoh, held, k4, stage_out, applied);
+    stage_asin_ok = Min(stage_asin_ok, stage_out.asin_ok);
+    const double sixth = dt / 6.0;
+    for (int i = 0; i < kStateSize; ++i) {
+      x_prev[i] = b.x[i];
+      b.x[i] = b.x[i] + sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    }
+    for (int l = 0; l < L; ++l) {
+      if (alive[l]) continue;
+      for (int i = 0; i < kStateSize; ++i) LaneRef(b.x[i], l) = LaneOf(x_prev[i], l);
+    }
+  }
+
+  for (int l = 0; l < L; ++l) {
+    if (!alive[l]) continue;
+    InstanceResult& r = *b.result[l];
+    r.status = Status::kOk;
+    acc[l].Finish(r.metrics, static_cast<double>(std::min(last_step, n_steps)) * dt);
+    for (int i = 0; i < kStateSize; ++i) r.final_state[i] = LaneOf(b.x[i], l);
+  }
+}
+
+void LoadInitialState(const InitialState& s, double* x) {
+  for (int i = 0; i < 3; ++i) {
+    x[kPos + i] = s.position[i];
+    x[kVel + i] = s.velocity[i];
+    x[kAtt + i] = s.attitude[i];
+    x[kRate + i] = s.body_rates[i];
+    x[kVarthetaHat + i] = s.vartheta_hat[i];
+    x[kThetaHat + i] = s.theta_hat[i];
+    x[kZeta1 + i] = 0.0;  // set from Θ_d(t0) by RunBlock
+    x[kZeta2 + i] = 0.0;
+  }
+}
+
+using LanePack = Pack<kLanes>;
+constexpr int kKernelFields = sizeof(KernelParams<double>) / sizeof(double);
+static_assert(sizeof(KernelParams<LanePack>) == kKernelFields * sizeof(LanePack),
+              "KernelParams must be a flat array of P");
+
+void SetLane(KernelParams<LanePack>& dst, int lane, const KernelParams<double>& src) {
+  const double* s = reinterpret_cast<const double*>(&src);
+  LanePack* d = reinterpret_cast<LanePack*>(&dst);
+  for (int i = 0; i < kKernelFields; ++i) d[i].v[lane] = s[i];
+}
+
+}  // namespace
+
+void BatchProblem::Validate() const {
+  simulation.Validate();
+  if (trajectories.empty()) throw FieldError("trajectories", "trajectories is empty");
+  for (size_t t = 0; t < trajectories.size(); ++t) {
+    trajectories[t].Validate("trajectories[" + std::to_string(t) + "]");
+  }
+  for (size_t i = 0; i < instances.size(); ++i) {
+    const std::string p = "instances[" + std::to_string(i) + "]";
+    const Instance& in = instances[i];
+    in.plant.Validate(p + ".plant");
+    in.gains.Validate(p + ".gains");
+    in.controller.Validate(p + ".controller");
+    in.initial.Validate(p + ".initial");
+    if (in.trajectory < 0 || in.trajectory >= static_cast<int>(trajectories.size())) {
+      throw FieldError(p + ".trajectory", p + ".trajectory = " + std::to_string(in.trajectory) +
+                                              " is not an index into trajectories");
+    }
+    if (ControlEvery(in.controller, simulation) != ControlEvery(instances[0].controller, simulation)) {
+      throw FieldError(p + ".controller.control_rate",
+                       p + ".controller.control_rate differs from instances[0]: one batch shares "
+                           "one controller rate");
+    }
+  }
+  for (int r : record) {
+    if (r < 0 || r >= static_cast<int>(instances.size())) {
+      throw FieldError("record", "record index " + std::to_string(r) + " is not an instance");
+    }
+  }
+}
+
+BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
+  pb.Validate();
+  BatchResult res;
+  const int n = static_cast<int>(pb.instances.size());
+  res.instances.resize(n);
+  const long long rows = pb.simulation.steps() / pb.simulation.record_every() + 1;
+  std::vector<Recording*> rec_of(n, nullptr);
+  res.recordings.resize(pb.record.size());
+  for (size_t r = 0; r < pb.record.size(); ++r) {
+    res.recordings[r].instance = pb.record[r];
+    res.recordings[r].rows.reserve(rows);
+    rec_of[pb.record[r]] = &res.recordings[r];
+  }
+  if (n == 0) return res;
+  const long long control_every = ControlEvery(pb.instances[0].controller, pb.simulation);
+  const int n_blocks = (n + kLanes - 1) / kLanes;
+
+  auto run_blocks = [&](const tbb::blocked_range<int>& range) {
+    for (int blk = range.begin(); blk != range.end(); ++blk) {
+      Block<LanePack> b;
+      const int first = blk * kLanes;
+      b.active = std::min(kLanes, n - first);
+      for (int l = 0; l < kLanes; ++l) {
+        // padding lanes repeat the block's first instance and are never reported
+        const int idx = first + (l < b.active ? l : 0);
+        const Instance& in = pb.instances[idx];
+        SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller));
+        double x0[kStateSize];
+        LoadInitialState(in.initial, x0);
+        for (int i = 0; i < kStateSize; ++i) b.x[i].v[l] = x0[i];
+        const TrajectorySpec* spec = &pb.trajectories[in.trajectory];
+        int u = 0;
+        while (u < b.n_traj && b.traj[u] != spec) ++u;
+        if (u == b.n_traj) b.traj[b.n_traj++] = spec;
+        b.lane_traj[l] = u;
+        b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
+        b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
+      }
+      RunBlock<FastMath>(b, pb.simulation, control_every);
+    }
+  };
+  const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n_blocks, 1), run_blocks, tbb::simple_partitioner());
+  });
+  return res;
+}
+
+InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
+                                 const SimOptions& sim, Recording* recording) {
+  sim.Validate();
+  in.plant.Validate();
+  in.gains.Validate();
+  in.controller.Validate();
+  in.initial.Validate();
+  traj.Validate();
+  InstanceResult result;
+  Block<double> b;
+  b.k = MakeKernelParams(in.plant, in.gains, in.controller);
+  LoadInitialState(in.initial, b.x);
+  b.active = 1;
+  b.traj[0] = &traj;
+  b.n_traj = 1;
+  b.result[0] = &result;
+  if (recording != nullptr) {
+    recording->rows.clear();
+    recording->rows.reserve(sim.steps() / sim.record_every() + 1);
+  }
+  b.recording[0] = recording;
+  RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim));
+  return result;
+}
+
+Instance InstanceFromScenario(const Scenario& s) {
+  Instance in;
+  in.plant = s.plant;
+  in.gains = s.gains;
+  in.controller = s.controller;
+  in.initial = s.initial;
+  in.trajectory = 0;
+  return in;
+}
+
+BatchProblem ProblemFromScenario(const Scenario& s, bool record) {
+  BatchProblem pb;
+  pb.simulation = s.simulation;
+  pb.trajectories = {s.trajectory};
+  pb.instances = {InstanceFromScenario(s)};
+  if (record) pb.record = {0};
+  return pb;
+}
+
+}  // namespace ftq

@@ -1,0 +1,69 @@
+// ftquad simulate [--scenario FILE] --out DIR [--set key.path=value ...]
+#include <iostream>
+
+#include "commands.h"
+#include "ftq/scenario_io.h"
+#include "ftq/simulate.h"
+#include "ftq/yaml_fields.h"
+#include "output.h"
+
+namespace ftq::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string out;
+  std::vector<std::string> overrides;
+};
+
+int RunSimulate(const SimulateArgs& a) {
+  Scenario s;
+  try {
+    s = LoadScenario(a.scenario, a.overrides);
+  } catch (const ConfigError& e) {
+    std::cerr << "ftquad simulate: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  try {
+    EnsureDir(a.out);
+    const BatchResult res = SimulateBatch(ProblemFromScenario(s, /*record=*/true));
+    const InstanceResult& r = res.instances[0];
+    nlohmann::json summary;
+    summary["status"] = r.diverged() ? "diverged" : "ok";
+    summary["diverged_at"] = r.diverged() ? nlohmann::json(r.diverged_at) : nlohmann::json(nullptr);
+    summary["cause"] = r.diverged() ? nlohmann::json(DescribeCause(r, s.simulation))
+                                    : nlohmann::json(nullptr);
+    summary["cause_code"] = CauseName(r.cause);
+    summary["metrics"] = MetricsToJson(r.metrics);
+    summary["final_state"] = r.final_state;
+    summary["scenario"] = ScenarioToJson(s);
+    WriteJson(std::filesystem::path(a.out) / "summary.json", summary);
+    CsvWriter csv(std::filesystem::path(a.out) / "trajectory.csv", kRecordHeader);
+    for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
+    csv.Flush();
+    std::cout << "status " << summary["status"].get<std::string>();
+    if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, s.simulation);
+    std::cout << "\nrms position error " << r.metrics.rms_position << " m, max "
+              << r.metrics.max_position << " m\nwrote " << a.out << "/summary.json and "
+              << a.out << "/trajectory.csv\n";
+  } catch (const std::exception& e) {
+    std::cerr << "ftquad simulate: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate one scenario (default: the paper's Section IV)");
+  cmd->add_option("--scenario", args->scenario, "Scenario file (YAML); default: built-in paper scenario");
+  cmd->add_option("--out", args->out, "Output directory")->required();
+  cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
+  cmd->callback([args, &run] { run = [args] { return RunSimulate(*args); }; });
+}
+
+FTQ_REGISTER_COMMAND(AddSimulateCommand);
+
+}  // namespace ftq::cli

@@ -1,0 +1,7 @@
+include(GoogleTest)
+# One test program per library folder (tests/<library>/), each registered with ctest.
+foreach(dir core tuning verify experiments)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
