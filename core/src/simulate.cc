@@ -17,8 +17,10 @@ const char* const kRecordHeader =
     "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,xd,yd,zd,phid,thetad,psid,U1,U2,U3,U4";
 
 KernelParams<double> MakeKernelParams(const PlantParams& pl, const Gains& g,
-                                      const ControllerOptions& c) {
+                                      const ControllerOptions& c, const PlantParams& model) {
   KernelParams<double> k{};
+  k.model_mass = model.mass;
+  for (int i = 0; i < 3; ++i) k.model_inertia[i] = model.inertia[i];
   k.mass = pl.mass;
   k.inv_mass = 1.0 / pl.mass;
   k.gravity = pl.gravity;
@@ -367,6 +369,7 @@ void BatchProblem::Validate() const {
     const std::string p = "instances[" + std::to_string(i) + "]";
     const Instance& in = instances[i];
     in.plant.Validate(p + ".plant");
+    if (in.controller_model) in.controller_model->Validate(p + ".controller_model");
     in.gains.Validate(p + ".gains");
     in.controller.Validate(p + ".controller");
     in.initial.Validate(p + ".initial");
@@ -413,7 +416,7 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
         // padding lanes repeat the block's first instance and are never reported
         const int idx = first + (l < b.active ? l : 0);
         const Instance& in = pb.instances[idx];
-        SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller));
+        SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
         double x0[kStateSize];
         LoadInitialState(in.initial, x0);
         for (int i = 0; i < kStateSize; ++i) b.x[i].v[l] = x0[i];
@@ -440,13 +443,14 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
                                  const SimOptions& sim, Recording* recording) {
   sim.Validate();
   in.plant.Validate();
+  if (in.controller_model) in.controller_model->Validate("controller_model");
   in.gains.Validate();
   in.controller.Validate();
   in.initial.Validate();
   traj.Validate();
   InstanceResult result;
   Block<double> b;
-  b.k = MakeKernelParams(in.plant, in.gains, in.controller);
+  b.k = MakeKernelParams(in.plant, in.gains, in.controller, in.model());
   LoadInitialState(in.initial, b.x);
   b.active = 1;
   b.traj[0] = &traj;

@@ -44,6 +44,8 @@ struct KernelParams {
   P max_rotor_speed_sq;
   P wind_accel[3];      ///< wind force / m
   P body_torque[3];
+  // what the controller believes of the plant (the nominal model; differs under uncertainty)
+  P model_mass, model_inertia[3];
   // controller (SPEC §4)
   P rho11[3], rho12[3], rho21[3], rho22[3];
   P lambda11[3], lambda12[3], lambda21[3], lambda22[3];
@@ -60,8 +62,10 @@ struct KernelParams {
   P filter_s, filter_2s, filter_2s2;
 };
 
+/// `model` is the plant the controller was designed for (mass and inertia enter eqs. (3), (31));
+/// the truth model integrated is `plant`.
 KernelParams<double> MakeKernelParams(const PlantParams& plant, const Gains& gains,
-                                      const ControllerOptions& controller);
+                                      const ControllerOptions& controller, const PlantParams& model);
 
 /// Desired signals as the equations consume them (trajectory already evaluated at the stage time).
 template <class T>
@@ -203,8 +207,8 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
   ut[0] = ut[0] * scale;
   ut[1] = ut[1] * scale;
   const T spsi_d = Sin(d.yaw), cpsi_d = Cos(d.yaw);
-  const T u1 = k.mass * Sqrt(ut[0] * ut[0] + ut[1] * ut[1] + uz_g * uz_g);
-  T sin_arg = k.mass * (ut[0] * spsi_d - ut[1] * cpsi_d) / u1;
+  const T u1 = k.model_mass * Sqrt(ut[0] * ut[0] + ut[1] * ut[1] + uz_g * uz_g);
+  T sin_arg = k.model_mass * (ut[0] * spsi_d - ut[1] * cpsi_d) / u1;
   // |arg| ≤ 1 by construction; allow rounding excess only. NaN (U1 = 0) fails the test too.
   constexpr double kAsinRounding = 1e-12;
   out.asin_ok = Select(Abs(sin_arg) <= 1.0 + kAsinRounding, T(1.0), T(0.0));
@@ -246,7 +250,7 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
     const T s_sq = Math::RbfNormSq(z1, z2);
     const T th = x[kThetaHat + j];
     // eq. (31) with S̃1⁻¹ = J
-    out.u[1 + j] = k.inertia[j] * (-k.rho21[j] * s2_mu - k.rho22[j] * s2_nu - z1 -
+    out.u[1 + j] = k.model_inertia[j] * (-k.rho21[j] * s2_mu - k.rho22[j] * s2_nu - z1 -
                                    s_sq * z2 * th * k.inv_2a - z2 * k.inv_2a);
     T t_mu, t_nu;
     Math::SigPair(th, k.exp_mu, k.exp_nu, t_mu, t_nu);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,11 +73,15 @@ struct Recording {
 
 /// One closed loop to simulate: its own plant, gains, options and initial state.
 struct Instance {
-  PlantParams plant;
+  PlantParams plant;  ///< the truth model that is integrated
+  /// The plant the controller believes in (its mass and inertia enter eqs. (3) and (31)); absent =
+  /// the truth model. Uncertainty studies perturb `plant` and keep the nominal here.
+  std::optional<PlantParams> controller_model;
   Gains gains;
   ControllerOptions controller;
   InitialState initial;
   int trajectory = 0;  ///< index into BatchProblem::trajectories
+  const PlantParams& model() const { return controller_model ? *controller_model : plant; }
 };
 
 struct BatchProblem {

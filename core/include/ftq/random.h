@@ -1,0 +1,47 @@
+// Counter-based random numbers: every sample's stream is a pure function of (seed, stream index),
+// so results are identical whatever the number of threads or MPI ranks and any sample can be
+// replayed alone.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace ftq {
+
+/// SplitMix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mix.
+inline std::uint64_t Mix64(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+/// The generator of stream `stream` under `seed`: SplitMix64 started at a state derived from both.
+class Rng {
+ public:
+  Rng(std::uint64_t seed, std::uint64_t stream)
+      : state_(Mix64(seed ^ Mix64(stream + 0x632BE59BD9B4E019ULL))) {}
+  std::uint64_t NextU64() {
+    state_ += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = state_;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  /// Uniform in [0, 1) with 53 random bits.
+  double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
+  double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  /// Standard normal by Box–Muller (one of the pair; the generator is cheap).
+  double Normal() {
+    double u1 = Uniform();
+    while (u1 <= 0.0) u1 = Uniform();
+    const double u2 = Uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
+  double Normal(double mean, double sd) { return mean + sd * Normal(); }
+
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace ftq
