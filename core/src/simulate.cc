@@ -117,8 +117,13 @@ namespace {
 /// Per-instance metric sums, updated once per step from lane values.
 struct MetricAccumulator {
   double max_pos_sq = 0, max_att_sq = 0, min_cos_tilt = 1;
-  void Add(Metrics& m, double t_rel, double w, double pos_sq, double att_sq, const double* u,
-           double cos_tilt) {
+  double tol_pos_sq = 0, tol_att_sq = 0;
+  long long last_pos_above = -1, last_att_above = -1, last_step = -1;  ///< step indices
+  void Add(Metrics& m, long long step, double t_rel, double w, double pos_sq, double att_sq,
+           const double* u, double cos_tilt) {
+    last_step = step;
+    if (pos_sq > tol_pos_sq) last_pos_above = step;
+    if (att_sq > tol_att_sq) last_att_above = step;
     const double ep = std::sqrt(pos_sq), ea = std::sqrt(att_sq);
     m.ise_position += w * pos_sq;
     m.iae_position += w * ep;
@@ -133,8 +138,15 @@ struct MetricAccumulator {
     max_att_sq = std::max(max_att_sq, att_sq);
     min_cos_tilt = std::min(min_cos_tilt, cos_tilt);
   }
-  void Finish(Metrics& m, double duration) const {
+  /// `diverged`: the run did not reach t_end, so nothing settled.
+  void Finish(Metrics& m, double duration, double t0, double dt, long long n_steps,
+              bool diverged) const {
     m.duration = duration;
+    const bool complete = !diverged && last_step == n_steps;
+    m.position_settled = complete && last_pos_above < last_step;
+    m.attitude_settled = complete && last_att_above < last_step;
+    m.settling_time_position = t0 + static_cast<double>(last_pos_above + 1) * dt;
+    m.settling_time_attitude = t0 + static_cast<double>(last_att_above + 1) * dt;
     m.rms_position = duration > 0 ? std::sqrt(m.ise_position / duration) : 0.0;
     m.rms_attitude = duration > 0 ? std::sqrt(m.ise_attitude / duration) : 0.0;
     m.max_position = std::sqrt(max_pos_sq);
@@ -184,7 +196,8 @@ inline void Rhs(const KernelParams<P>& k, const T* x, const DesiredT<T>& d, bool
 }
 
 template <class Math, class T>
-void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every) {
+void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
+              const SettlingTolerances& settle) {
   constexpr int L = kLanesOf<T>;
   const long long n_steps = sim.steps();
   const long long rec_every = sim.record_every();
@@ -201,6 +214,10 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every) {
     n_alive += alive[l];
   }
   MetricAccumulator acc[L];
+  for (auto& a : acc) {
+    a.tol_pos_sq = settle.position * settle.position;
+    a.tol_att_sq = settle.attitude * settle.attitude;
+  }
   T k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], xs[kStateSize];
   T x_prev[kStateSize];
   T held[4], applied[4];
@@ -264,7 +281,7 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every) {
         r.diverged_at = t;
         r.cause = cause;
         r.cause_value = value;
-        acc[l].Finish(r.metrics, t - t0);
+        acc[l].Finish(r.metrics, t - t0, t0, dt, n_steps, /*diverged=*/true);
         for (int i = 0; i < kStateSize; ++i) {
           r.final_state[i] = LaneOf(x_prev[i], l);
           LaneRef(b.x[i], l) = LaneOf(x_prev[i], l);  // freeze the lane at its last good state
@@ -283,7 +300,7 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every) {
       double u[4];
       for (int i = 0; i < 4; ++i) u[i] = LaneOf(applied[i], l);
       const double cos_tilt = std::cos(LaneOf(b.x[kAtt], l)) * std::cos(LaneOf(b.x[kAtt + 1], l));
-      acc[l].Add(b.result[l]->metrics, t - t0, weight, LaneOf(pos_sq, l), LaneOf(att_sq, l), u,
+      acc[l].Add(b.result[l]->metrics, step, t - t0, weight, LaneOf(pos_sq, l), LaneOf(att_sq, l), u,
                  cos_tilt);
       if (record_now && b.recording[l] != nullptr) {
         RecordRow row;
@@ -328,7 +345,8 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every) {
     if (!alive[l]) continue;
     InstanceResult& r = *b.result[l];
     r.status = Status::kOk;
-    acc[l].Finish(r.metrics, static_cast<double>(std::min(last_step, n_steps)) * dt);
+    acc[l].Finish(r.metrics, static_cast<double>(std::min(last_step, n_steps)) * dt, t0, dt, n_steps,
+                  /*diverged=*/false);
     for (int i = 0; i < kStateSize; ++i) r.final_state[i] = LaneOf(b.x[i], l);
   }
 }
@@ -383,6 +401,9 @@ void BatchProblem::Validate() const {
                            "one controller rate");
     }
   }
+  if (!(settling.position > 0.0) || !(settling.attitude > 0.0)) {
+    throw FieldError("settling", "settling tolerances must be > 0");
+  }
   for (int r : record) {
     if (r < 0 || r >= static_cast<int>(instances.size())) {
       throw FieldError("record", "record index " + std::to_string(r) + " is not an instance");
@@ -428,7 +449,7 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
         b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
         b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
       }
-      RunBlock<FastMath>(b, pb.simulation, control_every);
+      RunBlock<FastMath>(b, pb.simulation, control_every, pb.settling);
     }
   };
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
@@ -440,7 +461,8 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
 }
 
 InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
-                                 const SimOptions& sim, Recording* recording) {
+                                 const SimOptions& sim, Recording* recording,
+                                 const SettlingTolerances& settling) {
   sim.Validate();
   in.plant.Validate();
   if (in.controller_model) in.controller_model->Validate("controller_model");
@@ -461,7 +483,7 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
     recording->rows.reserve(sim.steps() / sim.record_every() + 1);
   }
   b.recording[0] = recording;
-  RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim));
+  RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim), settling);
   return result;
 }
 

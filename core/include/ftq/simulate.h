@@ -45,6 +45,20 @@ struct Metrics {
   double max_thrust = 0;           ///< max U1 [N]
   double max_tilt = 0;             ///< max acos(cφ cθ) [rad]
   double duration = 0;             ///< time the sums cover [s]
+  /// Settling (SPEC §6), sampled at every step t_k: the first t_s such that the error norm is ≤ the
+  /// tolerance of BatchProblem::settling for every sample in [t_s, t_end]; NaN-free: t_start when it
+  /// never exceeded; `*_settled` is false when the last sample still exceeds (or the run diverged).
+  double settling_time_position = 0;   ///< [s] (absolute time, not relative to t_start)
+  double settling_time_attitude = 0;   ///< [s]
+  bool position_settled = true;
+  bool attitude_settled = true;
+};
+
+/// Tolerances for the on-the-fly settling times (SPEC §6): ‖ξ1‖ ≤ position [m], ‖Z1‖ ≤ attitude
+/// [rad]. Free to compute: the driver only remembers the last step that exceeded them.
+struct SettlingTolerances {
+  double position = 0.05;  ///< δ_pos [m], > 0
+  double attitude = 0.02;  ///< δ_att [rad], > 0
 };
 
 struct InstanceResult {
@@ -89,6 +103,7 @@ struct BatchProblem {
   std::vector<TrajectorySpec> trajectories{TrajectorySpec{}};
   std::vector<Instance> instances;
   std::vector<int> record;  ///< instance indices whose trajectories are recorded
+  SettlingTolerances settling;
   /// Throws FieldError naming "instances[i].field" for the first invalid value.
   void Validate() const;
 };
@@ -109,7 +124,8 @@ BatchResult SimulateBatch(const BatchProblem& problem, const BatchOptions& optio
 
 /// The reference path: one instance, T = double, ReferenceMath.
 InstanceResult SimulateReference(const Instance& instance, const TrajectorySpec& trajectory,
-                                 const SimOptions& sim, Recording* recording = nullptr);
+                                 const SimOptions& sim, Recording* recording = nullptr,
+                                 const SettlingTolerances& settling = {});
 
 /// The instance and problem a scenario file describes.
 Instance InstanceFromScenario(const Scenario& s);
