@@ -31,7 +31,7 @@ set(FTQ_WITH_MPI ${MPI_CXX_FOUND})
 
 # Libraries, dependencies one way: core <- tuning, verify <- experiments, bench, tests.
 add_subdirectory(core)
-foreach(dir tuning verify)
+foreach(dir tuning verify robustness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -9,7 +9,7 @@ target_compile_definitions(ftq_cli PRIVATE FTQ_SOURCE_PLOT_DIR="${CMAKE_CURRENT_
 file(GLOB FTQ_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ftquad/*_command.cc)
 add_executable(ftquad ftquad/main.cc ${FTQ_COMMAND_SOURCES})
 target_link_libraries(ftquad PRIVATE ftq::core ftq_cli CLI11::CLI11)
-foreach(lib tuning verify)
+foreach(lib tuning verify robustness)
   if(TARGET ftq::${lib})
     target_link_libraries(ftquad PRIVATE ftq::${lib})
   endif()

@@ -1,6 +1,6 @@
 include(GoogleTest)
 # One test program per library folder (tests/<library>/), each registered with ctest.
-foreach(dir core tuning verify experiments)
+foreach(dir core tuning verify robustness experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

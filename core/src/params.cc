@@ -122,7 +122,33 @@ long long ControlEvery(const ControllerOptions& c, const SimOptions& s) {
   return std::llround(1.0 / (c.control_rate * s.dt));
 }
 
+bool DisturbanceParams::any() const {
+  for (const Vec3* v : {&gust_sigma, &torque_sigma, &noise_position, &noise_velocity,
+                        &noise_attitude, &noise_body_rates}) {
+    for (double x : *v) {
+      if (x != 0.0) return true;
+    }
+  }
+  return false;
+}
+
+void DisturbanceParams::Validate(const std::string& p) const {
+  Require(seed >= 0 && seed == std::floor(seed) && seed < 9.007199254740992e15, p + ".seed", seed,
+          "a whole number >= 0");
+  RequireAll(gust_sigma, p + ".gust_sigma", NonNegative, "gust_sigma >= 0");
+  Require(Positive(gust_time_constant), p + ".gust_time_constant", gust_time_constant,
+          "gust_time_constant > 0");
+  RequireAll(torque_sigma, p + ".torque_sigma", NonNegative, "torque_sigma >= 0");
+  Require(Positive(torque_time_constant), p + ".torque_time_constant", torque_time_constant,
+          "torque_time_constant > 0");
+  RequireAll(noise_position, p + ".noise_position", NonNegative, "noise_position >= 0");
+  RequireAll(noise_velocity, p + ".noise_velocity", NonNegative, "noise_velocity >= 0");
+  RequireAll(noise_attitude, p + ".noise_attitude", NonNegative, "noise_attitude >= 0");
+  RequireAll(noise_body_rates, p + ".noise_body_rates", NonNegative, "noise_body_rates >= 0");
+}
+
 void Scenario::Validate() const {
+  disturbances.Validate();
   plant.Validate();
   gains.Validate();
   controller.Validate();

@@ -9,6 +9,7 @@
 #include <limits>
 #include <sstream>
 
+#include "ftq/random.h"
 #include "ftq/trajectory.h"
 
 namespace ftq {
@@ -155,6 +156,51 @@ struct MetricAccumulator {
   }
 };
 
+/// Per-lane random processes of DisturbanceParams (see params.h), advanced once per step.
+struct LaneNoise {
+  Rng rng{0, 0};
+  double gust[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
+  double gust_decay = 0, gust_drive = 0, torque_decay = 0, torque_drive = 0;
+  DisturbanceParams p;
+  double inv_mass = 0;
+
+  void Start(const DisturbanceParams& d, std::uint64_t stream, double dt, double mass) {
+    p = d;
+    inv_mass = 1.0 / mass;
+    rng = Rng(static_cast<std::uint64_t>(d.seed), stream);
+    gust_decay = std::exp(-dt / d.gust_time_constant);
+    gust_drive = std::sqrt(1.0 - gust_decay * gust_decay);
+    torque_decay = std::exp(-dt / d.torque_time_constant);
+    torque_drive = std::sqrt(1.0 - torque_decay * torque_decay);
+    for (int i = 0; i < 3; ++i) {
+      gust[i] = p.gust_sigma[i] > 0 ? p.gust_sigma[i] * rng.Normal() : 0.0;  // stationary start
+      torque[i] = p.torque_sigma[i] > 0 ? p.torque_sigma[i] * rng.Normal() : 0.0;
+    }
+  }
+  /// Fills lane l of `e` with this step's values, then advances the coloured processes.
+  template <class T>
+  void Draw(Exogenous<T>& e, int l) {
+    const Vec3* sig[4] = {&p.noise_position, &p.noise_velocity, &p.noise_attitude,
+                          &p.noise_body_rates};
+    for (int g = 0; g < 4; ++g) {
+      for (int i = 0; i < 3; ++i) {
+        const double s = (*sig[g])[i];
+        LaneRef(e.noise[3 * g + i], l) = s > 0 ? s * rng.Normal() : 0.0;
+      }
+    }
+    for (int i = 0; i < 3; ++i) {
+      LaneRef(e.force_accel[i], l) = gust[i] * inv_mass;
+      LaneRef(e.torque[i], l) = torque[i];
+      if (p.gust_sigma[i] > 0) {
+        gust[i] = gust_decay * gust[i] + p.gust_sigma[i] * gust_drive * rng.Normal();
+      }
+      if (p.torque_sigma[i] > 0) {
+        torque[i] = torque_decay * torque[i] + p.torque_sigma[i] * torque_drive * rng.Normal();
+      }
+    }
+  }
+};
+
 /// kLanesOf<T> instances flown together: parameters, state, and where their results go.
 template <class T>
 struct Block {
@@ -167,6 +213,8 @@ struct Block {
   int lane_traj[L] = {};                 ///< index into traj per lane
   InstanceResult* result[L] = {};
   Recording* recording[L] = {};
+  bool noisy = false;                    ///< some lane has random disturbances
+  LaneNoise noise[L];
 
   void DesiredAt(double t, DesiredT<T>& d) const {
     ftq::Desired values[L];
@@ -186,13 +234,21 @@ struct Block {
 /// own states; otherwise (zero-order hold) the plant sees `held` and the controller states rest.
 template <class Math, class T, class P>
 inline void Rhs(const KernelParams<P>& k, const T* x, const DesiredT<T>& d, bool live_control,
-                const T* held, T* dx, ControlOutput<T>& out, T* applied) {
+                const T* held, const Exogenous<T>* exo, T* dx, ControlOutput<T>& out, T* applied) {
   const AttitudeTrig<T> tr(x + kAtt);
-  EvaluateController<Math>(k, x, tr, d, dx, out);
+  if (exo == nullptr) {
+    EvaluateController<Math>(k, x, tr, d, dx, out);
+  } else {
+    // the controller acts on the measured state; the plant below integrates the true one
+    T xm[kStateSize];
+    for (int i = 0; i < 12; ++i) xm[i] = x[i] + exo->noise[i];
+    for (int i = 12; i < kStateSize; ++i) xm[i] = x[i];
+    EvaluateController<Math>(k, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
+  }
   if (!live_control) {
     for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
   }
-  EvaluatePlant(k, x, tr, live_control ? out.u : held, dx, applied);
+  EvaluatePlant(k, x, tr, live_control ? out.u : held, dx, applied, exo);
 }
 
 template <class Math, class T>
@@ -224,12 +280,18 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
   ControlOutput<T> out, stage_out;
   DesiredT<T> d;
   T stage_asin_ok = T(1.0);
+  Exogenous<T> exo_values;
+  Exogenous<T>* exo = nullptr;
+  if (b.noisy) {
+    exo = &exo_values;
+    for (int l = 0; l < L; ++l) b.noise[l].Draw(exo_values, l);
+  }
 
   // Command filter starts at the first command: ζ1 = Θ_d(t0), ζ2 = 0 (SPEC §4).
   b.DesiredAt(t0, d);
   {
     const AttitudeTrig<T> tr(b.x + kAtt);
-    EvaluateController<Math>(b.k, b.x, tr, d, k1, out);
+    EvaluateController<Math>(b.k, b.x, tr, d, k1, out);  // noise-free: the filter's start value
     for (int j = 0; j < 3; ++j) {
       b.x[kZeta1 + j] = out.att_d[j];
       b.x[kZeta2 + j] = T(0.0);
@@ -243,20 +305,29 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
     const double t = t0 + static_cast<double>(step) * dt;
     b.DesiredAt(t, d);
     const bool sample = !zoh || step % control_every == 0;
-    Rhs<Math>(b.k, b.x, d, !zoh, held, k1, out, applied);
+    if (b.noisy && step > 0) {
+      for (int l = 0; l < L; ++l) b.noise[l].Draw(exo_values, l);
+    }
+    Rhs<Math>(b.k, b.x, d, !zoh, held, exo, k1, out, applied);
     if (zoh && sample) {
       // Zero-order hold: U sampled now and held for one controller period; the controller's own
       // states advance by one forward-Euler step of their ODE over that period.
       for (int i = 0; i < 4; ++i) held[i] = out.u[i];
       for (int i = kVarthetaHat; i < kStateSize; ++i) b.x[i] = b.x[i] + control_period * k1[i];
-      EvaluatePlant(b.k, b.x, AttitudeTrig<T>(b.x + kAtt), held, k1, applied);
+      EvaluatePlant(b.k, b.x, AttitudeTrig<T>(b.x + kAtt), held, k1, applied, exo);
     }
 
     // ---- checks, per lane ----
     T finite_probe = applied[0] + applied[1] + applied[2] + applied[3];
     for (int i = 0; i < kStateSize; ++i) finite_probe = finite_probe + b.x[i];
-    const T pos_sq = out.xi1[0] * out.xi1[0] + out.xi1[1] * out.xi1[1] + out.xi1[2] * out.xi1[2];
-    const T att_sq = out.z1[0] * out.z1[0] + out.z1[1] * out.z1[1] + out.z1[2] * out.z1[2];
+    // true tracking errors (the controller's ξ1, Z1 are of the measured state when there is noise)
+    T pos_sq = T(0.0), att_sq = T(0.0);
+    for (int i = 0; i < 3; ++i) {
+      const T ep = b.x[kPos + i] - d.p[i];
+      const T ea = i < 2 ? b.x[kAtt + i] - out.att_d[i] : WrapAngle(b.x[kAtt + i] - out.att_d[i]);
+      pos_sq = pos_sq + ep * ep;
+      att_sq = att_sq + ea * ea;
+    }
     for (int l = 0; l < L; ++l) {
       if (!alive[l]) continue;
       DivergenceCause cause = DivergenceCause::kNone;
@@ -321,14 +392,14 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
     const double half = 0.5 * dt;
     for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + half * k1[i];
     b.DesiredAt(t + half, d);
-    Rhs<Math>(b.k, xs, d, !zoh, held, k2, stage_out, applied);
+    Rhs<Math>(b.k, xs, d, !zoh, held, exo, k2, stage_out, applied);
     stage_asin_ok = stage_out.asin_ok;
     for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + half * k2[i];
-    Rhs<Math>(b.k, xs, d, !zoh, held, k3, stage_out, applied);
+    Rhs<Math>(b.k, xs, d, !zoh, held, exo, k3, stage_out, applied);
     stage_asin_ok = Min(stage_asin_ok, stage_out.asin_ok);
     for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + dt * k3[i];
     b.DesiredAt(t0 + static_cast<double>(step + 1) * dt, d);
-    Rhs<Math>(b.k, xs, d, !zoh, held, k4, stage_out, applied);
+    Rhs<Math>(b.k, xs, d, !zoh, held, exo, k4, stage_out, applied);
     stage_asin_ok = Min(stage_asin_ok, stage_out.asin_ok);
     const double sixth = dt / 6.0;
     for (int i = 0; i < kStateSize; ++i) {
@@ -391,6 +462,7 @@ void BatchProblem::Validate() const {
     in.gains.Validate(p + ".gains");
     in.controller.Validate(p + ".controller");
     in.initial.Validate(p + ".initial");
+    in.disturbances.Validate(p + ".disturbances");
     if (in.trajectory < 0 || in.trajectory >= static_cast<int>(trajectories.size())) {
       throw FieldError(p + ".trajectory", p + ".trajectory = " + std::to_string(in.trajectory) +
                                               " is not an index into trajectories");
@@ -448,6 +520,8 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
         b.lane_traj[l] = u;
         b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
         b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
+        b.noise[l].Start(in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
+        b.noisy = b.noisy || in.disturbances.any();
       }
       RunBlock<FastMath>(b, pb.simulation, control_every, pb.settling);
     }
@@ -469,6 +543,7 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
   in.gains.Validate();
   in.controller.Validate();
   in.initial.Validate();
+  in.disturbances.Validate();
   traj.Validate();
   InstanceResult result;
   Block<double> b;
@@ -483,6 +558,8 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
     recording->rows.reserve(sim.steps() / sim.record_every() + 1);
   }
   b.recording[0] = recording;
+  b.noise[0].Start(in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
+  b.noisy = in.disturbances.any();
   RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim), settling);
   return result;
 }
@@ -494,6 +571,7 @@ Instance InstanceFromScenario(const Scenario& s) {
   in.controller = s.controller;
   in.initial = s.initial;
   in.trajectory = 0;
+  in.disturbances = s.disturbances;
   return in;
 }
 

@@ -150,6 +150,21 @@ inline T SwitchedTerm(const T& z, const T& sig_nu, const P& k2, const P& beta1, 
   return Select(inside, z * beta1 + z * z * z * beta2, -k2 * sig_nu);
 }
 
+/// x wrapped to (−π, π].
+template <class T>
+inline T WrapAngle(const T& x) {
+  return x - (2.0 * M_PI) * Ceil((x - M_PI) / (2.0 * M_PI));
+}
+
+/// Exogenous inputs held over one RK4 step: random force and torque, and the measurement noise
+/// added to the plant state the controller sees. Absent (nullptr) = none.
+template <class T>
+struct Exogenous {
+  T force_accel[3];  ///< random force / m [m/s²], world frame
+  T torque[3];       ///< random body torque [N m]
+  T noise[12];       ///< added to (p, v, Θ, Ω) as the controller measures them
+};
+
 /// Trigonometry of the attitude, shared by controller and plant.
 template <class T>
 struct AttitudeTrig {
@@ -229,11 +244,7 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
   const T lambda1_inv[3] = {T(1.0), inv_cphi, tr.ctheta * inv_cphi};  // Λ1⁻¹ = diag(1, 1/cφ, cθ/cφ)
   out.z1[0] = att[0] - out.att_d[0];
   out.z1[1] = att[1] - out.att_d[1];
-  {
-    // yaw error wrapped to (−π, π]
-    const T e = att[2] - out.att_d[2];
-    out.z1[2] = e - (2.0 * M_PI) * Ceil((e - M_PI) / (2.0 * M_PI));
-  }
+  out.z1[2] = WrapAngle(att[2] - out.att_d[2]);  // yaw error wrapped to (−π, π]
   const T z1_norm = Sqrt(out.z1[0] * out.z1[0] + out.z1[1] * out.z1[1] + out.z1[2] * out.z1[2]);
   for (int j = 0; j < 3; ++j) {
     const T z1 = out.z1[j];
@@ -265,7 +276,7 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
 /// u = (U1..U4); `applied` receives the controls after actuator limits.
 template <class T, class P>
 inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
-                          const T* u, T* dx, T* applied) {
+                          const T* u, T* dx, T* applied, const Exogenous<T>* exo = nullptr) {
   // eq. (46) with C_T, C_Q in the denominators (SPEC §2)
   const T base = u[0] * k.inv_4ct;
   T w_sq[4] = {base - u[2] * k.inv_2lct + u[3] * k.inv_4cq, base + u[1] * k.inv_2lct - u[3] * k.inv_4cq,
@@ -293,14 +304,20 @@ inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTr
     dx[kVel + i] = thrust_acc * re3[i] - k.drag_over_mass * speed * vel[i] + k.wind_accel[i];
   }
   dx[kVel + 2] = dx[kVel + 2] - k.gravity;
+  if (exo != nullptr) {
+    for (int i = 0; i < 3; ++i) dx[kVel + i] = dx[kVel + i] + exo->force_accel[i];
+  }
   // Euler-angle kinematics, eq. (4): Θ̇ = F1 + Λ1 Ω
   const T q_s_r_c = rate[1] * tr.sphi + rate[2] * tr.cphi;
   dx[kAtt + 0] = rate[0] + tr.ttheta * q_s_r_c;
   dx[kAtt + 1] = rate[1] * tr.cphi - rate[2] * tr.sphi;
   dx[kAtt + 2] = q_s_r_c / tr.ctheta;
   // rotational, eq. (4) with τ_uc = J_rz Ω_r (q, −p, 0) (Remark 3)
-  const T tau[3] = {k.rotor_inertia * omega_r * rate[1] + k.body_torque[0],
-                    -k.rotor_inertia * omega_r * rate[0] + k.body_torque[1], T(k.body_torque[2])};
+  T tau[3] = {k.rotor_inertia * omega_r * rate[1] + k.body_torque[0],
+              -k.rotor_inertia * omega_r * rate[0] + k.body_torque[1], T(k.body_torque[2])};
+  if (exo != nullptr) {
+    for (int i = 0; i < 3; ++i) tau[i] = tau[i] + exo->torque[i];
+  }
   dx[kRate + 0] = k.coriolis[0] * rate[1] * rate[2] + (applied[1] + tau[0]) * k.inv_inertia[0];
   dx[kRate + 1] = k.coriolis[1] * rate[0] * rate[2] + (applied[2] + tau[1]) * k.inv_inertia[1];
   dx[kRate + 2] = k.coriolis[2] * rate[0] * rate[1] + (applied[3] + tau[2]) * k.inv_inertia[2];

@@ -118,6 +118,30 @@ struct SimOptions {
   long long record_every() const;     ///< steps between recorded samples
 };
 
+/// Random disturbances and measurement noise (off by default). Every process is drawn once per RK4
+/// step and held over its four stages, from the stream Rng(seed, instance stream), so a run is a
+/// pure function of its scenario and stream.
+///  - gust force: per axis a stationary first-order Gauss–Markov process (the Dryden shaping filter
+///    of first order), g_{k+1} = e^{−dt/τ} g_k + σ sqrt(1 − e^{−2dt/τ}) n_k, g_0 ~ N(0, σ²);
+///    added to m v̇ in the world frame.
+///  - random body torque: the same process with its own σ, τ, added to J Ω̇.
+///  - measurement noise: white, N(0, σ²) per component and step, added to the plant state the
+///    controller sees (position, velocity, attitude, body rates); the truth model is integrated
+///    from the true state, and the metrics measure the true errors.
+struct DisturbanceParams {
+  double seed = 1;                 ///< stream seed (a whole number ≥ 0)
+  Vec3 gust_sigma{0, 0, 0};        ///< σ of the gust force [N], ≥ 0
+  double gust_time_constant = 1.0; ///< τ [s], > 0
+  Vec3 torque_sigma{0, 0, 0};      ///< σ of the random body torque [N m], ≥ 0
+  double torque_time_constant = 0.1;  ///< τ [s], > 0
+  Vec3 noise_position{0, 0, 0};    ///< σ [m], ≥ 0
+  Vec3 noise_velocity{0, 0, 0};    ///< σ [m/s], ≥ 0
+  Vec3 noise_attitude{0, 0, 0};    ///< σ [rad], ≥ 0
+  Vec3 noise_body_rates{0, 0, 0};  ///< σ [rad/s], ≥ 0
+  bool any() const;                ///< true when some σ is non-zero
+  void Validate(const std::string& prefix = "disturbances") const;
+};
+
 struct Scenario {
   std::string name = "paper";
   PlantParams plant;
@@ -126,6 +150,7 @@ struct Scenario {
   TrajectorySpec trajectory;
   InitialState initial;
   SimOptions simulation;
+  DisturbanceParams disturbances;
   void Validate() const;
 };
 
@@ -215,6 +240,18 @@ template <class V, class S> void VisitSim(V& v, S& s) {
   v.Field("divergence_angle_deg", s.divergence_angle_deg);
 }
 
+template <class V, class D> void VisitDisturbances(V& v, D& d) {
+  v.Field("seed", d.seed);
+  v.Field("gust_sigma", d.gust_sigma);
+  v.Field("gust_time_constant", d.gust_time_constant);
+  v.Field("torque_sigma", d.torque_sigma);
+  v.Field("torque_time_constant", d.torque_time_constant);
+  v.Field("noise_position", d.noise_position);
+  v.Field("noise_velocity", d.noise_velocity);
+  v.Field("noise_attitude", d.noise_attitude);
+  v.Field("noise_body_rates", d.noise_body_rates);
+}
+
 template <class V, class S> void VisitScenario(V& v, S& s) {
   v.Field("name", s.name);
   v.Section("plant", [&](V& c) { VisitPlant(c, s.plant); });
@@ -223,6 +260,7 @@ template <class V, class S> void VisitScenario(V& v, S& s) {
   v.Section("trajectory", [&](V& c) { VisitTrajectory(c, s.trajectory); });
   v.Section("initial", [&](V& c) { VisitInitial(c, s.initial); });
   v.Section("simulation", [&](V& c) { VisitSim(c, s.simulation); });
+  v.Section("disturbances", [&](V& c) { VisitDisturbances(c, s.disturbances); });
 }
 
 }  // namespace ftq

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -95,6 +96,8 @@ struct Instance {
   ControllerOptions controller;
   InitialState initial;
   int trajectory = 0;  ///< index into BatchProblem::trajectories
+  DisturbanceParams disturbances;  ///< random processes; their seed is disturbances.seed
+  std::uint64_t noise_stream = 0;  ///< stream index of this instance's processes (e.g. sample index)
   const PlantParams& model() const { return controller_model ? *controller_model : plant; }
 };
 
