@@ -272,22 +272,39 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
   }
 }
 
+/// Rotor speeds squared from (U1..U4), eq. (46) with C_T, C_Q in the denominators (SPEC §2).
+template <class T, class P>
+inline void RotorSpeedsSquared(const KernelParams<P>& k, const T* u, T* w_sq) {
+  const T base = u[0] * k.inv_4ct;
+  w_sq[0] = base - u[2] * k.inv_2lct + u[3] * k.inv_4cq;
+  w_sq[1] = base + u[1] * k.inv_2lct - u[3] * k.inv_4cq;
+  w_sq[2] = base + u[2] * k.inv_2lct + u[3] * k.inv_4cq;
+  w_sq[3] = base - u[1] * k.inv_2lct - u[3] * k.inv_4cq;
+}
+
+/// The allocation, inverse of eq. (46): U1 = C_T Σϖi², U2 = lC_T(ϖ2² − ϖ4²),
+/// U3 = lC_T(ϖ3² − ϖ1²), U4 = C_Q(ϖ1² − ϖ2² + ϖ3² − ϖ4²).
+template <class T, class P>
+inline void Allocation(const KernelParams<P>& k, const T* w_sq, T* u) {
+  u[0] = k.thrust_coefficient * (w_sq[0] + w_sq[1] + w_sq[2] + w_sq[3]);
+  u[1] = k.arm_ct * (w_sq[1] - w_sq[3]);
+  u[2] = k.arm_ct * (w_sq[2] - w_sq[0]);
+  u[3] = k.torque_coefficient * (w_sq[0] - w_sq[1] + w_sq[2] - w_sq[3]);
+}
+
 /// Plant of SPEC §2: writes the derivatives of (p, v, Θ, Ω) into dx[0..12) for the commanded
 /// u = (U1..U4); `applied` receives the controls after actuator limits.
 template <class T, class P>
 inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
                           const T* u, T* dx, T* applied, const Exogenous<T>* exo = nullptr) {
-  // eq. (46) with C_T, C_Q in the denominators (SPEC §2)
-  const T base = u[0] * k.inv_4ct;
-  T w_sq[4] = {base - u[2] * k.inv_2lct + u[3] * k.inv_4cq, base + u[1] * k.inv_2lct - u[3] * k.inv_4cq,
-               base + u[2] * k.inv_2lct + u[3] * k.inv_4cq, base - u[1] * k.inv_2lct - u[3] * k.inv_4cq};
+  T w_sq[4];
+  RotorSpeedsSquared(k, u, w_sq);
   const auto limited = IsSet(k.actuator_limits);
   for (T& w : w_sq) w = Select(limited, Min(Max(w, T(0.0)), T(k.max_rotor_speed_sq)), w);
-  // allocation, the inverse of eq. (46); the identity when nothing was clamped
-  applied[0] = Select(limited, k.thrust_coefficient * (w_sq[0] + w_sq[1] + w_sq[2] + w_sq[3]), u[0]);
-  applied[1] = Select(limited, k.arm_ct * (w_sq[1] - w_sq[3]), u[1]);
-  applied[2] = Select(limited, k.arm_ct * (w_sq[2] - w_sq[0]), u[2]);
-  applied[3] = Select(limited, k.torque_coefficient * (w_sq[0] - w_sq[1] + w_sq[2] - w_sq[3]), u[3]);
+  // the controls the clamped speeds produce; the commanded ones when nothing is limited
+  T allocated[4];
+  Allocation(k, w_sq, allocated);
+  for (int i = 0; i < 4; ++i) applied[i] = Select(limited, allocated[i], u[i]);
   T w[4];
   for (int i = 0; i < 4; ++i) w[i] = Sqrt(Max(w_sq[i], T(0.0)));
   const T omega_r = Select(IsSet(k.gyro_paper), w[0] + w[1] + w[2] + w[3], w[0] - w[1] + w[2] - w[3]);
