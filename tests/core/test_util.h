@@ -1,0 +1,48 @@
+// Helpers shared by the core tests.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "ftq/closed_loop.h"
+#include "ftq/simulate.h"
+
+namespace ftq::test {
+
+using State = std::array<double, kStateSize>;
+
+/// Kernel parameters of a plant with Table 1 gains and default options.
+inline KernelParams<double> PlantKernel(const PlantParams& p) {
+  return MakeKernelParams(p, Gains{}, ControllerOptions{}, p);
+}
+
+/// Integrates the plant alone (states 0..12) under constant controls u with classical RK4 —
+/// for closed-form checks of the truth model without the controller.
+inline State IntegratePlant(const KernelParams<double>& k, State x, const double u[4], double t_end,
+                            double dt) {
+  const long long n = std::llround(t_end / dt);
+  auto f = [&](const State& s, State& d) {
+    double applied[4];
+    d.fill(0.0);
+    EvaluatePlant(k, s.data(), AttitudeTrig<double>(s.data() + kAtt), u, d.data(), applied);
+  };
+  State k1, k2, k3, k4, xs;
+  for (long long i = 0; i < n; ++i) {
+    f(x, k1);
+    for (int j = 0; j < 12; ++j) xs[j] = x[j] + 0.5 * dt * k1[j];
+    f(xs, k2);
+    for (int j = 0; j < 12; ++j) xs[j] = x[j] + 0.5 * dt * k2[j];
+    f(xs, k3);
+    for (int j = 0; j < 12; ++j) xs[j] = x[j] + dt * k3[j];
+    f(xs, k4);
+    for (int j = 0; j < 12; ++j) x[j] += dt / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+  }
+  return x;
+}
+
+/// Relative difference with a floor `scale` for values near zero.
+inline double RelDiff(double a, double b, double scale = 1.0) {
+  return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), scale});
+}
+
+}  // namespace ftq::test
