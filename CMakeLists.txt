@@ -30,9 +30,12 @@ endif()
 set(FTQ_WITH_MPI ${MPI_CXX_FOUND})
 
 # Libraries, dependencies one way: core <- tuning, verify <- experiments, bench, tests.
+# FTQ_SKIP_DIRS (e.g. "tuning;verify") leaves libraries out of a build, with their commands and
+# tests; a developer working on one library need not build the others.
+set(FTQ_SKIP_DIRS "" CACHE STRING "Library folders to leave out of the build")
 add_subdirectory(core)
 foreach(dir tuning verify robustness)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST FTQ_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()
 endforeach()

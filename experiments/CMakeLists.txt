@@ -7,6 +7,17 @@ target_compile_definitions(ftq_cli PRIVATE FTQ_SOURCE_PLOT_DIR="${CMAKE_CURRENT_
 # Every ftquad/*_command.cc registers one subcommand (FTQ_REGISTER_COMMAND); they are compiled into
 # the executable itself so that their static registrations are never dropped by the linker.
 file(GLOB FTQ_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ftquad/*_command.cc)
+# A command exists only when the library it drives is built.
+set(FTQ_COMMANDS_OF_tuning tune)
+set(FTQ_COMMANDS_OF_verify bound verify)
+set(FTQ_COMMANDS_OF_robustness montecarlo)
+foreach(lib tuning verify robustness)
+  if(NOT TARGET ftq::${lib})
+    foreach(cmd ${FTQ_COMMANDS_OF_${lib}})
+      list(FILTER FTQ_COMMAND_SOURCES EXCLUDE REGEX "/${cmd}_command\\.cc$")
+    endforeach()
+  endif()
+endforeach()
 add_executable(ftquad ftquad/main.cc ${FTQ_COMMAND_SOURCES})
 target_link_libraries(ftquad PRIVATE ftq::core ftq_cli CLI11::CLI11)
 foreach(lib tuning verify robustness)

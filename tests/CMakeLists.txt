@@ -1,7 +1,7 @@
 include(GoogleTest)
 # One test program per library folder (tests/<library>/), each registered with ctest.
 foreach(dir core tuning verify robustness experiments)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST FTQ_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -8,7 +8,9 @@ namespace ftq {
 std::string YamlSource::Where(const YAML::Node& node, const std::string& path) const {
   // An overridden key, or anything below it, came from the command line.
   for (const std::string& o : overridden) {
-    if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0) {
+    // the override itself, anything below it, or a section it created
+    if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0 ||
+        o.rfind(path + ".", 0) == 0) {
       return "--set " + o;
     }
   }
@@ -169,7 +171,14 @@ std::optional<YAML::Node> YamlReader::Child(const char* key) const {
   if (!map_.IsDefined() || !map_.IsMap()) return std::nullopt;
   const YAML::Node n = static_cast<const YAML::Node&>(map_)[key];
   if (!n.IsDefined()) return std::nullopt;
-  if (n.IsNull()) src_.Fail(n, Path(key), Path(key) + " has no value");
+  if (n.IsNull()) {
+    // yaml-cpp marks an empty value at the next line; point at the key instead
+    YAML::Node at = n;
+    for (const auto& kv : map_) {
+      if (kv.first.Scalar() == key) at = kv.first;
+    }
+    src_.Fail(at, Path(key), Path(key) + " has no value");
+  }
   return n;
 }
 
