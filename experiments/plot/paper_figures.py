@@ -4,7 +4,7 @@
 usage: paper_figures.py OUT_DIR LABEL=RUN_DIR [LABEL=RUN_DIR ...]
 
 Each RUN_DIR holds trajectory.csv and summary.json written by `ftquad simulate`. Writes to OUT_DIR:
-  fig2_path3d.png       3-D path of every run with the desired one
+  fig2_path3d.png       3-D path of each run (one panel each) with the desired one
   fig3_5_position.png   x, y, z against desired (Figs 5, 4, 3)
   fig6_8_attitude.png   roll, pitch, yaw against their commands (Figs 8, 7, 6)
   errors.png            position error norm and attitude error norm against time
@@ -41,20 +41,25 @@ def main():
     ref = max(runs, key=lambda r: len(r[1]["t"]))[1]  # longest run carries the desired signals
     styles = ["-", "--", ":", "-."]
 
-    fig = plt.figure(figsize=(7, 6))
-    ax = fig.add_subplot(111, projection="3d")
-    ax.plot(ref["xd"], ref["yd"], ref["zd"], "k-", lw=2.5, alpha=0.35, label="desired")
+    # one 3-D panel per run, each with the desired path, so a diverging run does not squash the rest
+    fig = plt.figure(figsize=(6.5 * len(runs), 6))
     for i, (label, c, s) in enumerate(runs):
-        ax.plot(c["x"], c["y"], c["z"], styles[i % 4], lw=1.2, label=label)
+        ax = fig.add_subplot(1, len(runs), i + 1, projection="3d")
+        ax.plot(ref["xd"], ref["yd"], ref["zd"], "k-", lw=2.5, alpha=0.35, label="desired")
+        ax.plot(c["x"], c["y"], c["z"], "-", lw=1.2, color=f"C{i}", label=label)
+        title = label
         if s["status"] == "diverged":
-            ax.scatter([c["x"][-1]], [c["y"][-1]], [c["z"][-1]], marker="x", s=60, color="red")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_zlabel("z [m]")
-    ax.set_title("Tracking situation (Fig. 2)")
-    ax.legend(loc="upper left")
+            ax.scatter([c["x"][-1]], [c["y"][-1]], [c["z"][-1]], marker="x", s=60, color="red",
+                       label=f"diverged at {s['diverged_at']:.2f} s")
+            title += f" (diverged at {s['diverged_at']:.2f} s)"
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_zlabel("z [m]")
+        ax.set_title(title)
+        ax.legend(loc="upper left", fontsize=8)
+    fig.suptitle("Tracking situation (Fig. 2)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig2_path3d.png"), dpi=120)
+    fig.savefig(os.path.join(out, "fig2_path3d.png"), dpi=110)
     plt.close(fig)
 
     for fname, keys, dkeys, names, unit, title in [
