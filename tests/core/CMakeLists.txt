@@ -7,5 +7,6 @@ add_executable(core_tests
   scenario_test.cc
 )
 target_link_libraries(core_tests PRIVATE ftq::core GTest::gtest_main)
-target_compile_definitions(core_tests PRIVATE FTQ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/experiments/scenarios")
+target_compile_definitions(core_tests PRIVATE FTQ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/experiments/scenarios"
+                                             FTQ_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -115,3 +115,46 @@ TEST(ScenarioFile, MissingFileIsAClearError) {
 
 }  // namespace
 }  // namespace ftq
+
+namespace ftq {
+namespace {
+
+/// Collects every key of the scenario field list as "section.key".
+class KeyCollector {
+ public:
+  std::vector<std::string> keys;
+  std::string prefix;
+  template <class X> void Field(const char* k, X&) { keys.push_back(prefix + k); }
+  template <class E, size_t N> void Enum(const char* k, E&, const std::array<const char*, N>&) {
+    keys.push_back(prefix + k);
+  }
+  template <class F> void Section(const char* k, F&& f) {
+    KeyCollector c;
+    c.prefix = std::string(k) + ".";
+    f(c);
+    keys.insert(keys.end(), c.keys.begin(), c.keys.end());
+  }
+};
+
+TEST(ScenarioReference, DocumentsEveryKey) {
+  std::ifstream in(FTQ_DOCS_DIR "/scenario-reference.md");
+  ASSERT_TRUE(in) << "docs/scenario-reference.md";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Scenario s;
+  KeyCollector c;
+  VisitScenario(c, s);
+  ASSERT_GT(c.keys.size(), 50u);
+  std::string section;
+  for (const std::string& full : c.keys) {
+    const auto dot = full.find('.');
+    const std::string sec = dot == std::string::npos ? "" : full.substr(0, dot);
+    const std::string key = dot == std::string::npos ? full : full.substr(dot + 1);
+    // the key appears as `key` in a table row after the heading of its section
+    const size_t heading = sec.empty() ? 0 : doc.find("## `" + sec + "`");
+    ASSERT_NE(heading, std::string::npos) << "no section heading for " << sec;
+    EXPECT_NE(doc.find("| `" + key + "` |", heading), std::string::npos) << "undocumented key " << full;
+  }
+}
+
+}  // namespace
+}  // namespace ftq
