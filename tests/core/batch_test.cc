@@ -231,3 +231,44 @@ TEST(Settling, OnTheFlySettlingTimesFollowSpec6) {
 
 }  // namespace
 }  // namespace ftq
+
+namespace ftq {
+namespace {
+
+TEST(ZeroOrderHold, ControlsArePiecewiseConstantAtTheControllerRate) {
+  Scenario s = LoadScenario(std::string(FTQ_SCENARIO_DIR) + "/hover.yaml");
+  s.simulation.t_end = 2.0;
+  s.simulation.record_interval = s.simulation.dt;
+  s.controller.control_rate = 200.0;  // 5 ms: 5 RK4 steps per sample
+  BatchProblem pb = ProblemFromScenario(s);
+  const BatchResult r = SimulateBatch(pb);
+  ASSERT_FALSE(r.instances[0].diverged());
+  const auto& rows = r.recordings[0].rows;
+  int changes_inside = 0, changes_at_samples = 0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const bool changed = rows[i][19] != rows[i - 1][19];
+    (i % 5 == 0 ? changes_at_samples : changes_inside) += changed;
+  }
+  EXPECT_EQ(changes_inside, 0) << "U1 must be held between samples";
+  EXPECT_GT(changes_at_samples, 100);
+  // and it tracks like the continuous controller: same set-point reached
+  EXPECT_NEAR(r.instances[0].final_state[kPos + 2], 1.0, 0.05);
+  // a controller period equal to dt is the continuous law
+  s.controller.control_rate = 1.0 / s.simulation.dt;
+  Scenario c = s;
+  c.controller.control_rate = 0.0;
+  EXPECT_EQ(SimulateBatch(ProblemFromScenario(s, false)).instances[0].final_state,
+            SimulateBatch(ProblemFromScenario(c, false)).instances[0].final_state);
+}
+
+TEST(ZeroOrderHold, BatchRejectsMixedControllerRates) {
+  Scenario s;
+  s.simulation.t_end = 0.1;
+  BatchProblem pb = ProblemFromScenario(s, false);
+  pb.instances.push_back(pb.instances[0]);
+  pb.instances[1].controller.control_rate = 100.0;
+  EXPECT_THROW(SimulateBatch(pb), FieldError);
+}
+
+}  // namespace
+}  // namespace ftq
