@@ -1,0 +1,247 @@
+// ftquad tune --scenario FILE --tuning FILE --out DIR [--resume] [--set key=value ...]
+//             [--tuning-set key=value ...] [--threads N]
+//
+// Tunes the gains of a scenario with the tuning file (docs/tuning-reference.md) and writes
+// DIR/history.csv (the journal, written as it goes), DIR/best.yaml (a complete scenario with the
+// tuned gains), DIR/report.json and DIR/convergence.png.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "ftq/fixed_time_bound.h"
+#include "ftq/scenario_io.h"
+#include "ftq/tuning/cost.h"
+#include "ftq/tuning/tuner.h"
+#include "ftq/tuning/tuning_spec.h"
+#include "ftq/yaml_fields.h"
+#include "output.h"
+
+namespace ftq::cli {
+namespace {
+
+struct TuneArgs {
+  std::string scenario;
+  std::string tuning;
+  std::string out;
+  bool resume = false;
+  int threads = 0;
+  std::vector<std::string> overrides;
+  std::vector<std::string> tuning_overrides;
+};
+
+std::atomic<bool> g_interrupt{false};
+extern "C" void OnInterrupt(int) { g_interrupt.store(true); }
+
+nlohmann::json BoundsJson(const Gains& g) {
+  try {
+    const FixedTimeBounds b = ComputeFixedTimeBounds(g);
+    return {{"attitude_s", b.attitude.T_max}, {"position_s", b.position.T_max},
+            {"max_s", std::max(b.attitude.T_max, b.position.T_max)}};
+  } catch (const std::exception& e) {
+    return {{"error", e.what()}};
+  }
+}
+
+nlohmann::json MetricsJson(const tuning::MetricValues& m) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int k = 0; k < tuning::kMetricCount; ++k) j[tuning::MetricTable()[k].name] = m[k];
+  return j;
+}
+
+nlohmann::json EntryJson(const tuning::JournalEntry& e) {
+  return {{"evaluation", e.evaluation},
+          {"stage", e.stage},
+          {"cost", e.result.cost},
+          {"status", tuning::kCandidateStatusNames[static_cast<int>(e.result.status)]},
+          {"diverged_instances", e.result.diverged},
+          {"first_divergence_s", e.result.diverged ? nlohmann::json(e.result.first_divergence_s)
+                                                   : nlohmann::json(nullptr)}};
+}
+
+nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::TuningSpec& spec,
+                      const tuning::TuneResult& r) {
+  using nlohmann::json;
+  std::string algorithm;
+  for (const auto& s : spec.algorithm.stages) {
+    algorithm += (algorithm.empty() ? "" : " -> ") + std::string(s.algorithm);
+  }
+  if (spec.refine.enabled) algorithm += " -> ceres";
+  json stages = json::array();
+  for (const auto& s : r.stages) {
+    stages.push_back({{"algorithm", s.algorithm},
+                      {"result", s.result},
+                      {"objective_calls", s.objective_calls},
+                      {"simulated", s.simulated},
+                      {"best_cost", s.best_cost}});
+  }
+  json params = json::object();
+  for (size_t i = 0; i < r.parameter_names.size(); ++i) {
+    const auto& p = spec.parameters[i];
+    params[p.name] = {{"initial", r.initial.values[i]},
+                      {"best", r.best.values[i]},
+                      {"lower", p.lower},
+                      {"upper", p.upper},
+                      {"scale", tuning::kScaleNames[static_cast<int>(p.scale)]}};
+  }
+  json cost_metrics = json::object();
+  for (const auto& [name, w] : spec.cost.weights) {
+    const int k = tuning::MetricIndex(name);
+    cost_metrics[name] = {{"weight", w},
+                          {"before", r.initial.result.mean_metrics[k]},
+                          {"after", r.best.result.mean_metrics[k]}};
+  }
+  Scenario tuned = base;
+  tuned.gains = r.best_gains;
+  Scenario start = base;
+  start.gains = r.initial_gains;
+  const long long steps = base.simulation.steps();
+  json report{
+      {"algorithm", algorithm},
+      {"stages", stages},
+      {"evaluations", r.evaluations},
+      {"objective_calls", r.objective_calls},
+      {"simulated_this_run", r.simulated},
+      {"journal_hits_this_run", r.journal_hits},
+      {"initial_cost", r.initial.result.cost},
+      {"best_cost", r.best.result.cost},
+      {"relative_improvement",
+       r.initial.result.cost > 0 ? 1.0 - r.best.result.cost / r.initial.result.cost : 0.0},
+      {"initial", EntryJson(r.initial)},
+      {"best", EntryJson(r.best)},
+      {"best_feasible", r.best_feasible},
+      {"free_parameters", params},
+      {"best_gains", ScenarioToJson(tuned)["gains"]},
+      {"initial_gains", ScenarioToJson(start)["gains"]},
+      {"t_max", {{"initial", BoundsJson(r.initial_gains)}, {"best", BoundsJson(r.best_gains)}}},
+      {"t_max_bound_s", spec.constraint.bound_s ? json(*spec.constraint.bound_s) : json(nullptr)},
+      {"cost_metrics", cost_metrics},
+      {"metrics_before", MetricsJson(r.initial.result.mean_metrics)},
+      {"metrics_after", MetricsJson(r.best.result.mean_metrics)},
+      {"instances", r.instances},
+      {"steps_per_instance", steps},
+      {"instance_steps", r.instance_steps},
+      {"simulation_s", r.simulation_s},
+      {"instance_steps_per_s", r.simulation_s > 0 ? r.instance_steps / r.simulation_s : 0.0},
+      {"evaluations_per_s", r.run_s > 0 ? r.simulated / r.run_s : 0.0},
+      {"run_s", r.run_s},
+      {"elapsed_s", r.elapsed_s},
+      {"stop_reason", r.stop_reason},
+      {"interrupted", r.interrupted},
+      {"scenario_file", a.scenario.empty() ? json(nullptr) : json(a.scenario)},
+      {"tuning_file", a.tuning},
+      {"tuning", tuning::TuningToJson(spec)},
+  };
+  if (r.refine.ran) {
+    report["refine"] = {{"termination", r.refine.termination},
+                        {"iterations", r.refine.iterations},
+                        {"least_squares_cost_before", r.refine.ls_cost_before},
+                        {"least_squares_cost_after", r.refine.ls_cost_after},
+                        {"cost_before", r.refine_cost_before},
+                        {"cost_after", r.refine_cost_after},
+                        {"batched_calls", r.refine.oracle_calls},
+                        {"jacobians", r.refine.jacobians}};
+  } else {
+    report["refine"] = nullptr;
+  }
+  return report;
+}
+
+int RunTune(const TuneArgs& a) {
+  Scenario base;
+  tuning::TuningSpec spec;
+  try {
+    base = LoadScenario(a.scenario, a.overrides);
+    spec = tuning::LoadTuning(a.tuning, a.tuning_overrides);
+  } catch (const ConfigError& e) {
+    std::cerr << "ftquad tune: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  const std::filesystem::path out(a.out);
+  tuning::TuneResult result;
+  std::unique_ptr<Progress> progress;
+  try {
+    EnsureDir(out);
+    tuning::TuneOptions options;
+    options.out_dir = out;
+    options.resume = a.resume;
+    options.threads = a.threads;
+    options.interrupt = &g_interrupt;
+    options.on_progress = [&progress](const tuning::TuneProgress& p) {
+      if (!progress) progress = std::make_unique<Progress>("tune", p.budget);
+      char extra[160];
+      std::snprintf(extra, sizeof(extra), "best %.6g  %lld evaluated  [%s]", p.best_cost,
+                    p.evaluations, p.stage.c_str());
+      progress->Update(p.objective_calls, extra);
+    };
+    g_interrupt.store(false);
+    const auto previous = std::signal(SIGINT, OnInterrupt);
+    try {
+      result = tuning::Tune(base, spec, options);
+    } catch (...) {
+      std::signal(SIGINT, previous);
+      throw;
+    }
+    std::signal(SIGINT, previous);
+    if (progress) progress->Finish();
+  } catch (const ConfigError& e) {
+    if (progress) progress->Finish();
+    std::cerr << "ftquad tune: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    if (progress) progress->Finish();
+    std::cerr << "ftquad tune: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  try {
+    Scenario tuned = base;
+    tuned.gains = result.best_gains;
+    tuned.name = base.name + "-tuned";
+    WriteText(out / "best.yaml",
+              "# " + std::string(result.interrupted ? "best so far (interrupted)" : "tuned") +
+                  " by ftquad tune --tuning " + a.tuning + ": cost " + FormatDouble(result.best.result.cost) +
+                  " (start " + FormatDouble(result.initial.result.cost) + ")\n" + ScenarioToYaml(tuned));
+    WriteJson(out / "report.json", Report(a, base, spec, result));
+    RunPlotScript("tuning_convergence.py",
+                  {(out / "history.csv").string(), (out / "convergence.png").string()});
+  } catch (const std::exception& e) {
+    std::cerr << "ftquad tune: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const double rate = result.simulation_s > 0 ? result.instance_steps / result.simulation_s : 0.0;
+  std::cout << "cost " << FormatDouble(result.initial.result.cost) << " (start) -> "
+            << FormatDouble(result.best.result.cost) << " (best, evaluation " << result.best.evaluation
+            << (result.best_feasible ? "" : ", no candidate met the T_max bound") << ")\n"
+            << result.evaluations << " evaluations (" << result.simulated << " simulated now, "
+            << result.journal_hits << " from the journal), " << result.instances
+            << " instances each, " << FormatDouble(result.run_s) << " s, "
+            << FormatDouble(rate) << " instance-steps/s\n"
+            << "stop: " << result.stop_reason << "\nwrote " << a.out << "/best.yaml, report.json, "
+            << "history.csv, convergence.png\n";
+  if (result.interrupted) {
+    std::cerr << "ftquad tune: interrupted; best so far written; continue with --resume\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddTuneCommand(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<TuneArgs>();
+  CLI::App* cmd = app.add_subcommand("tune", "Tune the controller gains over a scenario set (NLopt, Ceres)");
+  cmd->add_option("--scenario", args->scenario, "Scenario file (YAML); default: built-in paper scenario");
+  cmd->add_option("--tuning", args->tuning, "Tuning file (YAML), see docs/tuning-reference.md")->required();
+  cmd->add_option("--out", args->out, "Output directory")->required();
+  cmd->add_flag("--resume", args->resume, "Continue the run in --out from its history.csv");
+  cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
+  cmd->add_option("--tuning-set", args->tuning_overrides,
+                  "Override a tuning-file key: key.path=value (repeatable)");
+  cmd->add_option("--threads", args->threads, "Simulation threads (0 = all cores)");
+  cmd->callback([args, &run] { run = [args] { return RunTune(*args); }; });
+}
+
+FTQ_REGISTER_COMMAND(AddTuneCommand);
+
+}  // namespace ftq::cli

@@ -1,0 +1,106 @@
+// The cost of a candidate gain set over a scenario set, and the batched evaluation of many
+// candidates in one ftq::SimulateBatch call.
+//
+//   cost = (1/N) Σ_i J_i,   J_i = Σ_k w_k m_k(i)                          (instance reached t_end)
+//                           J_i = P (2 − (t_div − t_0)/(t_end − t_0))     (diverged at t_div)
+// The divergence term lies in (P, 2P]: finite, so the optimiser keeps moving, and larger the
+// earlier the run diverged. Under the barrier method an infeasible candidate (T_max > bound) is
+// not simulated and costs 2P (1 + ln(T_max/bound)).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ftq/fixed_time_bound.h"
+#include "ftq/simulate.h"
+#include "ftq/tuning/scenario_set.h"
+#include "ftq/tuning/tuning_spec.h"
+
+namespace ftq::tuning {
+
+/// A metric of ftq::Metrics under its report name (the keys of ftq::MetricsToJson).
+struct MetricInfo {
+  const char* name;
+  double Metrics::*field;
+};
+inline constexpr int kMetricCount = 14;
+const std::array<MetricInfo, kMetricCount>& MetricTable();
+/// Index into MetricTable, or −1.
+int MetricIndex(const std::string& name);
+using MetricValues = std::array<double, kMetricCount>;
+
+enum class CandidateStatus {
+  kOk,          ///< every instance reached t_end
+  kDiverged,    ///< at least one instance diverged (its penalty is in the cost)
+  kInfeasible,  ///< T_max > bound: never the best (not simulated under the barrier method)
+  kError,       ///< the candidate could not be simulated (message says why); finite penalty cost
+};
+inline constexpr std::array<const char*, 4> kCandidateStatusNames{"ok", "diverged", "infeasible",
+                                                                  "error"};
+
+struct CandidateResult {
+  CandidateStatus status = CandidateStatus::kOk;
+  double cost = 0;             ///< always finite
+  double t_max_s = 0;          ///< T_max of the constraint's subsystem (0 when not computable)
+  int diverged = 0;            ///< instances that diverged
+  double first_divergence_s = 0;  ///< earliest t_div (0 when none diverged)
+  bool simulated = false;      ///< false for barrier-infeasible and error candidates
+  MetricValues mean_metrics{};  ///< mean over instances (a diverged one contributes [t_0, t_div))
+  std::vector<double> residuals;  ///< refinement residuals, when asked for
+  std::string message;         ///< kError: what went wrong
+  bool feasible() const { return status != CandidateStatus::kInfeasible && status != CandidateStatus::kError; }
+};
+
+/// T_max of the chosen subsystem: max of attitude and position, or one of them.
+double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s);
+
+/// Divergence term of one instance (see the header comment).
+double DivergenceCost(double penalty, double t_div, double t_start, double t_end);
+/// Barrier cost of an infeasible candidate.
+double InfeasibleCost(double penalty, double t_max, double bound);
+
+/// What the refinement asks for besides the cost (tuning_spec.h: RefineSpec).
+struct ResidualRequest {
+  double sample_interval_s = 0.05;
+  double position_weight = 1.0;
+  double attitude_weight = 1.0;
+};
+
+class CandidateEvaluator {
+ public:
+  CandidateEvaluator(ScenarioSet set, CostSpec cost, TmaxConstraint constraint, int threads = 0);
+
+  /// Scores every candidate; all instances of all simulated candidates go into ONE SimulateBatch
+  /// call. With `residuals`, every candidate is simulated (infeasible ones too, still marked
+  /// infeasible) and its residual vector filled. Never throws.
+  std::vector<CandidateResult> Evaluate(const std::vector<Gains>& candidates,
+                                        const ResidualRequest* residuals = nullptr);
+  CandidateResult Evaluate(const Gains& g) { return Evaluate(std::vector<Gains>{g}).front(); }
+
+  /// T_max of the constraint's subsystem; throws std::invalid_argument for invalid gains.
+  double Tmax(const Gains& g) const;
+  int instances() const { return static_cast<int>(set_.instances.size()); }
+  const ScenarioSet& set() const { return set_; }
+  /// Residuals per candidate for a request (6 per instance and sample).
+  int ResidualCount(const ResidualRequest& r) const;
+
+  long long instance_steps() const { return instance_steps_; }  ///< simulated so far
+  double simulation_seconds() const { return simulation_s_; }   ///< wall time inside SimulateBatch
+  long long batch_calls() const { return batch_calls_; }
+
+ private:
+  CandidateResult Score(const InstanceResult* results, const Recording* recordings,
+                        const ResidualRequest* residuals, double t_max) const;
+
+  ScenarioSet set_;
+  CostSpec cost_;
+  std::vector<std::pair<int, double>> weights_;  ///< (metric index, weight)
+  TmaxConstraint constraint_;
+  int threads_;
+  long long instance_steps_ = 0;
+  double simulation_s_ = 0;
+  long long batch_calls_ = 0;
+};
+
+}  // namespace ftq::tuning

@@ -1,0 +1,176 @@
+// The tuning file: which gains are free, what the cost is, which scenarios it is measured on, the
+// T_max constraint, the NLopt stages and the optional Ceres refinement. docs/tuning-reference.md
+// documents every key; this header is the same list as C++ aggregates with their defaults.
+//
+// A candidate is a point u ∈ [0, 1]^p of the unit box, one coordinate per free parameter:
+//   linear scale: value = lower + u (upper − lower)
+//   log scale:    value = lower · (upper / lower)^u
+// so every NLopt algorithm sees a well-scaled problem whatever the units of the gains.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ftq/params.h"
+
+namespace ftq::tuning {
+
+enum class Scale { kLinear, kLog };
+inline constexpr std::array<const char*, 2> kScaleNames{"linear", "log"};
+
+/// One free parameter. `name` is a gain of SPEC §4 as in the scenario file ("rho11", "mu"): a
+/// per-axis gain named alone takes one value for all three axes; "rho11[1]" frees one axis
+/// (0, 1, 2 = x, y, z for position gains, φ, θ, ψ for attitude gains).
+struct ParameterSpec {
+  std::string name;
+  double lower = 0;                 ///< lower bound, a valid value of the gain
+  double upper = 0;                 ///< upper bound, > lower, a valid value of the gain
+  Scale scale = Scale::kLog;        ///< log needs lower > 0
+  std::optional<double> initial;    ///< start value; default: the scenario's value
+  std::string where;                ///< "file:line" of the entry, for later messages
+};
+
+struct TieOptions {
+  /// Every position gain equals its attitude twin, free or not: λij = ρij, β_pos = β_att,
+  /// ε2 = ε1, ã = a. Free parameters must then name the attitude twin.
+  bool attitude_equals_position = false;
+  /// ν = 1/μ for every candidate (ν cannot then be free; μ < 2 keeps ν > 1/2).
+  bool nu_is_inverse_mu = false;
+};
+
+/// cost = (1/N) Σ_i J_i over the N instances of the scenario set, with
+///   J_i = Σ_k w_k m_k(i)                                   if instance i reached t_end,
+///   J_i = P (2 − (t_div − t_0)/(t_end − t_0)) ∈ (P, 2P]     if it diverged at t_div,
+/// m_k the metrics of simulate.h by their report names (cost.h: MetricTable) and P the
+/// divergence penalty: finite, and larger the earlier the run diverged.
+struct CostSpec {
+  std::vector<std::pair<std::string, double>> weights{{"ise_position", 1.0}};  ///< w_k ≥ 0
+  double divergence_penalty = 1e3;  ///< P > 0, in cost units
+};
+
+/// Initial-state perturbations: sample k adds independent uniform draws on [−h, h] to each
+/// component of the scenario's initial state (h the half-widths below). With include_nominal,
+/// sample 0 is the scenario's initial state itself.
+struct InitialPerturbation {
+  int count = 1;               ///< samples per trajectory, ≥ 1
+  bool include_nominal = true;
+  Vec3 position{0, 0, 0};      ///< half-widths [m]
+  Vec3 velocity{0, 0, 0};      ///< [m/s]
+  Vec3 attitude{0, 0, 0};      ///< [rad]
+  Vec3 body_rates{0, 0, 0};    ///< [rad/s]
+};
+
+/// Plant-parameter perturbations of the truth model: relative half-widths r ∈ [0, 1) scale a
+/// parameter by (1 + U[−r, r]); forces and torques are absolute half-widths added to the
+/// scenario's. The controller keeps the scenario's (nominal) plant as its model.
+struct PlantPerturbation {
+  int count = 1;               ///< samples per trajectory and initial state, ≥ 1
+  bool include_nominal = true;
+  double mass = 0;             ///< relative
+  Vec3 inertia{0, 0, 0};       ///< relative, per axis
+  double rotor_inertia = 0;    ///< relative
+  double thrust_coefficient = 0;  ///< relative
+  double torque_coefficient = 0;  ///< relative
+  double drag_coefficient = 0;    ///< relative
+  Vec3 wind_force{0, 0, 0};    ///< absolute [N]
+  Vec3 body_torque{0, 0, 0};   ///< absolute [N m]
+};
+
+/// Instances = trajectories × initial samples × plant samples (in that nesting order). Initial
+/// sample k draws from Rng(seed, 2k), plant sample k from Rng(seed, 2k + 1).
+struct ScenarioSetSpec {
+  std::uint64_t seed = 1;
+  std::optional<std::vector<TrajectorySpec>> trajectories;  ///< absent: the scenario's trajectory
+  InitialPerturbation initial;
+  PlantPerturbation plant;
+  int size() const;  ///< number of instances
+};
+
+enum class TmaxSubsystem { kMax, kAttitude, kPosition };
+inline constexpr std::array<const char*, 3> kTmaxSubsystemNames{"max", "attitude", "position"};
+enum class ConstraintMethod { kBarrier, kNlopt };
+inline constexpr std::array<const char*, 2> kConstraintMethodNames{"barrier", "nlopt"};
+
+/// Optional hard constraint T_max ≤ bound (SPEC §5, ftq::ComputeFixedTimeBounds).
+///  barrier: an infeasible candidate is not simulated; its cost is 2P (1 + ln(T_max/bound)),
+///           above every diverged cost and growing with the violation; works with any algorithm.
+///  nlopt:   (T_max − bound)/bound ≤ 0 is handed to NLopt as an inequality constraint (COBYLA,
+///           ISRES, ORIG_DIRECT, AUGLAG, ...); infeasible candidates are simulated.
+/// Either way an infeasible candidate never becomes the best.
+struct TmaxConstraint {
+  std::optional<double> bound_s;  ///< [s], > 0; absent = no constraint
+  TmaxSubsystem subsystem = TmaxSubsystem::kMax;
+  double eta = 0.5;               ///< Lemma 4's η, in (0, 1)
+  ConstraintMethod method = ConstraintMethod::kBarrier;
+};
+
+/// One NLopt run. Global algorithms ignore the start point; local ones start from the best point
+/// found so far (the initial gains for the first stage).
+struct StageSpec {
+  std::string algorithm = "GN_DIRECT_L";  ///< NLopt name, e.g. GN_DIRECT_L, LN_BOBYQA (NLOPT_ optional)
+  int max_evaluations = 100;  ///< objective calls, > 0 (journal hits count: a resume retraces them)
+  double max_time_s = 0;      ///< [s], 0 = none (not reproducible across resumes)
+  double ftol_rel = 0, ftol_abs = 0, xtol_rel = 0;  ///< NLopt tolerances, 0 = off
+  double initial_step = 0;    ///< local algorithms: first step in unit coordinates, 0 = NLopt's
+  int population = 0;         ///< CRS2, ISRES, ESCH, MLSL: 0 = NLopt's default
+  std::string local_algorithm;  ///< sub-algorithm of MLSL / AUGLAG (required for G_MLSL*, AUGLAG*)
+  int local_max_evaluations = 0;  ///< budget of each local search, 0 = none
+  std::string where;          ///< "file:line" of the stage
+};
+
+/// GN_DIRECT_L for 200 evaluations, then LN_BOBYQA for 100 from its best point.
+std::vector<StageSpec> DefaultStages();
+
+struct AlgorithmSpec {
+  std::uint64_t seed = 1;     ///< nlopt_srand(seed + stage index) before each stage
+  double max_time_s = 0;      ///< whole run [s], 0 = none
+  std::vector<StageSpec> stages = DefaultStages();
+};
+
+/// Ceres refinement: Levenberg–Marquardt on the residual vector
+///   r = ( sqrt(w_p Δt / N) (p − p_d)(t_k), sqrt(w_a Δt / N) (Θ − Θ_d)(t_k) )   k = 0, Δt, 2Δt, ...
+/// of every instance (yaw error wrapped), so ½‖r‖² ≈ ½ mean_i (w_p ISE_pos + w_a ISE_att). Samples
+/// after a divergence are padded with the constants max_position_error (m) and π (rad). The
+/// Jacobian is by central differences in unit coordinates; the 2p + 1 gain sets of one Jacobian
+/// are simulated in one batched call.
+struct RefineSpec {
+  bool enabled = false;
+  int max_iterations = 5;         ///< LM iterations, > 0
+  double step = 1e-3;             ///< central-difference step in unit coordinates, in (0, 0.25]
+  double sample_interval_s = 0.05;  ///< Δt [s], a whole multiple of the scenario's dt
+  double position_weight = 1.0;   ///< w_p ≥ 0
+  double attitude_weight = 1.0;   ///< w_a ≥ 0, w_p + w_a > 0
+  double function_tolerance = 1e-6;  ///< Ceres' relative cost change to stop
+};
+
+struct TuningSpec {
+  std::vector<ParameterSpec> parameters;
+  TieOptions ties;
+  CostSpec cost;
+  ScenarioSetSpec scenario_set;
+  TmaxConstraint constraint;
+  AlgorithmSpec algorithm;
+  RefineSpec refine;
+  std::string file;  ///< where it was read from
+};
+
+/// Reads a tuning file from YAML text; `overrides` are "key.path=value" (as --set for scenarios).
+/// Throws ftq::ConfigError "file:line: key = value: reason" for every rule docs/tuning-reference.md
+/// lists: unknown keys or parameters, lower ≥ upper, a bound outside the gain's domain, an unknown
+/// or unusable NLopt algorithm, an empty scenario set, ...
+TuningSpec ParseTuning(const std::string& text, const std::string& file,
+                       const std::vector<std::string>& overrides = {});
+TuningSpec LoadTuning(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The canonical form of a tuning file (every key, defaults filled in), as written to report.json
+/// and compared on --resume.
+nlohmann::json TuningToJson(const TuningSpec& spec);
+
+/// NLopt's algorithm code for a name ("GN_DIRECT_L", "nlopt_ln_bobyqa"), or −1.
+int AlgorithmFromName(const std::string& name);
+
+}  // namespace ftq::tuning

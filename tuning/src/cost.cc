@@ -1,0 +1,225 @@
+#include "ftq/tuning/cost.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace ftq::tuning {
+namespace {
+
+/// Cost of a candidate that could not be simulated at all (invalid gains, simulator error): above
+/// every diverged cost (≤ 2P), so the optimiser moves away, and finite.
+constexpr double kErrorPenaltyFactor = 4.0;
+
+double WrapAngle(double a) {
+  // (−π, π], the convention of Z1's yaw error (SPEC §4)
+  a = std::remainder(a, 2.0 * M_PI);
+  return a <= -M_PI ? a + 2.0 * M_PI : a;
+}
+
+}  // namespace
+
+const std::array<MetricInfo, kMetricCount>& MetricTable() {
+  static const std::array<MetricInfo, kMetricCount> table{{
+      {"ise_position", &Metrics::ise_position},
+      {"iae_position", &Metrics::iae_position},
+      {"itae_position", &Metrics::itae_position},
+      {"rms_position_error", &Metrics::rms_position},
+      {"max_position_error", &Metrics::max_position},
+      {"ise_attitude", &Metrics::ise_attitude},
+      {"iae_attitude", &Metrics::iae_attitude},
+      {"itae_attitude", &Metrics::itae_attitude},
+      {"rms_attitude_error", &Metrics::rms_attitude},
+      {"max_attitude_error", &Metrics::max_attitude},
+      {"control_effort_thrust", &Metrics::control_effort_thrust},
+      {"control_effort_torque", &Metrics::control_effort_torque},
+      {"max_thrust", &Metrics::max_thrust},
+      {"max_tilt", &Metrics::max_tilt},
+  }};
+  return table;
+}
+
+int MetricIndex(const std::string& name) {
+  const auto& t = MetricTable();
+  for (int i = 0; i < kMetricCount; ++i) {
+    if (name == t[i].name) return i;
+  }
+  return -1;
+}
+
+double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s) {
+  switch (s) {
+    case TmaxSubsystem::kAttitude: return b.attitude.T_max;
+    case TmaxSubsystem::kPosition: return b.position.T_max;
+    case TmaxSubsystem::kMax: break;
+  }
+  return std::max(b.attitude.T_max, b.position.T_max);
+}
+
+double DivergenceCost(double penalty, double t_div, double t_start, double t_end) {
+  const double reached = std::clamp((t_div - t_start) / (t_end - t_start), 0.0, 1.0);
+  return penalty * (2.0 - reached);
+}
+
+double InfeasibleCost(double penalty, double t_max, double bound) {
+  // T_max can be enormous (ν → 1); the log keeps the barrier finite and graded.
+  return 2.0 * penalty * (1.0 + std::log(std::max(t_max / bound, 1.0)));
+}
+
+CandidateEvaluator::CandidateEvaluator(ScenarioSet set, CostSpec cost, TmaxConstraint constraint,
+                                       int threads)
+    : set_(std::move(set)), cost_(std::move(cost)), constraint_(constraint), threads_(threads) {
+  for (const auto& [name, w] : cost_.weights) {
+    const int k = MetricIndex(name);
+    if (k < 0) throw std::invalid_argument("cost.weights: unknown metric '" + name + "'");
+    if (w != 0.0) weights_.emplace_back(k, w);
+  }
+}
+
+double CandidateEvaluator::Tmax(const Gains& g) const {
+  return SubsystemTmax(ComputeFixedTimeBounds(g, constraint_.eta), constraint_.subsystem);
+}
+
+int CandidateEvaluator::ResidualCount(const ResidualRequest& r) const {
+  SimOptions sim = set_.simulation;
+  sim.record_interval = r.sample_interval_s;
+  const long long rows = sim.steps() / sim.record_every() + 1;
+  return static_cast<int>(6 * rows * static_cast<long long>(set_.instances.size()));
+}
+
+CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const Recording* recordings,
+                                          const ResidualRequest* residuals, double t_max) const {
+  CandidateResult c;
+  c.simulated = true;
+  c.t_max_s = t_max;
+  const int n = instances();
+  const SimOptions& sim = set_.simulation;
+  double sum = 0;
+  for (int i = 0; i < n; ++i) {
+    const InstanceResult& r = results[i];
+    for (int k = 0; k < kMetricCount; ++k) c.mean_metrics[k] += r.metrics.*MetricTable()[k].field / n;
+    if (r.diverged()) {
+      if (c.diverged == 0 || r.diverged_at < c.first_divergence_s) c.first_divergence_s = r.diverged_at;
+      ++c.diverged;
+      sum += DivergenceCost(cost_.divergence_penalty, r.diverged_at, sim.t_start, sim.t_end);
+    } else {
+      double j = 0;
+      for (const auto& [k, w] : weights_) j += w * (r.metrics.*MetricTable()[k].field);
+      sum += j;
+    }
+  }
+  c.cost = sum / n;
+  c.status = c.diverged > 0 ? CandidateStatus::kDiverged : CandidateStatus::kOk;
+  if (!std::isfinite(c.cost)) {
+    c.status = CandidateStatus::kError;
+    c.message = "non-finite cost from the metrics";
+    c.cost = kErrorPenaltyFactor * cost_.divergence_penalty;
+  }
+  if (residuals != nullptr) {
+    SimOptions rs = sim;
+    rs.record_interval = residuals->sample_interval_s;
+    const long long rows = rs.steps() / rs.record_every() + 1;
+    const double sp = std::sqrt(residuals->position_weight * residuals->sample_interval_s / n);
+    const double sa = std::sqrt(residuals->attitude_weight * residuals->sample_interval_s / n);
+    c.residuals.reserve(6 * rows * n);
+    for (int i = 0; i < n; ++i) {
+      const std::vector<RecordRow>& rec = recordings[i].rows;
+      for (long long k = 0; k < rows; ++k) {
+        if (k < static_cast<long long>(rec.size())) {
+          const RecordRow& row = rec[k];
+          for (int a = 0; a < 3; ++a) c.residuals.push_back(sp * (row[1 + a] - row[13 + a]));
+          for (int a = 0; a < 3; ++a) {
+            const double e = row[7 + a] - row[16 + a];
+            c.residuals.push_back(sa * (a == 2 ? WrapAngle(e) : e));
+          }
+        } else {
+          // after a divergence: the largest errors the run could have shown
+          for (int a = 0; a < 3; ++a) c.residuals.push_back(sp * sim.max_position_error);
+          for (int a = 0; a < 3; ++a) c.residuals.push_back(sa * M_PI);
+        }
+      }
+    }
+  }
+  return c;
+}
+
+std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<Gains>& candidates,
+                                                          const ResidualRequest* residuals) {
+  std::vector<CandidateResult> out(candidates.size());
+  std::vector<int> to_simulate;
+  std::vector<double> t_max(candidates.size(), 0.0);
+  std::vector<bool> infeasible(candidates.size(), false);
+  const double error_cost = kErrorPenaltyFactor * cost_.divergence_penalty;
+  for (size_t c = 0; c < candidates.size(); ++c) {
+    try {
+      candidates[c].Validate();
+      t_max[c] = Tmax(candidates[c]);
+    } catch (const std::exception& e) {
+      out[c].status = CandidateStatus::kError;
+      out[c].cost = error_cost;
+      out[c].message = e.what();
+      continue;
+    }
+    out[c].t_max_s = t_max[c];
+    infeasible[c] = constraint_.bound_s && t_max[c] > *constraint_.bound_s;
+    if (infeasible[c] && constraint_.method == ConstraintMethod::kBarrier && residuals == nullptr) {
+      out[c].status = CandidateStatus::kInfeasible;
+      out[c].cost = InfeasibleCost(cost_.divergence_penalty, t_max[c], *constraint_.bound_s);
+      continue;
+    }
+    to_simulate.push_back(static_cast<int>(c));
+  }
+  if (to_simulate.empty()) return out;
+
+  const int n = instances();
+  BatchProblem pb;
+  pb.simulation = set_.simulation;
+  if (residuals != nullptr) pb.simulation.record_interval = residuals->sample_interval_s;
+  pb.trajectories = set_.trajectories;
+  pb.instances.reserve(to_simulate.size() * n);
+  for (int c : to_simulate) {
+    for (const Instance& in : set_.instances) {
+      pb.instances.push_back(in);
+      pb.instances.back().gains = candidates[c];
+    }
+  }
+  if (residuals != nullptr) {
+    for (int i = 0; i < static_cast<int>(pb.instances.size()); ++i) pb.record.push_back(i);
+  }
+  BatchResult res;
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    BatchOptions options;
+    options.threads = threads_;
+    res = SimulateBatch(pb, options);
+    simulation_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    ++batch_calls_;
+  } catch (const std::exception& e) {
+    for (int c : to_simulate) {
+      out[c].status = CandidateStatus::kError;
+      out[c].cost = error_cost;
+      out[c].message = e.what();
+    }
+    return out;
+  }
+  const long long steps = pb.simulation.steps();
+  for (size_t s = 0; s < to_simulate.size(); ++s) {
+    const int c = to_simulate[s];
+    const InstanceResult* r = res.instances.data() + s * n;
+    for (int i = 0; i < n; ++i) {
+      instance_steps_ += r[i].diverged()
+                             ? std::llround((r[i].diverged_at - pb.simulation.t_start) / pb.simulation.dt)
+                             : steps;
+    }
+    out[c] = Score(r, residuals ? res.recordings.data() + s * n : nullptr, residuals, t_max[c]);
+    if (infeasible[c]) {
+      out[c].status = CandidateStatus::kInfeasible;
+      if (constraint_.method == ConstraintMethod::kBarrier) {
+        out[c].cost = InfeasibleCost(cost_.divergence_penalty, t_max[c], *constraint_.bound_s);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace ftq::tuning

@@ -1,0 +1,230 @@
+#include "ftq/tuning/journal.h"
+
+#include <charconv>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+namespace ftq::tuning {
+namespace {
+
+constexpr const char* kHistoryFile = "history.csv";
+constexpr const char* kResidualFile = "residuals.bin";
+/// Columns before the parameters.
+constexpr const char* kLeadingColumns[] = {"evaluation", "stage",   "elapsed_s",          "cost",
+                                           "status",     "diverged", "first_divergence_s", "t_max_s"};
+constexpr int kLeading = 8;
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::stringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+bool ParseNumber(const std::string& s, double& out) {
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), end, out);
+  return r.ec == std::errc() && r.ptr == end;
+}
+
+}  // namespace
+
+std::string RoundTrip(double x) {
+  if (x == 0.0) return "0";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof(buf), x);
+  return std::string(buf, r.ptr);
+}
+
+std::string Journal::Key(const std::vector<double>& values) {
+  std::string key;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) key += ',';
+    key += RoundTrip(values[i]);
+  }
+  return key;
+}
+
+std::string Journal::Header() const {
+  std::string h;
+  for (int i = 0; i < kLeading; ++i) {
+    if (i) h += ',';
+    h += kLeadingColumns[i];
+  }
+  for (const auto& n : names_) {
+    h += ',';
+    h += n;
+  }
+  for (const MetricInfo& m : MetricTable()) {
+    h += ",mean_";
+    h += m.name;
+  }
+  return h;
+}
+
+Journal::Journal(const std::filesystem::path& dir, const std::vector<std::string>& names, bool resume)
+    : path_(dir / kHistoryFile), residual_path_(dir / kResidualFile), names_(names) {
+  const bool exists = std::filesystem::exists(path_);
+  if (exists && !resume) {
+    throw std::runtime_error(path_.string() +
+                             " exists: pass --resume to continue that run, or choose another --out");
+  }
+  if (resume && exists) {
+    ReadHistory();
+    ReadResiduals();
+    out_.open(path_, std::ios::app);
+  } else {
+    out_.open(path_, std::ios::trunc);
+    out_ << Header() << '\n';
+    out_.flush();
+    std::filesystem::remove(residual_path_);
+  }
+  if (!out_) throw std::runtime_error("cannot write " + path_.string());
+  residual_out_.open(residual_path_, std::ios::app | std::ios::binary);
+  if (!residual_out_) throw std::runtime_error("cannot write " + residual_path_.string());
+}
+
+void Journal::ReadHistory() {
+  std::ifstream in(path_, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path_.string());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  // A run killed while writing leaves a last line without its newline: drop it (that evaluation
+  // is the one in flight) and cut the file back to the last complete row.
+  const size_t complete = text.rfind('\n');
+  if (complete == std::string::npos) {
+    throw std::runtime_error(path_.string() + ": no header line; not a tuning journal");
+  }
+  if (complete + 1 != text.size()) std::filesystem::resize_file(path_, complete + 1);
+  std::stringstream lines(text.substr(0, complete + 1));
+  std::string line;
+  std::getline(lines, line);
+  if (line != Header()) {
+    throw std::runtime_error(path_.string() + ":1: columns differ from this tuning file's (" + line +
+                             " vs " + Header() + "): cannot resume; choose another --out");
+  }
+  const size_t n_cols = kLeading + names_.size() + kMetricCount;
+  long long line_no = 1;
+  while (std::getline(lines, line)) {
+    ++line_no;
+    const std::string where = path_.string() + ":" + std::to_string(line_no);
+    const std::vector<std::string> cells = SplitCsv(line);
+    if (cells.size() != n_cols) {
+      throw std::runtime_error(where + ": expected " + std::to_string(n_cols) + " cells, found " +
+                               std::to_string(cells.size()));
+    }
+    JournalEntry e;
+    double num[kLeading] = {};
+    for (int i : {0, 2, 3, 5, 6, 7}) {
+      if (!ParseNumber(cells[i], num[i])) {
+        throw std::runtime_error(where + ": " + kLeadingColumns[i] + " = '" + cells[i] + "' is not a number");
+      }
+    }
+    e.evaluation = static_cast<long long>(num[0]);
+    e.stage = cells[1];
+    e.elapsed_s = num[2];
+    e.result.cost = num[3];
+    int status = -1;
+    for (size_t s = 0; s < kCandidateStatusNames.size(); ++s) {
+      if (cells[4] == kCandidateStatusNames[s]) status = static_cast<int>(s);
+    }
+    if (status < 0) throw std::runtime_error(where + ": unknown status '" + cells[4] + "'");
+    e.result.status = static_cast<CandidateStatus>(status);
+    e.result.diverged = static_cast<int>(num[5]);
+    e.result.first_divergence_s = num[6];
+    e.result.t_max_s = num[7];
+    for (size_t p = 0; p < names_.size(); ++p) {
+      double v = 0;
+      const std::string& cell = cells[kLeading + p];
+      if (!ParseNumber(cell, v)) {
+        throw std::runtime_error(where + ": " + names_[p] + " = '" + cell + "' is not a number");
+      }
+      e.values.push_back(v);
+      if (p) e.key += ',';
+      e.key += cell;
+    }
+    for (int k = 0; k < kMetricCount; ++k) {
+      const std::string& cell = cells[kLeading + names_.size() + k];
+      if (!ParseNumber(cell, e.result.mean_metrics[k])) {
+        throw std::runtime_error(where + ": mean_" + MetricTable()[k].name + " = '" + cell +
+                                 "' is not a number");
+      }
+    }
+    index_.emplace(e.key, entries_.size());
+    elapsed_offset_ = e.elapsed_s;
+    entries_.push_back(std::move(e));
+  }
+}
+
+void Journal::ReadResiduals() {
+  std::ifstream in(residual_path_, std::ios::binary);
+  if (!in) return;
+  std::streamoff good = 0;
+  for (;;) {
+    std::uint32_t key_len = 0;
+    std::uint64_t count = 0;
+    if (!in.read(reinterpret_cast<char*>(&key_len), sizeof key_len)) break;
+    std::string key(key_len, '\0');
+    if (!in.read(key.data(), key_len)) break;
+    if (!in.read(reinterpret_cast<char*>(&count), sizeof count)) break;
+    std::vector<double> r(count);
+    if (!in.read(reinterpret_cast<char*>(r.data()), static_cast<std::streamsize>(count * sizeof(double)))) break;
+    residuals_[key] = std::move(r);
+    good = in.tellg();
+  }
+  in.close();
+  // a record cut short by a kill is dropped
+  if (static_cast<std::uintmax_t>(good) != std::filesystem::file_size(residual_path_)) {
+    std::filesystem::resize_file(residual_path_, static_cast<std::uintmax_t>(good));
+  }
+}
+
+const JournalEntry* Journal::Find(const std::string& key) const {
+  const auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &entries_[it->second];
+}
+
+const JournalEntry& Journal::Append(JournalEntry e) {
+  e.evaluation = static_cast<long long>(entries_.size()) + 1;
+  e.key = Key(e.values);
+  e.result.residuals.clear();
+  e.result.message.clear();
+  std::string line = std::to_string(e.evaluation) + "," + e.stage + "," + RoundTrip(e.elapsed_s) +
+                     "," + RoundTrip(e.result.cost) + "," +
+                     kCandidateStatusNames[static_cast<int>(e.result.status)] + "," +
+                     std::to_string(e.result.diverged) + "," + RoundTrip(e.result.first_divergence_s) +
+                     "," + RoundTrip(e.result.t_max_s) + "," + e.key;
+  for (double m : e.result.mean_metrics) {
+    line += ',';
+    line += RoundTrip(m);
+  }
+  out_ << line << '\n';
+  out_.flush();
+  if (!out_) throw std::runtime_error("error writing " + path_.string());
+  index_.emplace(e.key, entries_.size());
+  entries_.push_back(std::move(e));
+  return entries_.back();
+}
+
+const std::vector<double>* Journal::FindResiduals(const std::string& key) const {
+  const auto it = residuals_.find(key);
+  return it == residuals_.end() ? nullptr : &it->second;
+}
+
+void Journal::AppendResiduals(const std::string& key, const std::vector<double>& r) {
+  const std::uint32_t key_len = static_cast<std::uint32_t>(key.size());
+  const std::uint64_t count = r.size();
+  residual_out_.write(reinterpret_cast<const char*>(&key_len), sizeof key_len);
+  residual_out_.write(key.data(), key_len);
+  residual_out_.write(reinterpret_cast<const char*>(&count), sizeof count);
+  residual_out_.write(reinterpret_cast<const char*>(r.data()), static_cast<std::streamsize>(count * sizeof(double)));
+  residual_out_.flush();
+  if (!residual_out_) throw std::runtime_error("error writing " + residual_path_.string());
+  residuals_[key] = r;
+}
+
+}  // namespace ftq::tuning

@@ -1,0 +1,407 @@
+#include "ftq/tuning/tuner.h"
+
+#include <nlopt.h>
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <memory>
+#include <type_traits>
+#include <unordered_map>
+
+#include "ftq/scenario_io.h"
+#include "ftq/tuning/cost.h"
+#include "ftq/tuning/parameter_space.h"
+#include "ftq/tuning/scenario_set.h"
+#include "ftq/yaml_fields.h"
+
+namespace ftq::tuning {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr const char* kSetupFile = "tuning_setup.json";
+/// Sub-algorithm tolerance when the tuning file sets no budget for MLSL/AUGLAG's local searches
+/// (NLopt would otherwise run each of them to machine precision).
+constexpr double kDefaultLocalXtolRel = 1e-4;
+
+/// Ranking of candidates for "best": feasible ones first, then infeasible, then failed ones.
+int Rank(const CandidateResult& r) {
+  if (r.feasible()) return 0;
+  return r.status == CandidateStatus::kInfeasible ? 1 : 2;
+}
+
+/// The configuration a resume must match; budgets may be raised between runs.
+nlohmann::json SetupFingerprint(const Scenario& base, const TuningSpec& spec) {
+  nlohmann::json tuning = TuningToJson(spec);
+  tuning["algorithm"].erase("max_time_s");
+  for (auto& s : tuning["algorithm"]["stages"]) {
+    s.erase("max_evaluations");
+    s.erase("max_time_s");
+  }
+  tuning["refine"].erase("max_iterations");
+  return {{"scenario", ScenarioToJson(base)}, {"tuning", tuning}};
+}
+
+void CheckSetup(const std::filesystem::path& dir, const nlohmann::json& setup, bool resume) {
+  const std::filesystem::path path = dir / kSetupFile;
+  if (resume && std::filesystem::exists(path)) {
+    std::ifstream in(path);
+    nlohmann::json old;
+    try {
+      in >> old;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path.string() + ": unreadable (" + e.what() + ")");
+    }
+    if (old != setup) {
+      throw std::runtime_error(
+          "the scenario or tuning file differs from the one this run started with (" +
+          path.string() + "); only budgets may change on --resume: choose another --out");
+    }
+    return;
+  }
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << setup.dump(2) << '\n';
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+struct Point {
+  std::vector<double> u;       ///< unit coordinates the optimiser asked for
+  std::vector<double> values;  ///< physical values (ToValues(u), or exact initial values)
+};
+
+using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, void (*)(nlopt_opt)>;
+
+class Run {
+ public:
+  Run(const Scenario& base, const TuningSpec& spec, const TuneOptions& options)
+      : spec_(spec),
+        options_(options),
+        space_(spec, base.gains),
+        evaluator_(BuildScenarioSet(base, spec.scenario_set), spec.cost, spec.constraint,
+                   options.threads),
+        journal_(Open(base, spec, options, space_.names())),
+        start_(Clock::now()) {
+    residual_request_.sample_interval_s = spec.refine.sample_interval_s;
+    residual_request_.position_weight = spec.refine.position_weight;
+    residual_request_.attitude_weight = spec.refine.attitude_weight;
+    budget_ = 1;
+    for (const StageSpec& s : spec.algorithm.stages) budget_ += s.max_evaluations;
+    if (spec.refine.enabled) budget_ += spec.refine.max_iterations * (2LL * space_.size() + 2);
+    result_.parameter_names = space_.names();
+    result_.instances = evaluator_.instances();
+  }
+
+  TuneResult Execute() {
+    const Point initial{space_.initial_unit(), space_.initial_values()};
+    current_stage_ = "initial";
+    result_.initial = EvaluatePoints({initial}, nullptr).front();
+    ++result_.objective_calls;
+    Progress();
+    for (size_t i = 0; i < spec_.algorithm.stages.size() && !stop_; ++i) RunStage(i);
+    if (spec_.refine.enabled && !stop_ && space_.size() > 0) RunRefine();
+
+    result_.best = best_;
+    result_.best_feasible = best_.result.feasible();
+    result_.initial_gains = space_.ToGains(result_.initial.values);
+    result_.best_gains = space_.ToGains(best_.values);
+    result_.evaluations = static_cast<long long>(journal_.entries().size());
+    result_.instance_steps = evaluator_.instance_steps();
+    result_.simulation_s = evaluator_.simulation_seconds();
+    result_.run_s = Seconds();
+    result_.elapsed_s = journal_.elapsed_offset() + result_.run_s;
+    if (stop_reason_.empty()) {
+      stop_reason_ = result_.stages.empty()
+                         ? "no stages"
+                         : result_.stages.back().algorithm + ": " + result_.stages.back().result;
+    }
+    result_.stop_reason = stop_reason_;
+    return result_;
+  }
+
+ private:
+  static Journal Open(const Scenario& base, const TuningSpec& spec, const TuneOptions& options,
+                      const std::vector<std::string>& names) {
+    std::filesystem::create_directories(options.out_dir);
+    // The refinement's sampling must fit the scenario's step; say so before anything runs.
+    if (spec.refine.enabled) {
+      SimOptions sim = base.simulation;
+      sim.record_interval = spec.refine.sample_interval_s;
+      try {
+        sim.Validate("simulation");
+      } catch (const FieldError& e) {
+        throw ConfigError(spec.file, "refine.sample_interval_s",
+                          "refine.sample_interval_s = " + RoundTrip(spec.refine.sample_interval_s) +
+                              " does not fit the scenario's simulation settings: " + e.what());
+      }
+    }
+    CheckSetup(options.out_dir, SetupFingerprint(base, spec), options.resume);
+    return Journal(options.out_dir, names, options.resume);
+  }
+
+  double Seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  /// Scores points: journal hits are answered from the journal, the others simulated in one
+  /// batched call and journaled. With `residuals`, a hit also needs its stored residual vector.
+  std::vector<JournalEntry> EvaluatePoints(const std::vector<Point>& points,
+                                           std::vector<std::vector<double>>* residuals) {
+    std::vector<JournalEntry> out(points.size());
+    std::vector<std::string> keys(points.size());
+    std::vector<int> pending;                       // index into points, first of each new key
+    std::unordered_map<std::string, int> first_of;  // key -> index into pending
+    std::vector<int> slot(points.size(), -1);
+    for (size_t i = 0; i < points.size(); ++i) {
+      keys[i] = Journal::Key(points[i].values);
+      const JournalEntry* hit = journal_.Find(keys[i]);
+      const bool have_residuals = residuals == nullptr || journal_.FindResiduals(keys[i]) != nullptr;
+      if (hit != nullptr && have_residuals) {
+        out[i] = *hit;
+        ++result_.journal_hits;
+        continue;
+      }
+      const auto [it, inserted] = first_of.emplace(keys[i], static_cast<int>(pending.size()));
+      if (inserted) pending.push_back(static_cast<int>(i));
+      slot[i] = it->second;
+    }
+    if (!pending.empty()) {
+      std::vector<Gains> gains;
+      for (int i : pending) gains.push_back(space_.ToGains(points[i].values));
+      std::vector<CandidateResult> scored =
+          evaluator_.Evaluate(gains, residuals != nullptr ? &residual_request_ : nullptr);
+      for (size_t s = 0; s < pending.size(); ++s) {
+        const int i = pending[s];
+        if (residuals != nullptr) journal_.AppendResiduals(keys[i], scored[s].residuals);
+        if (const JournalEntry* known = journal_.Find(keys[i])) {
+          out[i] = *known;  // simulated again only for its residuals: keep the journaled row
+          continue;
+        }
+        JournalEntry e;
+        e.stage = current_stage_;
+        e.elapsed_s = journal_.elapsed_offset() + Seconds();
+        e.values = points[i].values;
+        e.result = scored[s];
+        out[i] = journal_.Append(std::move(e));
+        ++result_.simulated;
+        if (current_summary_ != nullptr) ++current_summary_->simulated;
+      }
+      for (size_t i = 0; i < points.size(); ++i) {
+        if (slot[i] >= 0) out[i] = out[pending[slot[i]]];
+      }
+    }
+    for (size_t i = 0; i < points.size(); ++i) Consider(out[i], points[i].u);
+    if (residuals != nullptr) {
+      residuals->clear();
+      for (const std::string& k : keys) residuals->push_back(*journal_.FindResiduals(k));
+    }
+    return out;
+  }
+
+  void Consider(const JournalEntry& e, const std::vector<double>& u) {
+    const int rank = Rank(e.result);
+    if (!have_best_ || rank < best_rank_ || (rank == best_rank_ && e.result.cost < best_.result.cost)) {
+      have_best_ = true;
+      best_rank_ = rank;
+      best_ = e;
+      best_u_ = u;
+    }
+  }
+
+  void Progress() {
+    if (!options_.on_progress) return;
+    TuneProgress p;
+    p.objective_calls = result_.objective_calls;
+    p.budget = budget_;
+    p.evaluations = static_cast<long long>(journal_.entries().size());
+    p.best_cost = best_.result.cost;
+    p.elapsed_s = Seconds();
+    p.stage = current_stage_;
+    options_.on_progress(p);
+  }
+
+  bool ShouldStop() {
+    if (stop_) return true;
+    if (options_.interrupt != nullptr && options_.interrupt->load()) {
+      stop_ = true;
+      result_.interrupted = true;
+      stop_reason_ = "interrupted";
+    } else if (spec_.algorithm.max_time_s > 0 && Seconds() >= spec_.algorithm.max_time_s) {
+      stop_ = true;
+      stop_reason_ = "max_time_s";
+    }
+    return stop_;
+  }
+
+  /// The NLopt objective. Never throws: a journal failure is kept and rethrown after NLopt returns.
+  double Objective(const double* u, nlopt_opt opt) noexcept {
+    if (ShouldStop()) {
+      nlopt_force_stop(opt);
+      return last_cost_;
+    }
+    try {
+      Point p{std::vector<double>(u, u + space_.size()), space_.ToValues(u)};
+      const JournalEntry e = EvaluatePoints({p}, nullptr).front();
+      last_cost_ = e.result.cost;
+    } catch (...) {
+      fatal_ = std::current_exception();
+      stop_ = true;
+      stop_reason_ = "error";
+      nlopt_force_stop(opt);
+    }
+    ++result_.objective_calls;
+    if (current_summary_ != nullptr) ++current_summary_->objective_calls;
+    try {
+      Progress();
+    } catch (...) {
+    }
+    return last_cost_;
+  }
+
+  struct Context {
+    Run* run;
+    nlopt_opt opt;
+  };
+
+  static double ObjectiveThunk(unsigned, const double* u, double* grad, void* data) {
+    auto* c = static_cast<Context*>(data);
+    return c->run->Objective(u, c->opt);
+  }
+
+  /// (T_max − bound)/bound ≤ 0 for constraint.method: nlopt.
+  static double ConstraintThunk(unsigned, const double* u, double*, void* data) {
+    auto* c = static_cast<Context*>(data);
+    Run& r = *c->run;
+    try {
+      const Gains g = r.space_.ToGains(r.space_.ToValues(u));
+      const double bound = *r.spec_.constraint.bound_s;
+      return (r.evaluator_.Tmax(g) - bound) / bound;
+    } catch (...) {
+      return 1.0;  // invalid gains: infeasible
+    }
+  }
+
+  void RunStage(size_t index) {
+    const StageSpec& stage = spec_.algorithm.stages[index];
+    const unsigned n = static_cast<unsigned>(space_.size());
+    const auto algorithm = static_cast<nlopt_algorithm>(AlgorithmFromName(stage.algorithm));
+    NloptHandle opt(nlopt_create(algorithm, n), nlopt_destroy);
+    if (!opt) throw ConfigError(stage.where, "algorithm", "NLopt cannot create " + stage.algorithm);
+    result_.stages.push_back({});
+    StageSummary& summary = result_.stages.back();
+    summary.algorithm = nlopt_algorithm_to_string(algorithm);
+    current_stage_ = summary.algorithm;
+    current_summary_ = &summary;
+
+    Context ctx{this, opt.get()};
+    auto check = [&](nlopt_result r, const std::string& what) {
+      if (r < 0) {
+        throw ConfigError(stage.where, "algorithm.stages",
+                          "NLopt rejected " + what + " for " + summary.algorithm +
+                              (nlopt_get_errmsg(opt.get()) ? std::string(": ") + nlopt_get_errmsg(opt.get()) : ""));
+      }
+    };
+    check(nlopt_set_lower_bounds1(opt.get(), 0.0), "the bounds");
+    check(nlopt_set_upper_bounds1(opt.get(), 1.0), "the bounds");
+    check(nlopt_set_min_objective(opt.get(), &Run::ObjectiveThunk, &ctx), "the objective");
+    check(nlopt_set_maxeval(opt.get(), stage.max_evaluations), "max_evaluations");
+    if (stage.max_time_s > 0) check(nlopt_set_maxtime(opt.get(), stage.max_time_s), "max_time_s");
+    if (stage.ftol_rel > 0) check(nlopt_set_ftol_rel(opt.get(), stage.ftol_rel), "ftol_rel");
+    if (stage.ftol_abs > 0) check(nlopt_set_ftol_abs(opt.get(), stage.ftol_abs), "ftol_abs");
+    if (stage.xtol_rel > 0) check(nlopt_set_xtol_rel(opt.get(), stage.xtol_rel), "xtol_rel");
+    if (stage.initial_step > 0) check(nlopt_set_initial_step1(opt.get(), stage.initial_step), "initial_step");
+    if (stage.population > 0) {
+      check(nlopt_set_population(opt.get(), static_cast<unsigned>(stage.population)), "population");
+    }
+    if (!stage.local_algorithm.empty()) {
+      const auto local_alg = static_cast<nlopt_algorithm>(AlgorithmFromName(stage.local_algorithm));
+      NloptHandle local(nlopt_create(local_alg, n), nlopt_destroy);
+      nlopt_set_lower_bounds1(local.get(), 0.0);
+      nlopt_set_upper_bounds1(local.get(), 1.0);
+      if (stage.local_max_evaluations > 0) {
+        nlopt_set_maxeval(local.get(), stage.local_max_evaluations);
+      } else {
+        nlopt_set_xtol_rel(local.get(), kDefaultLocalXtolRel);
+      }
+      check(nlopt_set_local_optimizer(opt.get(), local.get()), "local_algorithm");
+    }
+    if (spec_.constraint.bound_s && spec_.constraint.method == ConstraintMethod::kNlopt) {
+      check(nlopt_add_inequality_constraint(opt.get(), &Run::ConstraintThunk, &ctx, 0.0),
+            "the T_max constraint");
+    }
+    // Deterministic: the same seed per stage, so a resumed run retraces the same points.
+    nlopt_srand(static_cast<unsigned long>(spec_.algorithm.seed + index));
+    std::vector<double> x = best_u_.empty() ? space_.initial_unit() : best_u_;
+    double f = 0;
+    const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &f);
+    current_summary_ = nullptr;
+    if (fatal_) std::rethrow_exception(fatal_);
+    if (r == NLOPT_INVALID_ARGS && summary.objective_calls == 0) {
+      check(r, "the stage settings (dimension " + std::to_string(n) + ")");
+    }
+    summary.result = nlopt_result_to_string(r);
+    summary.best_cost = best_.result.cost;
+  }
+
+  void RunRefine() {
+    current_stage_ = "refine";
+    result_.refine_cost_before = best_.result.cost;
+    const int m = evaluator_.ResidualCount(residual_request_);
+    RefineOracle oracle = [this](const std::vector<std::vector<double>>& us) {
+      std::vector<Point> points;
+      for (const auto& u : us) points.push_back({u, space_.ToValues(u)});
+      std::vector<std::vector<double>> residuals;
+      const std::vector<JournalEntry> entries = EvaluatePoints(points, &residuals);
+      result_.objective_calls += static_cast<long long>(us.size());
+      Progress();
+      std::vector<RefinePoint> out(us.size());
+      for (size_t i = 0; i < us.size(); ++i) {
+        out[i].ok = entries[i].result.feasible();
+        out[i].cost = entries[i].result.cost;
+        out[i].residuals = std::move(residuals[i]);
+      }
+      return out;
+    };
+    result_.refine = Refine(oracle, best_u_, m, spec_.refine, options_.interrupt);
+    if (options_.interrupt != nullptr && options_.interrupt->load()) {
+      stop_ = true;
+      result_.interrupted = true;
+      stop_reason_ = "interrupted";
+    }
+    const Point end{result_.refine.u, space_.ToValues(result_.refine.u)};
+    result_.refine_cost_after = EvaluatePoints({end}, nullptr).front().result.cost;
+  }
+
+  const TuningSpec& spec_;
+  TuneOptions options_;
+  ParameterSpace space_;
+  CandidateEvaluator evaluator_;
+  Journal journal_;
+  Clock::time_point start_;
+  ResidualRequest residual_request_;
+  TuneResult result_;
+  long long budget_ = 0;
+
+  bool have_best_ = false;
+  int best_rank_ = 0;
+  JournalEntry best_;
+  std::vector<double> best_u_;
+
+  std::string current_stage_;
+  StageSummary* current_summary_ = nullptr;
+  double last_cost_ = 0;
+  bool stop_ = false;
+  std::string stop_reason_;
+  std::exception_ptr fatal_;
+};
+
+}  // namespace
+
+TuneResult Tune(const Scenario& base, const TuningSpec& spec, const TuneOptions& options) {
+  Run run(base, spec, options);
+  return run.Execute();
+}
+
+}  // namespace ftq::tuning
