@@ -170,12 +170,9 @@ template <class T>
 struct AttitudeTrig {
   T sphi, cphi, stheta, ctheta, spsi, cpsi, ttheta;
   explicit AttitudeTrig(const T* att) {
-    sphi = Sin(att[0]);
-    cphi = Cos(att[0]);
-    stheta = Sin(att[1]);
-    ctheta = Cos(att[1]);
-    spsi = Sin(att[2]);
-    cpsi = Cos(att[2]);
+    SinCos(att[0], sphi, cphi);
+    SinCos(att[1], stheta, ctheta);
+    SinCos(att[2], spsi, cpsi);
     ttheta = stheta / ctheta;
   }
 };
@@ -221,7 +218,8 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
   const T scale = Select(guard && (horiz > horiz_max), horiz_max / horiz, T(1.0));
   ut[0] = ut[0] * scale;
   ut[1] = ut[1] * scale;
-  const T spsi_d = Sin(d.yaw), cpsi_d = Cos(d.yaw);
+  T spsi_d, cpsi_d;
+  SinCos(d.yaw, spsi_d, cpsi_d);
   const T u1 = k.model_mass * Sqrt(ut[0] * ut[0] + ut[1] * ut[1] + uz_g * uz_g);
   T sin_arg = k.model_mass * (ut[0] * spsi_d - ut[1] * cpsi_d) / u1;
   // |arg| ≤ 1 by construction; allow rounding excess only. NaN (U1 = 0) fails the test too.
