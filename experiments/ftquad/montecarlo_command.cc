@@ -1,0 +1,255 @@
+// ftquad montecarlo [--scenario FILE] --study FILE [--samples N] [--seed S] --out DIR
+//                   [--set key.path=value ...] [--threads T] [--replay I] [--no-plots]
+//
+// A robustness study (docs/montecarlo-reference.md): N samples of the scenario with the study's
+// uncertain parameters and disturbances, their success rate, metric distributions, divergence
+// causes, worst samples and sensitivities. Under `mpirun -n K` the samples are sharded across the
+// ranks (mpi_shard.h) and rank 0 writes the same bytes a single process writes.
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands.h"
+#include "ftq/robustness/montecarlo.h"
+#include "ftq/robustness/study.h"
+#include "ftq/scenario_io.h"
+#include "ftq/yaml_fields.h"
+#include "mpi_shard.h"
+#include "output.h"
+
+namespace ftq::cli {
+namespace {
+
+using robustness::MetricTable;
+using robustness::Sampler;
+
+struct MontecarloArgs {
+  std::string scenario;
+  std::string study;
+  std::optional<long long> samples;
+  std::optional<unsigned long long> seed;
+  std::string out;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  std::optional<long long> replay;
+  bool no_plots = false;
+};
+
+/// A shell word: as is when it is plain, else in single quotes.
+std::string ShellWord(const std::string& s) {
+  const bool plain = !s.empty() && s.find_first_not_of(
+                                       "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                       "0123456789-_./=:,+") == std::string::npos;
+  if (plain) return s;
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// The command line that replays one sample, minus " --replay I --out DIR": everything that
+/// determines a sample and nothing that differs between equivalent runs.
+std::string ReplayPrefix(const MontecarloArgs& a, std::uint64_t seed) {
+  std::string s = "ftquad montecarlo";
+  if (!a.scenario.empty()) s += " --scenario " + ShellWord(a.scenario);
+  s += " --study " + ShellWord(a.study) + " --seed " + std::to_string(seed);
+  for (const std::string& o : a.overrides) s += " --set " + ShellWord(o);
+  return s;
+}
+
+void WriteSamplesCsv(const std::filesystem::path& path, const Sampler& sampler,
+                     const std::vector<InstanceResult>& results) {
+  std::string header;
+  for (const std::string& h : robustness::SamplesCsvHeader(sampler)) {
+    header += (header.empty() ? "" : ",") + h;
+  }
+  CsvWriter csv(path, header);
+  for (long long i = 0; i < static_cast<long long>(results.size()); ++i) {
+    const InstanceResult& r = results[i];
+    std::vector<std::string> cells{std::to_string(i), r.diverged() ? "diverged" : "ok",
+                                   robustness::Succeeded(r, sampler.study().success) ? "1" : "0",
+                                   CauseName(r.cause)};
+    for (double x : robustness::SamplesCsvNumbers(sampler, i, r)) cells.push_back(FormatDouble(x));
+    csv.Row(cells);
+  }
+  csv.Flush();
+}
+
+/// --replay I: sample I alone, with its trajectory recorded.
+int RunReplay(const MontecarloArgs& a, const Sampler& sampler, long long index) {
+  BatchProblem pb = sampler.MakeProblem(index, index + 1);
+  pb.record = {0};
+  BatchOptions opts;
+  opts.threads = a.threads;
+  const BatchResult res = SimulateBatch(pb, opts);
+  const InstanceResult& r = res.instances[0];
+  nlohmann::json summary = robustness::SampleJson(sampler, index, r);
+  summary["study"] = {{"file", sampler.study().file}, {"seed", sampler.study().seed}};
+  EnsureDir(a.out);
+  WriteJson(std::filesystem::path(a.out) / "summary.json", summary);
+  CsvWriter csv(std::filesystem::path(a.out) / "trajectory.csv", kRecordHeader);
+  for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
+  csv.Flush();
+  std::cout << "sample " << index << ": " << summary["status"].get<std::string>();
+  if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << summary["cause_text"].get<std::string>();
+  std::cout << "\nmax position error " << r.metrics.max_position << " m, rms "
+            << r.metrics.rms_position << " m\nwrote " << a.out << "/summary.json and " << a.out
+            << "/trajectory.csv\n";
+  return kExitOk;
+}
+
+void PrintSummary(const nlohmann::json& report, const robustness::Summary& s, double wall_s) {
+  const auto& counts = report["counts"];
+  const auto& ci = report["success_rate_wilson95"];
+  std::printf("samples %lld: %lld succeeded (%.2f %%, 95%% CI %.2f-%.2f %%), %lld diverged\n",
+              s.samples, s.succeeded, 100.0 * report["success_rate"].get<double>(),
+              100.0 * ci[0].get<double>(), 100.0 * ci[1].get<double>(),
+              counts["diverged"].get<long long>());
+  for (const auto& [cause, n] : report["divergence_causes"].items()) {
+    if (n.get<long long>() > 0) std::printf("  diverged by %s: %lld\n", cause.c_str(), n.get<long long>());
+  }
+  const auto& mp = report["metrics"]["max_position_error"];
+  std::printf("max position error [m]: p50 %.4g  p95 %.4g  max %.4g\n", mp["p50"].get<double>(),
+              mp["p95"].get<double>(), mp["max"].get<double>());
+  for (const char* m : {"failure", "max_position_error", "rms_position_error"}) {
+    const auto& top = report["sensitivity"]["top"][m];
+    if (top.empty()) continue;
+    std::printf("sensitivity of %s:", m);
+    for (const auto& t : top) {
+      std::printf("  %s %+.3f", t["parameter"].get<std::string>().c_str(), t["rho"].get<double>());
+    }
+    std::printf("\n");
+  }
+  std::printf("wall time %.2f s\n", wall_s);
+}
+
+int RunMontecarlo(const MontecarloArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<MpiWorld> world;
+  try {
+    world = std::make_unique<MpiWorld>();
+  } catch (const std::exception& e) {
+    std::cerr << "ftquad montecarlo: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  // Every rank reads the same inputs, so every rank reaches the same verdict; only rank 0 speaks.
+  std::optional<Sampler> sampler;
+  try {
+    Scenario scenario = LoadScenario(a.scenario, a.overrides);
+    robustness::Study study = robustness::LoadStudy(a.study, scenario);
+    if (a.samples) study.samples = *a.samples;
+    if (a.seed) study.seed = *a.seed;
+    if (study.samples < 1) throw ConfigError("--samples", "samples", "--samples must be >= 1");
+    sampler.emplace(std::move(scenario), std::move(study));
+  } catch (const ConfigError& e) {
+    if (world->root()) std::cerr << "ftquad montecarlo: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  if (a.replay) {
+    if (*a.replay < 0) {
+      if (world->root()) std::cerr << "ftquad montecarlo: --replay " << *a.replay << ": expected >= 0\n";
+      return kExitBadInput;
+    }
+    if (!world->root()) return kExitOk;
+    try {
+      return RunReplay(a, *sampler, *a.replay);
+    } catch (const std::exception& e) {
+      std::cerr << "ftquad montecarlo: " << e.what() << '\n';
+      return kExitFailure;
+    }
+  }
+
+  const std::filesystem::path out(a.out);
+  int ready = kExitOk;
+  if (world->root()) {
+    try {
+      EnsureDir(out);
+    } catch (const std::exception& e) {
+      std::cerr << "ftquad montecarlo: " << e.what() << '\n';
+      ready = kExitFailure;
+    }
+  }
+  if (world->BroadcastFromRoot(ready) != kExitOk) return kExitFailure;
+
+  const long long n = sampler->study().samples;
+  const int threads = a.threads > 0 ? a.threads : world->DefaultThreads();
+  const IndexRange mine = world->Shard(n);
+  std::optional<Progress> progress;
+  if (world->root()) {
+    progress.emplace(world->size() > 1 ? "montecarlo (rank 0 of " + std::to_string(world->size()) + ")"
+                                       : std::string("montecarlo"),
+                     mine.size());
+  }
+  const auto sim_start = std::chrono::steady_clock::now();
+  const auto all = ShardAndGather<InstanceResult>(*world, n, "montecarlo", [&](IndexRange r) {
+    robustness::RunOptions opts;
+    opts.threads = threads;
+    if (progress) opts.progress = [&](long long done) { progress->Update(done); };
+    return robustness::RunSamples(*sampler, r.begin, r.end, opts);
+  });
+  if (progress) progress->Finish();
+  const double sim_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
+  if (!all) return kExitFailure;
+  if (!world->root()) return kExitOk;
+
+  try {
+    const robustness::Summary summary = robustness::Summarize(*sampler, *all);
+    const nlohmann::json report =
+        robustness::ReportJson(*sampler, *all, summary, ReplayPrefix(a, sampler->study().seed));
+    WriteJson(out / "report.json", report);
+    WriteSamplesCsv(out / "samples.csv", *sampler, *all);
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const SimOptions& sim = sampler->nominal().simulation;
+    // Timing lives apart from report.json, which must not depend on how the run was spread.
+    WriteJson(out / "run.json",
+              {{"samples", n},
+               {"ranks", world->size()},
+               {"threads_per_rank", threads},
+               {"simulation_wall_time_s", sim_s},
+               {"total_wall_time_s", wall_s},
+               {"samples_per_second", sim_s > 0 ? n / sim_s : 0.0},
+               {"instance_steps_per_second",
+                sim_s > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps()) / sim_s : 0.0},
+               {"flight_duration_s", sim.t_end - sim.t_start},
+               {"dt_s", sim.dt}});
+    if (!a.no_plots) {
+      RunPlotScript("robustness_histograms.py", {out.string()});
+      RunPlotScript("robustness_sensitivity.py", {out.string()});
+    }
+    PrintSummary(report, summary, wall_s);
+    std::cout << "wrote " << (out / "report.json").string() << ", samples.csv, run.json"
+              << (a.no_plots ? "" : ", histograms.png, sensitivity.png") << '\n';
+  } catch (const std::exception& e) {
+    std::cerr << "ftquad montecarlo: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddMontecarloCommand(CLI::App& app, Runner& run) {
+  auto args = std::make_shared<MontecarloArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "montecarlo", "Robustness study: many samples of uncertain plants and disturbances "
+                    "(runs on several ranks under mpirun)");
+  cmd->add_option("--scenario", args->scenario, "Scenario file (YAML); default: built-in paper scenario");
+  cmd->add_option("--study", args->study, "Study file (YAML): uncertain parameters, disturbances")
+      ->required();
+  cmd->add_option("--samples", args->samples, "Number of samples (default: the study's samples)");
+  cmd->add_option("--seed", args->seed, "Seed; sample i is a pure function of (seed, i) (default: the study's)");
+  cmd->add_option("--out", args->out, "Output directory")->required();
+  cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
+  cmd->add_option("--threads", args->threads, "TBB threads per process (default: all cores / ranks per node)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--replay", args->replay,
+                  "Replay sample I alone and write its summary.json and trajectory.csv");
+  cmd->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
+  cmd->callback([args, &run] { run = [args] { return RunMontecarlo(*args); }; });
+}
+
+FTQ_REGISTER_COMMAND(AddMontecarloCommand);
+
+}  // namespace ftq::cli

@@ -1,0 +1,12 @@
+# ftq::robustness — Monte-Carlo robustness studies: study files, sampling, statistics, reports.
+# Depends on ftq::core only; the MPI engine lives with the command (experiments/ftquad/mpi_shard.h).
+add_library(ftq_robustness
+  src/metric_table.cc
+  src/study.cc
+  src/sampler.cc
+  src/statistics.cc
+  src/montecarlo.cc
+)
+add_library(ftq::robustness ALIAS ftq_robustness)
+target_include_directories(ftq_robustness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ftq_robustness PUBLIC ftq::core)

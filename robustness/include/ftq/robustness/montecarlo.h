@@ -1,0 +1,80 @@
+// Running a study and reducing its per-sample results to the numbers of report.json.
+//
+// RunSamples simulates any contiguous range of sample indices in chunks (Study::chunk_size) through
+// ftq::SimulateBatch; since every sample is a pure function of (seed, index) and SimulateBatch is
+// bit-identical for any grouping and thread count, the concatenation of ranges [0, k) and [k, n)
+// equals the range [0, n) bit for bit. That is what lets the command shard ranges across MPI
+// ranks (experiments/ftquad/mpi_shard.h) and still write the bytes of a single-process run.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ftq/robustness/metric_table.h"
+#include "ftq/robustness/sampler.h"
+#include "ftq/robustness/statistics.h"
+#include "ftq/simulate.h"
+
+namespace ftq::robustness {
+
+struct RunOptions {
+  int threads = 0;  ///< TBB worker threads per SimulateBatch call; 0 = all cores
+  /// Called after every chunk with the number of samples of this call finished so far.
+  std::function<void(long long done)> progress;
+};
+
+/// Results of samples [begin, end), in index order (result k is sample begin + k).
+std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, long long end,
+                                       const RunOptions& options = {});
+
+/// Did sample r meet Study::success (not diverged, every bound, the required settling)?
+bool Succeeded(const InstanceResult& r, const SuccessCriteria& c);
+
+inline constexpr int kCauseCount = 5;  ///< DivergenceCause values
+
+struct Summary {
+  long long samples = 0;
+  long long completed = 0;   ///< reached t_end
+  long long diverged = 0;
+  long long succeeded = 0;
+  std::array<long long, kCauseCount> causes{};   ///< diverged samples per DivergenceCause
+  Quantiles divergence_time;                     ///< over diverged samples [s]
+  std::array<Quantiles, kMetricCount> metrics;   ///< over completed samples
+  long long position_settled = 0, attitude_settled = 0;  ///< completed samples that settled
+  /// Spearman ρ of metric m (rows 0..kMetricCount−1, over completed samples) and of the failure
+  /// indicator (row kMetricCount, 1 = not Succeeded, over all samples) with each parameter column.
+  std::vector<std::vector<std::optional<double>>> sensitivity;
+  std::vector<long long> worst;  ///< sample indices, worst first (see Worst)
+};
+
+/// The reduction of every sample's result. `results[i]` is sample i.
+Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& results);
+
+/// Sample indices ordered worst first: diverged (earliest divergence first), then completed but
+/// failing the success criteria, then the rest, each of the last two by Study::worst_metric
+/// descending; ties by index. At most `count`.
+std::vector<long long> Worst(const Sampler& sampler, const std::vector<InstanceResult>& results,
+                             int count);
+
+/// report.json (docs/montecarlo-reference.md). `replay_prefix` is the command line that, with
+/// " --replay I --out DIR" appended, replays sample I; it must not contain anything that differs
+/// between equivalent runs (output directory, rank count), so that reports compare byte for byte.
+nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
+                          const Summary& summary, const std::string& replay_prefix);
+
+/// The JSON of one sample: status, cause, metrics, draws and the truth model.
+nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r);
+
+/// samples.csv: the header, and the numeric cells of one row in header order after the four text
+/// columns (index, status, success, cause): diverged_at, δ of every column, every metric, the two
+/// settled flags (0/1).
+std::vector<std::string> SamplesCsvHeader(const Sampler& sampler);
+std::vector<double> SamplesCsvNumbers(const Sampler& sampler, long long index,
+                                      const InstanceResult& r);
+
+}  // namespace ftq::robustness

@@ -1,0 +1,283 @@
+#include "ftq/robustness/montecarlo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <tuple>
+
+#include "ftq/scenario_io.h"
+
+namespace ftq::robustness {
+namespace {
+
+nlohmann::json QuantilesJson(const Quantiles& q) {
+  return {{"count", q.count}, {"mean", q.mean}, {"min", q.min}, {"p05", q.p05}, {"p50", q.p50},
+          {"p95", q.p95},     {"p99", q.p99},   {"max", q.max}};
+}
+
+nlohmann::json OptionalJson(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
+
+/// The scenario with a different truth plant and disturbances, for writing them with the core's
+/// field lists.
+Scenario WithPlant(const Scenario& s, const PlantParams& plant, const DisturbanceParams& d) {
+  Scenario out = s;
+  out.plant = plant;
+  out.disturbances = d;
+  return out;
+}
+
+/// Up to `k` (column, ρ) of one sensitivity row, largest |ρ| first, ties by column.
+nlohmann::json TopOfRow(const std::vector<std::optional<double>>& row,
+                        const std::vector<ParameterColumn>& cols, int k) {
+  std::vector<int> idx;
+  for (int c = 0; c < static_cast<int>(row.size()); ++c) {
+    if (row[c]) idx.push_back(c);
+  }
+  std::stable_sort(idx.begin(), idx.end(),
+                   [&](int a, int b) { return std::fabs(*row[a]) > std::fabs(*row[b]); });
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < std::min<int>(k, static_cast<int>(idx.size())); ++i) {
+    out.push_back({{"parameter", cols[idx[i]].name}, {"rho", *row[idx[i]]}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, long long end,
+                                       const RunOptions& options) {
+  std::vector<InstanceResult> out;
+  out.reserve(static_cast<size_t>(std::max(0LL, end - begin)));
+  const long long chunk = sampler.study().chunk_size;
+  BatchOptions batch;
+  batch.threads = options.threads;
+  for (long long first = begin; first < end; first += chunk) {
+    const long long last = std::min(end, first + chunk);
+    const BatchResult res = SimulateBatch(sampler.MakeProblem(first, last), batch);
+    out.insert(out.end(), res.instances.begin(), res.instances.end());
+    if (options.progress) options.progress(last - begin);
+  }
+  return out;
+}
+
+bool Succeeded(const InstanceResult& r, const SuccessCriteria& c) {
+  if (r.diverged()) return false;
+  for (const auto& [metric, bound] : c.bounds) {
+    if (!(r.metrics.*MetricTable()[metric].value <= bound)) return false;
+  }
+  if (c.position_settled && !r.metrics.position_settled) return false;
+  if (c.attitude_settled && !r.metrics.attitude_settled) return false;
+  return true;
+}
+
+std::vector<long long> Worst(const Sampler& sampler, const std::vector<InstanceResult>& results,
+                             int count) {
+  const Study& st = sampler.study();
+  const auto metric = MetricTable()[st.worst_metric].value;
+  // (class, key, index): class 0 diverged (key = divergence time, ascending), 1 failed, 2 succeeded
+  // (key = −metric, so that ascending order puts the largest first)
+  std::vector<std::tuple<int, double, long long>> keys;
+  keys.reserve(results.size());
+  for (long long i = 0; i < static_cast<long long>(results.size()); ++i) {
+    const InstanceResult& r = results[i];
+    if (r.diverged()) {
+      keys.emplace_back(0, r.diverged_at, i);
+    } else {
+      keys.emplace_back(Succeeded(r, st.success) ? 2 : 1, -(r.metrics.*metric), i);
+    }
+  }
+  const size_t k = std::min(keys.size(), static_cast<size_t>(std::max(count, 0)));
+  std::partial_sort(keys.begin(), keys.begin() + k, keys.end());
+  std::vector<long long> out;
+  for (size_t i = 0; i < k; ++i) out.push_back(std::get<2>(keys[i]));
+  return out;
+}
+
+Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& results) {
+  const Study& st = sampler.study();
+  const auto& cols = sampler.columns();
+  Summary s;
+  s.samples = static_cast<long long>(results.size());
+  std::vector<double> div_times;
+  std::vector<std::vector<double>> metric_values(kMetricCount);
+  std::vector<std::vector<double>> draws_completed(cols.size()), draws_all(cols.size());
+  std::vector<double> failure;
+  std::vector<double> d(cols.size());
+  for (long long i = 0; i < s.samples; ++i) {
+    const InstanceResult& r = results[i];
+    sampler.Draw(static_cast<std::uint64_t>(i), d.data());
+    const bool ok = Succeeded(r, st.success);
+    s.succeeded += ok;
+    failure.push_back(ok ? 0.0 : 1.0);
+    for (size_t c = 0; c < cols.size(); ++c) draws_all[c].push_back(d[c]);
+    if (r.diverged()) {
+      ++s.diverged;
+      ++s.causes[static_cast<int>(r.cause)];
+      div_times.push_back(r.diverged_at);
+      continue;
+    }
+    ++s.completed;
+    s.position_settled += r.metrics.position_settled;
+    s.attitude_settled += r.metrics.attitude_settled;
+    for (int m = 0; m < kMetricCount; ++m) {
+      metric_values[m].push_back(r.metrics.*MetricTable()[m].value);
+    }
+    for (size_t c = 0; c < cols.size(); ++c) draws_completed[c].push_back(d[c]);
+  }
+  s.divergence_time = QuantilesOf(std::move(div_times));
+  s.sensitivity.assign(kMetricCount + 1, std::vector<std::optional<double>>(cols.size()));
+  for (int m = 0; m < kMetricCount; ++m) {
+    for (size_t c = 0; c < cols.size(); ++c) {
+      s.sensitivity[m][c] = SpearmanCorrelation(draws_completed[c], metric_values[m]);
+    }
+    s.metrics[m] = QuantilesOf(std::move(metric_values[m]));
+  }
+  for (size_t c = 0; c < cols.size(); ++c) {
+    s.sensitivity[kMetricCount][c] = SpearmanCorrelation(draws_all[c], failure);
+  }
+  s.worst = Worst(sampler, results, st.worst_count);
+  return s;
+}
+
+nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r) {
+  const std::vector<double> d = sampler.Draw(static_cast<std::uint64_t>(index));
+  nlohmann::json draws = nlohmann::json::object();
+  for (size_t c = 0; c < d.size(); ++c) draws[sampler.columns()[c].name] = d[c];
+  const Instance in = sampler.MakeInstance(static_cast<std::uint64_t>(index));
+  nlohmann::json j;
+  j["index"] = index;
+  j["status"] = r.diverged() ? "diverged" : "ok";
+  j["success"] = Succeeded(r, sampler.study().success);
+  j["cause"] = CauseName(r.cause);
+  j["cause_text"] = DescribeCause(r, sampler.nominal().simulation);
+  j["diverged_at"] = r.diverged() ? nlohmann::json(r.diverged_at) : nlohmann::json(nullptr);
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const MetricDef& m : MetricTable()) metrics[m.name] = r.metrics.*m.value;
+  metrics["position_settled"] = r.metrics.position_settled;
+  metrics["attitude_settled"] = r.metrics.attitude_settled;
+  j["metrics"] = metrics;
+  j["draws"] = draws;
+  j["truth_plant"] = ScenarioToJson(WithPlant(sampler.nominal(), in.plant, in.disturbances))["plant"];
+  return j;
+}
+
+nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
+                          const Summary& s, const std::string& replay_prefix) {
+  const Study& st = sampler.study();
+  const auto& cols = sampler.columns();
+  nlohmann::json j;
+  j["format"] = "ftquad-montecarlo-report/1";
+
+  nlohmann::json params = nlohmann::json::array();
+  for (const ParameterColumn& c : cols) {
+    const UncertainParameter& u = st.uncertain[c.parameter];
+    nlohmann::json p = {{"name", c.name},
+                        {"field", InfoOf(c.field).key},
+                        {"axis", c.axis},
+                        {"kind", c.relative ? "relative" : "absolute"},
+                        {"distribution", kDistributionNames[static_cast<int>(u.distribution)]},
+                        {"spread", c.spread},
+                        {"nominal", c.nominal},
+                        {"unit", c.unit()}};
+    if (u.distribution == Distribution::kNormal) p["truncate"] = u.truncate;
+    params.push_back(p);
+  }
+  nlohmann::json success = {{"position_settled", st.success.position_settled},
+                            {"attitude_settled", st.success.attitude_settled}};
+  nlohmann::json bounds = nlohmann::json::object();
+  for (const auto& [m, b] : st.success.bounds) bounds[MetricTable()[m].name] = b;
+  success["bounds"] = bounds;
+  DisturbanceParams dist = st.disturbances;
+  dist.seed = static_cast<double>(NoiseSeed(st.seed));
+  const nlohmann::json truth = ScenarioToJson(WithPlant(sampler.nominal(), st.plant, dist));
+  j["study"] = {{"name", st.name},
+                {"file", st.file},
+                {"seed", st.seed},
+                {"noise_seed", NoiseSeed(st.seed)},
+                {"samples", s.samples},
+                {"controller_model", kControllerModelNames[static_cast<int>(st.controller_model)]},
+                {"parameters", params},
+                {"truth_plant", truth["plant"]},
+                {"disturbances", truth["disturbances"]},
+                {"success", success},
+                {"settling", {{"position", st.settling.position}, {"attitude", st.settling.attitude}}},
+                {"worst_metric", MetricTable()[st.worst_metric].name}};
+  j["scenario"] = ScenarioToJson(sampler.nominal());
+
+  j["counts"] = {{"samples", s.samples},
+                 {"completed", s.completed},
+                 {"diverged", s.diverged},
+                 {"succeeded", s.succeeded},
+                 {"failed", s.samples - s.succeeded}};
+  j["success_rate"] = s.samples > 0 ? static_cast<double>(s.succeeded) / s.samples : 0.0;
+  const auto [lo, hi] = WilsonInterval(s.succeeded, s.samples);
+  j["success_rate_wilson95"] = {lo, hi};
+  nlohmann::json causes = nlohmann::json::object();
+  for (int c = 1; c < kCauseCount; ++c) {
+    causes[CauseName(static_cast<DivergenceCause>(c))] = s.causes[c];
+  }
+  j["divergence_causes"] = causes;
+  j["divergence_time"] = QuantilesJson(s.divergence_time);
+  j["settled"] = {{"position", s.position_settled}, {"attitude", s.attitude_settled}};
+
+  nlohmann::json metrics = nlohmann::json::object();
+  for (int m = 0; m < kMetricCount; ++m) {
+    nlohmann::json q = QuantilesJson(s.metrics[m]);
+    q["unit"] = MetricTable()[m].unit;
+    metrics[MetricTable()[m].name] = q;
+  }
+  j["metrics"] = metrics;
+
+  nlohmann::json sens;
+  sens["method"] = "spearman";
+  sens["parameters"] = nlohmann::json::array();
+  for (const ParameterColumn& c : cols) sens["parameters"].push_back(c.name);
+  // under independence ρ is about N(0, 1/(n − 1)): |ρ| above ~3 of these is not noise
+  sens["null_sd_completed"] = s.completed > 1 ? 1.0 / std::sqrt(s.completed - 1.0) : 0.0;
+  sens["null_sd_all"] = s.samples > 1 ? 1.0 / std::sqrt(s.samples - 1.0) : 0.0;
+  nlohmann::json matrix = nlohmann::json::object(), top = nlohmann::json::object();
+  for (int m = 0; m <= kMetricCount; ++m) {
+    const std::string name = m < kMetricCount ? MetricTable()[m].name : "failure";
+    nlohmann::json row = nlohmann::json::object();
+    for (size_t c = 0; c < cols.size(); ++c) row[cols[c].name] = OptionalJson(s.sensitivity[m][c]);
+    matrix[name] = row;
+    top[name] = TopOfRow(s.sensitivity[m], cols, 3);
+  }
+  sens["rho"] = matrix;
+  sens["top"] = top;
+  j["sensitivity"] = sens;
+
+  nlohmann::json worst = nlohmann::json::array();
+  for (long long i : s.worst) {
+    nlohmann::json w = SampleJson(sampler, i, results[i]);
+    w["replay"] = replay_prefix + " --replay " + std::to_string(i) + " --out replay-" +
+                  std::to_string(i);
+    worst.push_back(w);
+  }
+  j["worst"] = worst;
+  return j;
+}
+
+std::vector<std::string> SamplesCsvHeader(const Sampler& sampler) {
+  std::vector<std::string> h{"index", "status", "success", "cause", "diverged_at"};
+  for (const ParameterColumn& c : sampler.columns()) h.push_back(c.name);
+  for (const MetricDef& m : MetricTable()) h.push_back(m.name);
+  h.push_back("position_settled");
+  h.push_back("attitude_settled");
+  return h;
+}
+
+std::vector<double> SamplesCsvNumbers(const Sampler& sampler, long long index,
+                                      const InstanceResult& r) {
+  std::vector<double> v{r.diverged() ? r.diverged_at : 0.0};
+  const std::vector<double> d = sampler.Draw(static_cast<std::uint64_t>(index));
+  v.insert(v.end(), d.begin(), d.end());
+  for (const MetricDef& m : MetricTable()) v.push_back(r.metrics.*m.value);
+  v.push_back(r.metrics.position_settled ? 1.0 : 0.0);
+  v.push_back(r.metrics.attitude_settled ? 1.0 : 0.0);
+  return v;
+}
+
+}  // namespace ftq::robustness

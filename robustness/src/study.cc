@@ -1,0 +1,347 @@
+#include "ftq/robustness/study.h"
+
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "ftq/random.h"
+#include "ftq/robustness/metric_table.h"
+#include "ftq/yaml_fields.h"
+
+namespace ftq::robustness {
+namespace {
+
+/// The value under `key`, nothing when absent; a present key without a value is an error.
+std::optional<YAML::Node> Child(const YAML::Node& map, const std::string& key,
+                                const std::string& path, const YamlSource& src) {
+  if (!map || !map.IsMap()) return std::nullopt;
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return std::nullopt;
+  if (n.IsNull()) src.Fail(n, path, path + " has no value");
+  return n;
+}
+
+std::string Join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::string Num(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+
+/// The node a dotted path of a Validate() error names ("plant.inertia" → root.plant.inertia), or
+/// the nearest parent present in the file.
+YAML::Node NodeFor(const YAML::Node& root, const std::string& path) {
+  YAML::Node node;
+  node.reset(root);
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) {
+    const auto bracket = part.find('[');
+    if (bracket != std::string::npos) part = part.substr(0, bracket);
+    if (!node.IsMap()) break;
+    const YAML::Node child = static_cast<const YAML::Node&>(node)[part];
+    if (!child.IsDefined()) break;
+    node.reset(child);
+  }
+  return node;
+}
+
+const char* const kTopKeys[] = {"name",         "samples",  "seed",    "controller_model",
+                                "uncertain",    "plant",    "disturbances", "success",
+                                "settling",     "worst",    "chunk_size"};
+
+/// Largest |z| of the standardised draw: 1 for uniform, `truncate` for normal.
+double MaxStandardDraw(const UncertainParameter& u) {
+  return u.distribution == Distribution::kUniform ? 1.0 : u.truncate;
+}
+
+UncertainParameter ReadUncertain(const YAML::Node& node, const FieldInfo& info,
+                                 const std::string& path, const PlantParams& plant,
+                                 const YamlSource& src) {
+  RequireMap(node, path, src);
+  std::vector<std::string> known{"distribution", "relative", "absolute", "truncate"};
+  if (info.vector) known.push_back("per_axis");
+  CheckKeys(node, path, known, src);
+
+  UncertainParameter u;
+  u.field = info.field;
+  u.where = src.Where(node, path);
+  if (const auto n = Child(node, "distribution", path + ".distribution", src)) {
+    u.distribution = ReadEnum<Distribution>(*n, path + ".distribution", src, kDistributionNames);
+  }
+  const auto rel = Child(node, "relative", path + ".relative", src);
+  const auto abs = Child(node, "absolute", path + ".absolute", src);
+  if (rel && abs) {
+    src.Fail(*abs, path, path + ": give either relative or absolute, not both");
+  }
+  if (!rel && !abs) {
+    src.Fail(node, path, path + ": missing the spread (relative: fraction of nominal, or absolute: " +
+                             std::string(info.unit) + ")");
+  }
+  u.relative = rel.has_value();
+  const YAML::Node spread_node = rel ? *rel : *abs;
+  const std::string spread_path = path + (rel ? ".relative" : ".absolute");
+  if (const auto n = Child(node, "per_axis", path + ".per_axis", src)) {
+    u.per_axis = ReadBool(*n, path + ".per_axis", src);
+  }
+  if (info.vector) {
+    u.spread = ReadVec3(spread_node, spread_path, src);
+    if (!u.per_axis && !(u.spread[0] == u.spread[1] && u.spread[1] == u.spread[2])) {
+      src.Fail(spread_node, spread_path,
+               spread_path + " = " + Describe(spread_node) +
+                   ": per_axis: false draws one value for all three axes, so give one spread");
+    }
+  } else {
+    const double s = ReadDouble(spread_node, spread_path, src);
+    u.spread = {s, 0.0, 0.0};
+  }
+  for (int a = 0; a < (info.vector ? 3 : 1); ++a) {
+    if (!(u.spread[a] >= 0.0) || !std::isfinite(u.spread[a])) {
+      src.Fail(spread_node, spread_path,
+               spread_path + " = " + Num(u.spread[a]) + ": a spread must be finite and >= 0");
+    }
+  }
+  if (const auto n = Child(node, "truncate", path + ".truncate", src)) {
+    if (u.distribution != Distribution::kNormal) {
+      src.Fail(*n, path + ".truncate", path + ".truncate applies to distribution: normal only");
+    }
+    u.truncate = ReadDouble(*n, path + ".truncate", src);
+    if (!(u.truncate > 0.0) || !std::isfinite(u.truncate)) {
+      src.Fail(*n, path + ".truncate",
+               path + ".truncate = " + Num(u.truncate) + ": expected a finite number > 0 [sigma]");
+    }
+  }
+
+  // The perturbed value must keep the sign rule of PlantParams::Validate for every possible draw.
+  const double* nominal = FieldValues(plant, info.field);
+  const double zmax = MaxStandardDraw(u);
+  for (int a = 0; a < (info.vector ? 3 : 1); ++a) {
+    const double worst = u.spread[a] * zmax;  // largest |δ| a draw can give
+    const std::string at = info.vector ? " (axis " + std::to_string(a) + ")" : "";
+    if (u.relative) {
+      if (nominal[a] == 0.0 && u.spread[a] > 0.0) {
+        src.Fail(spread_node, spread_path,
+                 spread_path + " = " + Num(u.spread[a]) + at + ": the nominal value is 0, so a " +
+                     "relative spread perturbs nothing; use absolute: (in " + info.unit + ")");
+      }
+      const bool ok = info.sign == FieldInfo::kPositive    ? worst < 1.0
+                      : info.sign == FieldInfo::kNonNegative ? worst <= 1.0
+                                                             : true;
+      if (!ok) {
+        src.Fail(spread_node, spread_path,
+                 spread_path + " = " + Num(u.spread[a]) + at + ": a draw of -" + Num(worst) +
+                     " (relative) would make " + info.key +
+                     (info.sign == FieldInfo::kPositive ? " <= 0" : " < 0") +
+                     "; keep the largest relative draw below 1");
+      }
+    } else {
+      const double lowest = nominal[a] - worst;
+      const bool ok = info.sign == FieldInfo::kPositive    ? lowest > 0.0
+                      : info.sign == FieldInfo::kNonNegative ? lowest >= 0.0
+                                                             : true;
+      if (!ok) {
+        src.Fail(spread_node, spread_path,
+                 spread_path + " = " + Num(u.spread[a]) + at + ": the nominal " + Num(nominal[a]) +
+                     " minus the largest draw " + Num(worst) + " would make " + info.key +
+                     (info.sign == FieldInfo::kPositive ? " <= 0" : " < 0"));
+      }
+    }
+  }
+  return u;
+}
+
+}  // namespace
+
+const std::array<FieldInfo, kUncertainFieldCount>& UncertainFields() {
+  static const std::array<FieldInfo, kUncertainFieldCount> fields{{
+      {UncertainField::kMass, "mass", "kg", false, FieldInfo::kPositive},
+      {UncertainField::kInertia, "inertia", "kg m^2", true, FieldInfo::kPositive},
+      {UncertainField::kRotorInertia, "rotor_inertia", "kg m^2", false, FieldInfo::kNonNegative},
+      {UncertainField::kThrustCoefficient, "thrust_coefficient", "N s^2", false, FieldInfo::kPositive},
+      {UncertainField::kTorqueCoefficient, "torque_coefficient", "N m s^2", false,
+       FieldInfo::kPositive},
+      {UncertainField::kArmLength, "arm_length", "m", false, FieldInfo::kPositive},
+      {UncertainField::kDragCoefficient, "drag_coefficient", "kg/m", false, FieldInfo::kNonNegative},
+      {UncertainField::kMaxRotorSpeed, "max_rotor_speed", "rad/s", false, FieldInfo::kPositive},
+      {UncertainField::kWindForce, "wind_force", "N", true, FieldInfo::kAny},
+      {UncertainField::kBodyTorque, "body_torque", "N m", true, FieldInfo::kAny},
+  }};
+  return fields;
+}
+
+const FieldInfo& InfoOf(UncertainField f) { return UncertainFields()[static_cast<int>(f)]; }
+
+double* FieldValues(PlantParams& p, UncertainField f) {
+  switch (f) {
+    case UncertainField::kMass: return &p.mass;
+    case UncertainField::kInertia: return p.inertia.data();
+    case UncertainField::kRotorInertia: return &p.rotor_inertia;
+    case UncertainField::kThrustCoefficient: return &p.thrust_coefficient;
+    case UncertainField::kTorqueCoefficient: return &p.torque_coefficient;
+    case UncertainField::kArmLength: return &p.arm_length;
+    case UncertainField::kDragCoefficient: return &p.drag_coefficient;
+    case UncertainField::kMaxRotorSpeed: return &p.max_rotor_speed;
+    case UncertainField::kWindForce: return p.wind_force.data();
+    case UncertainField::kBodyTorque: return p.body_torque.data();
+  }
+  throw std::logic_error("unknown UncertainField");
+}
+
+const double* FieldValues(const PlantParams& p, UncertainField f) {
+  return FieldValues(const_cast<PlantParams&>(p), f);
+}
+
+int UncertainParameter::draws() const { return InfoOf(field).vector && per_axis ? 3 : 1; }
+
+std::uint64_t NoiseSeed(std::uint64_t seed) {
+  return Mix64(seed ^ 0xD1B54A32D192ED03ULL) >> 11;  // 53 bits: exact as a double
+}
+
+Study ParseStudy(const std::string& text, const std::string& file, const Scenario& nominal) {
+  const YamlSource src{file, {}};
+  const YAML::Node root = LoadYamlText(text, file);
+  RequireMap(root, "", src);
+  CheckKeys(root, "", std::vector<std::string>(std::begin(kTopKeys), std::end(kTopKeys)), src);
+
+  Study st;
+  st.file = file;
+  st.plant = nominal.plant;
+  st.disturbances = nominal.disturbances;
+  if (const auto n = Child(root, "name", "name", src)) st.name = ReadString(*n, "name", src);
+  if (const auto n = Child(root, "samples", "samples", src)) {
+    st.samples = ReadInteger(*n, "samples", src);
+    if (st.samples < 1) src.Fail(*n, "samples", "samples = " + Describe(*n) + ": expected >= 1");
+  }
+  if (const auto n = Child(root, "seed", "seed", src)) {
+    const long long seed = ReadInteger(*n, "seed", src);
+    if (seed < 0) src.Fail(*n, "seed", "seed = " + Describe(*n) + ": expected a whole number >= 0");
+    st.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (const auto n = Child(root, "controller_model", "controller_model", src)) {
+    st.controller_model =
+        ReadEnum<ControllerModel>(*n, "controller_model", src, kControllerModelNames);
+  }
+  if (const auto n = Child(root, "chunk_size", "chunk_size", src)) {
+    st.chunk_size = ReadInteger(*n, "chunk_size", src);
+    if (st.chunk_size < 1) {
+      src.Fail(*n, "chunk_size", "chunk_size = " + Describe(*n) + ": expected >= 1");
+    }
+  }
+
+  // Fixed changes of the truth model, then the random processes: the core's field lists.
+  if (const auto n = Child(root, "plant", "plant", src)) {
+    RequireMap(*n, "plant", src);
+    YamlReader reader(*n, "plant", src);
+    VisitPlant(reader, st.plant);
+    reader.Finish();
+  }
+  if (const auto n = Child(root, "disturbances", "disturbances", src)) {
+    RequireMap(*n, "disturbances", src);
+    if (const auto s = Child(*n, "seed", "disturbances.seed", src)) {
+      src.Fail(*s, "disturbances.seed",
+               "disturbances.seed: a study draws every sample's noise from its own stream of the "
+               "study seed (--seed); remove this key");
+    }
+    YamlReader reader(*n, "disturbances", src);
+    VisitDisturbances(reader, st.disturbances);
+    reader.Finish();
+  }
+  try {
+    st.plant.Validate("plant");
+    DisturbanceParams d = st.disturbances;
+    d.seed = 0;  // replaced per sample
+    d.Validate("disturbances");
+  } catch (const FieldError& e) {
+    src.Fail(NodeFor(root, e.path()), e.path(), e.what());
+  }
+
+  if (const auto n = Child(root, "uncertain", "uncertain", src)) {
+    RequireMap(*n, "uncertain", src);
+    std::vector<std::string> keys;
+    for (const FieldInfo& f : UncertainFields()) keys.push_back(f.key);
+    CheckKeys(*n, "uncertain", keys, src);
+    for (const FieldInfo& f : UncertainFields()) {  // canonical order
+      const std::string path = std::string("uncertain.") + f.key;
+      int seen = 0;
+      for (const auto& kv : *n) seen += kv.first.Scalar() == f.key;
+      if (seen > 1) src.Fail(*n, path, path + " appears " + std::to_string(seen) + " times");
+      if (const auto entry = Child(*n, f.key, path, src)) {
+        st.uncertain.push_back(ReadUncertain(*entry, f, path, st.plant, src));
+      }
+    }
+  }
+
+  if (const auto n = Child(root, "success", "success", src)) {
+    RequireMap(*n, "success", src);
+    std::vector<std::string> keys{"position_settled", "attitude_settled"};
+    for (const MetricDef& m : MetricTable()) keys.push_back(m.name);
+    CheckKeys(*n, "success", keys, src);
+    for (const auto& kv : *n) {
+      const std::string key = kv.first.Scalar();
+      const std::string path = "success." + key;
+      if (kv.second.IsNull()) src.Fail(kv.second, path, path + " has no value");
+      if (key == "position_settled") {
+        st.success.position_settled = ReadBool(kv.second, path, src);
+      } else if (key == "attitude_settled") {
+        st.success.attitude_settled = ReadBool(kv.second, path, src);
+      } else {
+        const double bound = ReadDouble(kv.second, path, src);
+        if (!std::isfinite(bound)) {
+          src.Fail(kv.second, path, path + " = " + Describe(kv.second) + ": expected a finite bound");
+        }
+        st.success.bounds.emplace_back(MetricIndex(key), bound);
+      }
+    }
+  }
+
+  if (const auto n = Child(root, "settling", "settling", src)) {
+    RequireMap(*n, "settling", src);
+    CheckKeys(*n, "settling", {"position", "attitude"}, src);
+    const std::pair<const char*, double*> fields[] = {{"position", &st.settling.position},
+                                                      {"attitude", &st.settling.attitude}};
+    for (const auto& [key, value] : fields) {
+      const std::string path = Join("settling", key);
+      if (const auto c = Child(*n, key, path, src)) {
+        *value = ReadDouble(*c, path, src);
+        if (!(*value > 0.0) || !std::isfinite(*value)) {
+          src.Fail(*c, path, path + " = " + Describe(*c) + ": expected a tolerance > 0");
+        }
+      }
+    }
+  }
+
+  if (const auto n = Child(root, "worst", "worst", src)) {
+    RequireMap(*n, "worst", src);
+    CheckKeys(*n, "worst", {"count", "metric"}, src);
+    if (const auto c = Child(*n, "count", "worst.count", src)) {
+      const long long count = ReadInteger(*c, "worst.count", src);
+      if (count < 0 || count > 1000) {
+        src.Fail(*c, "worst.count", "worst.count = " + Describe(*c) + ": expected 0 .. 1000");
+      }
+      st.worst_count = static_cast<int>(count);
+    }
+    if (const auto c = Child(*n, "metric", "worst.metric", src)) {
+      const std::string name = ReadString(*c, "worst.metric", src);
+      st.worst_metric = MetricIndex(name);
+      if (st.worst_metric < 0) {
+        src.Fail(*c, "worst.metric", "worst.metric = '" + name + "': not one of " + MetricNames());
+      }
+    }
+  }
+  return st;
+}
+
+Study LoadStudy(const std::string& path, const Scenario& nominal) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, "", "cannot open study file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ParseStudy(ss.str(), path, nominal);
+}
+
+}  // namespace ftq::robustness

@@ -1,0 +1,19 @@
+add_executable(robustness_tests
+  study_test.cc
+  sampler_test.cc
+  statistics_test.cc
+  montecarlo_test.cc
+)
+target_link_libraries(robustness_tests PRIVATE ftq::robustness GTest::gtest_main)
+gtest_discover_tests(robustness_tests DISCOVERY_TIMEOUT 60)
+
+# The MPI engine end to end: `mpirun -n 2 ftquad montecarlo` must write the bytes of one process.
+# Skipped (exit 77) when mpirun is not installed; not registered when ftquad is built without MPI.
+if(FTQ_WITH_MPI AND TARGET ftquad)
+  add_test(NAME robustness.MpirunTwoRanksWriteTheBytesOfOneProcess
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_two_ranks.sh $<TARGET_FILE:ftquad>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_study.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_two_ranks)
+  set_tests_properties(robustness.MpirunTwoRanksWriteTheBytesOfOneProcess PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
+endif()

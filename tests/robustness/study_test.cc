@@ -1,0 +1,189 @@
+// Study files: every key read, canonical draw order, and bad input rejected with file:line, key,
+// value and reason.
+#include <gtest/gtest.h>
+
+#include "ftq/robustness/metric_table.h"
+#include "ftq/robustness/sampler.h"
+#include "ftq/robustness/study.h"
+#include "ftq/scenario_io.h"
+#include "ftq/yaml_fields.h"
+
+namespace ftq::robustness {
+namespace {
+
+/// The message ParseStudy throws for `text` (file name "bad.yaml"), or "" if it parsed.
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseStudy(text, "bad.yaml", DefaultScenario());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StudyFile, EmptyFileHasNoUncertaintyAndTheScenarioPlant) {
+  const Study st = ParseStudy("", "empty.yaml", DefaultScenario());
+  EXPECT_TRUE(st.uncertain.empty());
+  EXPECT_EQ(st.plant.mass, DefaultScenario().plant.mass);
+  EXPECT_EQ(st.controller_model, ControllerModel::kNominal);
+  EXPECT_EQ(std::string(MetricTable()[st.worst_metric].name), "max_position_error");
+}
+
+TEST(StudyFile, ReadsEveryKey) {
+  const std::string text = R"(name: full
+samples: 123
+seed: 77
+controller_model: truth
+chunk_size: 64
+uncertain:
+  mass: {distribution: uniform, relative: 0.2}
+  inertia: {distribution: normal, relative: [0.1, 0.1, 0.05], truncate: 2.5}
+  drag_coefficient: {relative: 0.5}
+  wind_force: {distribution: normal, absolute: 0.3, per_axis: false}
+  max_rotor_speed: {absolute: 20}
+plant:
+  actuator_limits: true
+  max_rotor_speed: 350
+disturbances:
+  gust_sigma: [0.1, 0.1, 0.05]
+  noise_attitude: 0.001
+success:
+  max_position_error: 2.5
+  attitude_settled: true
+settling: {position: 0.1, attitude: 0.05}
+worst: {count: 4, metric: rms_position_error}
+)";
+  const Study st = ParseStudy(text, "full.yaml", DefaultScenario());
+  EXPECT_EQ(st.name, "full");
+  EXPECT_EQ(st.samples, 123);
+  EXPECT_EQ(st.seed, 77u);
+  EXPECT_EQ(st.controller_model, ControllerModel::kTruth);
+  EXPECT_EQ(st.chunk_size, 64);
+  ASSERT_EQ(st.uncertain.size(), 5u);
+  EXPECT_EQ(st.uncertain[0].field, UncertainField::kMass);
+  EXPECT_EQ(st.uncertain[1].field, UncertainField::kInertia);
+  EXPECT_EQ(st.uncertain[1].distribution, Distribution::kNormal);
+  EXPECT_EQ(st.uncertain[1].spread[2], 0.05);
+  EXPECT_EQ(st.uncertain[1].truncate, 2.5);
+  EXPECT_EQ(st.uncertain[2].field, UncertainField::kDragCoefficient);
+  EXPECT_EQ(st.uncertain[2].distribution, Distribution::kUniform);
+  EXPECT_EQ(st.uncertain[3].field, UncertainField::kMaxRotorSpeed);
+  EXPECT_FALSE(st.uncertain[3].relative);
+  EXPECT_EQ(st.uncertain[4].field, UncertainField::kWindForce);
+  EXPECT_FALSE(st.uncertain[4].per_axis);
+  EXPECT_EQ(st.uncertain[4].draws(), 1);
+  EXPECT_EQ(st.uncertain[0].where, "full.yaml:7");
+  EXPECT_TRUE(st.plant.actuator_limits);
+  EXPECT_EQ(st.plant.max_rotor_speed, 350.0);
+  EXPECT_EQ(st.disturbances.gust_sigma[2], 0.05);
+  EXPECT_EQ(st.disturbances.noise_attitude[1], 0.001);
+  ASSERT_EQ(st.success.bounds.size(), 1u);
+  EXPECT_EQ(st.success.bounds[0].first, MetricIndex("max_position_error"));
+  EXPECT_EQ(st.success.bounds[0].second, 2.5);
+  EXPECT_TRUE(st.success.attitude_settled);
+  EXPECT_FALSE(st.success.position_settled);
+  EXPECT_EQ(st.settling.position, 0.1);
+  EXPECT_EQ(st.worst_count, 4);
+  EXPECT_EQ(st.worst_metric, MetricIndex("rms_position_error"));
+
+  // columns: mass, inertia_x/y/z, drag, max_rotor_speed, wind_force (one common draw)
+  const Sampler s(DefaultScenario(), st);
+  std::vector<std::string> names;
+  for (const auto& c : s.columns()) names.push_back(c.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"mass", "inertia_x", "inertia_y", "inertia_z",
+                                             "drag_coefficient", "max_rotor_speed", "wind_force"}));
+  EXPECT_EQ(s.columns()[5].nominal, 350.0);  // the study's plant section is the nominal truth
+}
+
+TEST(StudyFile, DrawOrderIsCanonicalNotFileOrder) {
+  const Study a = ParseStudy("uncertain:\n  mass: {relative: 0.2}\n  drag_coefficient: {relative: 0.5}\n",
+                             "a.yaml", DefaultScenario());
+  const Study b = ParseStudy("uncertain:\n  drag_coefficient: {relative: 0.5}\n  mass: {relative: 0.2}\n",
+                             "b.yaml", DefaultScenario());
+  const Sampler sa(DefaultScenario(), a), sb(DefaultScenario(), b);
+  for (std::uint64_t i = 0; i < 5; ++i) EXPECT_EQ(sa.Draw(i), sb.Draw(i));
+}
+
+struct BadCase {
+  const char* text;
+  std::vector<std::string> expected_parts;  ///< every one must appear in the message
+};
+
+TEST(StudyFile, BadInputNamesFileLineKeyValueAndReason) {
+  const BadCase cases[] = {
+      {"samplez: 3\n", {"bad.yaml:1", "unknown key 'samplez'", "samples"}},
+      {"samples: 0\n", {"bad.yaml:1", "samples", "'0'", ">= 1"}},
+      {"seed: -4\n", {"bad.yaml:1", "seed", "'-4'"}},
+      {"chunk_size: 1.5\n", {"bad.yaml:1", "chunk_size", "whole number"}},
+      {"controller_model: perfect\n", {"bad.yaml:1", "'perfect'", "nominal, truth"}},
+      {"uncertain:\n  weight: {relative: 0.1}\n",
+       {"bad.yaml:2", "uncertain.weight", "unknown key", "mass"}},
+      {"uncertain:\n  mass: 0.1\n", {"bad.yaml:2", "uncertain.mass", "mapping"}},
+      {"uncertain:\n  mass: {distribution: uniform}\n",
+       {"bad.yaml:2", "uncertain.mass", "missing the spread"}},
+      {"uncertain:\n  mass: {relative: 0.1, absolute: 0.05}\n",
+       {"bad.yaml:2", "uncertain.mass", "either relative or absolute"}},
+      {"uncertain:\n  mass: {distribution: gaussian, relative: 0.1}\n",
+       {"bad.yaml:2", "uncertain.mass.distribution", "'gaussian'", "uniform, normal"}},
+      {"uncertain:\n  mass:\n    relative: -0.1\n",
+       {"bad.yaml:3", "uncertain.mass.relative", "-0.1", ">= 0"}},
+      {"uncertain:\n  mass: {relative: 1.0}\n",
+       {"bad.yaml:2", "uncertain.mass.relative", "mass <= 0", "below 1"}},
+      {"uncertain:\n  mass: {distribution: normal, relative: 0.4}\n",
+       {"bad.yaml:2", "uncertain.mass.relative", "-1.2", "mass <= 0"}},
+      {"uncertain:\n  mass: {relative: 0.1, truncate: 2}\n",
+       {"bad.yaml:2", "uncertain.mass.truncate", "normal only"}},
+      {"uncertain:\n  mass: {distribution: normal, relative: 0.1, truncate: 0}\n",
+       {"bad.yaml:2", "uncertain.mass.truncate", "> 0"}},
+      {"uncertain:\n  mass: {relative: 0.1, per_axis: true}\n",
+       {"bad.yaml:2", "unknown key 'uncertain.mass.per_axis'"}},
+      {"uncertain:\n  wind_force: {relative: 0.1}\n",
+       {"bad.yaml:2", "uncertain.wind_force.relative", "nominal value is 0", "absolute"}},
+      {"uncertain:\n  drag_coefficient: {absolute: 0.001}\n",
+       {"bad.yaml:2", "uncertain.drag_coefficient.absolute", "drag_coefficient < 0"}},
+      {"uncertain:\n  inertia: {relative: [0.1, 0.2, 0.1], per_axis: false}\n",
+       {"bad.yaml:2", "uncertain.inertia.relative", "one spread"}},
+      {"uncertain:\n  inertia: {relative: [0.1, 0.2]}\n",
+       {"bad.yaml:2", "uncertain.inertia.relative", "list of 3"}},
+      {"plant:\n  mass: -1\n", {"bad.yaml:2", "plant.mass", "-1", "mass > 0"}},
+      {"plant:\n  masss: 1\n", {"bad.yaml:2", "unknown key 'plant.masss'"}},
+      {"disturbances:\n  seed: 3\n", {"bad.yaml:2", "disturbances.seed", "--seed"}},
+      {"disturbances:\n  gust_sigma: [0.1, -0.1, 0]\n",
+       {"bad.yaml:2", "disturbances.gust_sigma", "-0.1", ">= 0"}},
+      {"success:\n  max_position: 3\n", {"bad.yaml:2", "unknown key 'success.max_position'",
+                                         "max_position_error"}},
+      {"success:\n  max_position_error: big\n",
+       {"bad.yaml:2", "success.max_position_error", "'big'", "number"}},
+      {"settling:\n  position: 0\n", {"bad.yaml:2", "settling.position", "> 0"}},
+      {"worst:\n  metric: speed\n", {"bad.yaml:2", "worst.metric", "'speed'", "rms_position_error"}},
+      {"worst:\n  count: -1\n", {"bad.yaml:2", "worst.count"}},
+      {"name:\n", {"bad.yaml:", "name has no value"}},  // yaml-cpp marks an empty value at the next line
+      {"uncertain: [mass]\n", {"bad.yaml:1", "uncertain", "mapping"}},
+      {"uncertain:\n  mass: {relative: 0.1\n", {"bad.yaml", "YAML syntax error"}},
+  };
+  for (const BadCase& c : cases) {
+    const std::string msg = ErrorOf(c.text);
+    ASSERT_FALSE(msg.empty()) << "accepted:\n" << c.text;
+    for (const std::string& part : c.expected_parts) {
+      EXPECT_NE(msg.find(part), std::string::npos)
+          << "message '" << msg << "' lacks '" << part << "' for:\n" << c.text;
+    }
+  }
+}
+
+TEST(StudyFile, MissingFileIsAConfigError) {
+  EXPECT_THROW(LoadStudy("/nonexistent/study.yaml", DefaultScenario()), ConfigError);
+}
+
+TEST(StudyFile, NoiseSeedIsExactAsADoubleAndDiffersFromTheSeed) {
+  for (std::uint64_t seed : {0ull, 1ull, 12345ull, ~0ull}) {
+    const std::uint64_t n = NoiseSeed(seed);
+    EXPECT_LT(n, 1ull << 53);
+    EXPECT_EQ(static_cast<std::uint64_t>(static_cast<double>(n)), n);
+    EXPECT_NE(n, seed);
+  }
+  EXPECT_NE(NoiseSeed(1), NoiseSeed(2));
+}
+
+}  // namespace
+}  // namespace ftq::robustness
