@@ -3,55 +3,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "ftq/json_fields.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq {
-namespace {
-
-/// Finds the node a dotted path ("gains.rho11") names, for pointing a Validate() error at its line.
-YAML::Node NodeAt(const YAML::Node& root, const std::string& path) {
-  YAML::Node node;
-  node.reset(root);
-  size_t start = 0;
-  while (start <= path.size()) {
-    const size_t dot = path.find('.', start);
-    std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    const auto bracket = key.find('[');
-    if (bracket != std::string::npos) key = key.substr(0, bracket);
-    if (!node.IsMap()) return YAML::Node();
-    const YAML::Node child = node[key];
-    if (!child.IsDefined()) return YAML::Node();
-    node.reset(child);
-    if (dot == std::string::npos) break;
-    start = dot + 1;
-  }
-  return node;
-}
-
-class JsonWriter {
- public:
-  explicit JsonWriter(nlohmann::json& j) : j_(j) {}
-  void Field(const char* key, double v) { j_[key] = v; }
-  void Field(const char* key, const Vec3& v) { j_[key] = {v[0], v[1], v[2]}; }
-  void Field(const char* key, bool v) { j_[key] = v; }
-  void Field(const char* key, const std::string& v) { j_[key] = v; }
-  template <class E, size_t N>
-  void Enum(const char* key, E v, const std::array<const char*, N>& names) {
-    j_[key] = names[static_cast<size_t>(v)];
-  }
-  template <class F>
-  void Section(const char* key, F&& visit) {
-    nlohmann::json child = nlohmann::json::object();
-    JsonWriter w(child);
-    visit(w);
-    j_[key] = child;
-  }
-
- private:
-  nlohmann::json& j_;
-};
-
-}  // namespace
 
 Scenario DefaultScenario() { return Scenario{}; }
 
@@ -75,12 +30,7 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   if (path.empty()) return ParseScenario("", "(built-in paper scenario)", overrides);
-  YamlSource src{path, {}};
-  std::ifstream probe(path);
-  if (!probe) throw ConfigError(path, "", "cannot open scenario file");
-  std::stringstream ss;
-  ss << probe.rdbuf();
-  return ParseScenario(ss.str(), path, overrides);
+  return ParseScenario(ReadTextFile(path), path, overrides);
 }
 
 std::string ScenarioToYaml(const Scenario& s) {

@@ -34,13 +34,7 @@ YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
   }
 }
 
-YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", "cannot open file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return LoadYamlText(ss.str(), path);
-}
+YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlText(ReadTextFile(path), path); }
 
 void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source) {
   const auto eq = assignment.find('=');
@@ -164,22 +158,58 @@ void CheckKeys(const YAML::Node& map, const std::string& path, const std::vector
   }
 }
 
-YamlReader::YamlReader(const YAML::Node& map, std::string prefix, const YamlSource& src)
-    : map_(map), prefix_(std::move(prefix)), src_(src) {}
+std::string JoinKey(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
 
-std::optional<YAML::Node> YamlReader::Child(const char* key) const {
-  if (!map_.IsDefined() || !map_.IsMap()) return std::nullopt;
-  const YAML::Node n = static_cast<const YAML::Node&>(map_)[key];
+std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
+                                  const std::string& path, const YamlSource& src) {
+  if (!map.IsDefined() || !map.IsMap()) return std::nullopt;
+  const YAML::Node n = map[key];
   if (!n.IsDefined()) return std::nullopt;
   if (n.IsNull()) {
     // yaml-cpp marks an empty value at the next line; point at the key instead
     YAML::Node at = n;
-    for (const auto& kv : map_) {
+    for (const auto& kv : map) {
       if (kv.first.Scalar() == key) at = kv.first;
     }
-    src_.Fail(at, Path(key), Path(key) + " has no value");
+    src.Fail(at, path, path + " has no value");
   }
   return n;
+}
+
+YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) {
+  YAML::Node node;
+  node.reset(root);
+  size_t start = 0;
+  while (start <= dotted.size()) {
+    const size_t dot = dotted.find('.', start);
+    std::string key = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const auto bracket = key.find('[');
+    if (bracket != std::string::npos) key = key.substr(0, bracket);
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node child = static_cast<const YAML::Node&>(node)[key];
+    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node.reset(child);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return node;
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, "", "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+YamlReader::YamlReader(const YAML::Node& map, std::string prefix, const YamlSource& src)
+    : map_(map), prefix_(std::move(prefix)), src_(src) {}
+
+std::optional<YAML::Node> YamlReader::Child(const char* key) const {
+  return ChildOf(map_, key, Path(key), src_);
 }
 
 void YamlReader::Field(const char* key, double& v) {

@@ -67,6 +67,21 @@ E ReadEnum(const YAML::Node& n, const std::string& path, const YamlSource& src,
   src.Fail(n, path, path + " = '" + s + "': not one of " + list);
 }
 
+/// "prefix.key", or "key" when prefix is empty.
+std::string JoinKey(const std::string& prefix, const std::string& key);
+
+/// The value under `key` of a mapping, or nothing when the key is absent. A key present without a
+/// value is an error pointing at the key's line. `path` is the dotted name used in messages.
+std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
+                                  const std::string& path, const YamlSource& src);
+
+/// The node a dotted path ("gains.rho11", "a.b[2]" reads "a.b") names in a tree, or an undefined
+/// node: for pointing a Validate() error (FieldError::path) at its line.
+YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted);
+
+/// Whole file as text; throws ConfigError "path: cannot open file".
+std::string ReadTextFile(const std::string& path);
+
 /// Fails on the first key of `map` that is not in `known` (with the list of known keys).
 void CheckKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& known,
                const YamlSource& src);
