@@ -1,0 +1,187 @@
+// Monte-Carlo driver: verdicts, determinism for a seed, equality across thread counts, replay of one
+// sample alone, summary counts.
+#include <gtest/gtest.h>
+
+#include "ftq/scenario_io.h"
+#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/report.h"
+
+namespace ftq::verify {
+namespace {
+
+Scenario Regulation(double t_end) {
+  Scenario s = DefaultScenario();
+  s.trajectory.type = TrajectoryType::kSetpoint;
+  s.simulation.t_end = t_end;
+  return s;
+}
+
+VerifyOptions SmallOptions(long long samples) {
+  VerifyOptions o;
+  o.samples = samples;
+  o.seed = 5;
+  o.chunk = 8;  // several chunks even in a small run
+  o.falsification.starts = 0;
+  o.lyapunov.runs = 0;
+  return o;
+}
+
+InstanceResult FakeRun(bool pos_settled, double t_pos, bool att_settled, double t_att) {
+  InstanceResult r;
+  r.metrics.position_settled = pos_settled;
+  r.metrics.settling_time_position = t_pos;
+  r.metrics.attitude_settled = att_settled;
+  r.metrics.settling_time_attitude = t_att;
+  return r;
+}
+
+TEST(Classify, VerdictsAgainstTmax) {
+  // μ = 5/3, ν = 3/5: T_max = 54.23 s for both subsystems; horizon 100 s ≥ T_max.
+  Scenario s = Regulation(100.0);
+  s.gains.mu = 5.0 / 3.0;
+  s.gains.nu = 0.6;
+  const VerifyProblem p = VerifyProblem::Make(s, SmallOptions(1));
+  ASSERT_NEAR(p.bounds.position.T_max, 54.231, 1e-3);
+  const OffsetVector zero{};
+
+  SampleOutcome o = Classify(p, FakeRun(true, 3.0, true, 1.5), zero, 0);
+  EXPECT_EQ(o.status, SampleStatus::kSettled);
+  EXPECT_EQ(o.verdict, Verdict::kHolds);
+  EXPECT_EQ(o.score, 3.0);
+
+  o = Classify(p, FakeRun(true, 60.0, true, 1.0), zero, 1);  // settled after T_max
+  EXPECT_EQ(o.position.verdict, Verdict::kViolation);
+  EXPECT_EQ(o.verdict, Verdict::kViolation);
+
+  o = Classify(p, FakeRun(false, 0.0, true, 1.0), zero, 2);  // never settles although h ≥ T_max
+  EXPECT_EQ(o.status, SampleStatus::kNotSettled);
+  EXPECT_EQ(o.verdict, Verdict::kViolation);
+  EXPECT_EQ(o.score, p.horizon + 1.0);
+
+  InstanceResult div = FakeRun(false, 0.0, false, 0.0);
+  div.status = Status::kDiverged;
+  div.diverged_at = 25.0;
+  div.cause = DivergenceCause::kAttitudeLimit;
+  o = Classify(p, div, zero, 3);
+  EXPECT_EQ(o.status, SampleStatus::kDiverged);
+  EXPECT_EQ(o.verdict, Verdict::kViolation);
+  EXPECT_GT(o.score, p.horizon + 3.0);
+  VerifyProblem lenient = p;
+  lenient.options.statistics.diverged_is_violation = false;
+  EXPECT_EQ(Classify(lenient, div, zero, 3).verdict, Verdict::kInconclusive);
+
+  // Horizon shorter than T_max: a run that does not settle decides nothing.
+  const VerifyProblem short_p = VerifyProblem::Make(Regulation(20.0), SmallOptions(1));
+  o = Classify(short_p, FakeRun(false, 0.0, true, 1.0), zero, 4);
+  EXPECT_EQ(o.verdict, Verdict::kInconclusive);
+  o = Classify(short_p, FakeRun(true, 2.0, true, 19.0), zero, 5);
+  EXPECT_EQ(o.verdict, Verdict::kHolds);  // 19 s ≪ T_max = 4389 s
+}
+
+TEST(Classify, SettlingTimesAreRelativeToTStart) {
+  Scenario s = Regulation(12.0);
+  s.simulation.t_start = 2.0;
+  const VerifyProblem p = VerifyProblem::Make(s, SmallOptions(1));
+  const SampleOutcome o = Classify(p, FakeRun(true, 5.0, true, 2.0), OffsetVector{}, 0);
+  EXPECT_EQ(o.position.settling_time, 3.0);
+  EXPECT_EQ(o.attitude.settling_time, 0.0);
+}
+
+TEST(MonteCarlo, DeterministicForASeedAndAcrossThreadCounts) {
+  VerifyOptions o = SmallOptions(24);
+  o.sampling.position = {0.5, 0.5, 0.5};
+  o.threads = 1;
+  const VerifyProblem p1 = VerifyProblem::Make(Regulation(2.0), o);
+  const std::vector<SampleOutcome> a = RunMonteCarlo(p1);
+  o.threads = 2;
+  o.chunk = 24;  // and the chunking does not matter either
+  const VerifyProblem p2 = VerifyProblem::Make(Regulation(2.0), o);
+  const std::vector<SampleOutcome> b = RunMonteCarlo(p2);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].index, static_cast<long long>(i));
+    EXPECT_EQ(a[i].offsets, b[i].offsets);
+    EXPECT_EQ(a[i].status, b[i].status);
+    EXPECT_EQ(a[i].position.settling_time, b[i].position.settling_time);
+    EXPECT_EQ(a[i].attitude.settling_time, b[i].attitude.settling_time);
+    EXPECT_EQ(a[i].score, b[i].score);  // bit-identical
+  }
+  // A different seed changes the samples.
+  o.seed = 6;
+  const std::vector<SampleOutcome> c = RunMonteCarlo(VerifyProblem::Make(Regulation(2.0), o));
+  EXPECT_NE(c[0].offsets, a[0].offsets);
+}
+
+// Any sample replays alone: its offsets, simulated by themselves, give the same outcome; and the
+// replay scenario puts the same initial state into a plain scenario.
+TEST(MonteCarlo, SampleReplaysAlone) {
+  VerifyOptions o = SmallOptions(12);
+  const VerifyProblem p = VerifyProblem::Make(Regulation(2.0), o);
+  const std::vector<SampleOutcome> all = RunMonteCarlo(p);
+  const SampleOutcome& target = all[7];
+  const OffsetVector again = SampleOffsets(o.sampling, 5, 7);
+  EXPECT_EQ(again, target.offsets);
+  const SampleOutcome alone = EvaluateOffsets(p, {again}, 1)[0];
+  EXPECT_EQ(alone.score, target.score);
+  EXPECT_EQ(alone.status, target.status);
+  const Scenario replay = ReplayScenario(p, target.offsets);
+  const BatchProblem pb = ProblemFromScenario(replay, false);
+  BatchProblem with_tol = pb;
+  with_tol.settling.position = o.settling.position;
+  with_tol.settling.attitude = o.settling.attitude;
+  const InstanceResult r = SimulateBatch(with_tol).instances[0];
+  EXPECT_EQ(Classify(p, r, target.offsets, 7).score, target.score);
+  // The --set form round-trips the initial state through text.
+  const Scenario from_text = ParseScenario("trajectory: {type: setpoint}\nsimulation: {t_end: 2}\n", "r.yaml",
+                                           ReplayOverrides(p, target.offsets));
+  EXPECT_EQ(from_text.initial.position, replay.initial.position);
+  EXPECT_EQ(from_text.initial.body_rates, replay.initial.body_rates);
+}
+
+TEST(MonteCarlo, SummaryCountsAndBounds) {
+  const VerifyProblem p = VerifyProblem::Make(Regulation(2.0), SmallOptions(1));
+  std::vector<SampleOutcome> outs;
+  auto add = [&](SampleStatus st, Verdict v, double score) {
+    SampleOutcome o;
+    o.index = static_cast<long long>(outs.size());
+    o.status = st;
+    o.verdict = v;
+    o.score = score;
+    o.position.settled = o.attitude.settled = st == SampleStatus::kSettled;
+    o.position.settling_time = score;
+    o.attitude.settling_time = score / 2;
+    outs.push_back(o);
+  };
+  add(SampleStatus::kSettled, Verdict::kHolds, 1.0);
+  add(SampleStatus::kSettled, Verdict::kHolds, 2.0);
+  add(SampleStatus::kNotSettled, Verdict::kInconclusive, 3.0);
+  add(SampleStatus::kDiverged, Verdict::kViolation, 6.0);
+  outs[3].cause = DivergenceCause::kAttitudeLimit;
+  const VerifySummary s = Summarize(p, outs);
+  EXPECT_EQ(s.samples, 4);
+  EXPECT_EQ(s.settled, 2);
+  EXPECT_EQ(s.not_settled, 1);
+  EXPECT_EQ(s.diverged, 1);
+  EXPECT_EQ(s.violations, 1);
+  EXPECT_EQ(s.inconclusive, 1);
+  EXPECT_EQ(s.settling.count, 2);
+  EXPECT_EQ(s.settling.max, 2.0);
+  EXPECT_EQ(s.worst, 3);
+  EXPECT_EQ(s.divergence_causes.at("attitude_limit"), 1);
+  EXPECT_DOUBLE_EQ(s.violation_upper_bound, ClopperPearsonUpper(1, 3, 0.95));
+  EXPECT_DOUBLE_EQ(s.violation_upper_bound_conservative, ClopperPearsonUpper(2, 4, 0.95));
+}
+
+TEST(VerifyProblem, RejectsSamplesBeyondTheDivergenceAngle) {
+  VerifyOptions o = SmallOptions(1);
+  o.sampling.attitude = {1.6, 0.1, 0.1};  // 1.6 rad = 91.7 deg > 89 deg
+  try {
+    VerifyProblem::Make(Regulation(2.0), o);
+    FAIL();
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.path(), "sampling.attitude");
+  }
+}
+
+}  // namespace
+}  // namespace ftq::verify

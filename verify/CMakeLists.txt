@@ -1,0 +1,21 @@
+# ftq::verify — T_max of Lemma 4 as a report, Monte-Carlo settling times, statistics with a
+# Clopper–Pearson bound, NLopt falsification and the Lyapunov check with a Ceres RBF fit.
+# Depends on ftq::core only (plus NLopt, Ceres and Boost headers); knows nothing of the command line.
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(Boost REQUIRED)
+
+add_library(ftq_verify
+  src/bound_report.cc
+  src/sampling.cc
+  src/settling.cc
+  src/statistics.cc
+  src/verify_options.cc
+  src/monte_carlo.cc
+  src/falsify.cc
+  src/lyapunov.cc
+  src/report.cc
+)
+add_library(ftq::verify ALIAS ftq_verify)
+target_include_directories(ftq_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ftq_verify PUBLIC ftq::core PRIVATE NLopt::nlopt Ceres::ceres Boost::headers)

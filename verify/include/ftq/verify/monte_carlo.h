@@ -1,0 +1,115 @@
+// Monte-Carlo verification of the fixed-time claim (issue 5, items 3 and 4).
+//
+// Every sample is the scenario with its initial plant state offset by SampleOffsets(seed, index),
+// simulated on the batched path (SimulateBatch) in chunks; the core measures the settling times of
+// SPEC §6 on the fly at every RK4 step (BatchProblem::settling), so nothing is recorded.
+//
+// Per subsystem s ∈ {position (ξ1, λ gains), attitude (Z1, ρ gains)} with T_s = T_max of Lemma 4 and
+// the horizon h = t_end − t_start, a sample's verdict is
+//   settled, t_s ≤ T_s                 → holds
+//   settled, t_s > T_s                 → violation
+//   not settled, h ≥ T_s               → violation (it should have settled within the horizon)
+//   not settled, h < T_s               → inconclusive (the horizon cannot decide)
+//   diverged                           → violation (or inconclusive with diverged_is_violation off)
+// and the sample's verdict is a violation if either subsystem's is, else inconclusive if either
+// subsystem's is, else holds. Settling times are relative to t_start.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ftq/fixed_time_bound.h"
+#include "ftq/params.h"
+#include "ftq/simulate.h"
+#include "ftq/verify/sampling.h"
+#include "ftq/verify/statistics.h"
+#include "ftq/verify/verify_options.h"
+
+namespace ftq::verify {
+
+enum class SampleStatus { kSettled, kNotSettled, kDiverged };
+enum class Verdict { kHolds, kViolation, kInconclusive };
+const char* StatusName(SampleStatus s);   ///< "settled", "not_settled", "diverged"
+const char* VerdictName(Verdict v);       ///< "holds", "violation", "inconclusive"
+
+struct SubsystemOutcome {
+  bool settled = false;
+  double settling_time = 0.0;  ///< t_s − t_start [s], meaningful when settled
+  Verdict verdict = Verdict::kHolds;
+};
+
+struct SampleOutcome {
+  long long index = 0;
+  int shell = -1;                      ///< shell of the sample, −1 in box mode
+  OffsetVector offsets{};              ///< Δ = (Δp, Δv, ΔΘ, ΔΩ) added to the scenario's initial state
+  double initial_position_error = 0;  ///< ‖ξ1(t_start)‖ = ‖p(0) − p_d(t_start)‖ [m]
+  SampleStatus status = SampleStatus::kSettled;
+  double diverged_at = 0.0;            ///< [s] absolute, when diverged
+  DivergenceCause cause = DivergenceCause::kNone;
+  double cause_value = 0.0;
+  SubsystemOutcome position, attitude;
+  Verdict verdict = Verdict::kHolds;
+  /// Badness, larger is worse, finite: settled → max(t_s,pos, t_s,att) ∈ [0, h];
+  /// not settled → h + (number of unsettled subsystems) ∈ [h + 1, h + 2];
+  /// diverged → h + 3 + (t_end − t_div)/h ∈ [h + 3, h + 4] (earlier is worse).
+  /// The worst sample maximises it, and so does the falsifier.
+  double score = 0.0;
+};
+
+/// What every sample shares: the scenario, the options, T_max of both subsystems.
+struct VerifyProblem {
+  Scenario scenario;
+  VerifyOptions options;
+  FixedTimeBounds bounds;
+  double horizon = 0.0;  ///< t_end − t_start [s]
+  /// Validates both, computes the bounds; throws FieldError (options or scenario paths) when a
+  /// sample could start beyond the divergence angle.
+  static VerifyProblem Make(const Scenario& scenario, const VerifyOptions& options);
+};
+
+/// The scenario's instance with the initial state offset by Δ.
+Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets);
+/// One batch of instances (no recording) with the settling tolerances of the options.
+BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets);
+/// Status, settling times, verdicts and score of one simulated run.
+SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const OffsetVector& offsets,
+                       long long index);
+/// Simulates offsets on the batched path and classifies them (indices are −1 − position).
+std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
+                                           int threads);
+
+using ProgressFn = std::function<void(long long done, long long total)>;
+/// Samples 0..N−1, in chunks of options.chunk; identical for any thread count.
+std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressFn& progress = {});
+
+struct SubsystemSummary {
+  double T_max = 0.0;
+  long long settled = 0, not_settled = 0, violations = 0, inconclusive = 0;
+  TimeStats settling;  ///< over the samples whose subsystem settled
+};
+
+struct VerifySummary {
+  long long samples = 0;
+  long long settled = 0;      ///< both subsystems settled
+  long long not_settled = 0;  ///< ran to t_end, some subsystem not settled
+  long long diverged = 0;
+  long long holds = 0, violations = 0, inconclusive = 0;
+  TimeStats settling;  ///< max(t_s,pos, t_s,att) over the settled samples
+  SubsystemSummary position, attitude;
+  double confidence = 0.95;
+  /// Clopper–Pearson upper bound on P(violation) over the conclusive samples (n = samples −
+  /// inconclusive, k = violations); and conservatively with every inconclusive sample counted as a
+  /// violation (n = samples, k = violations + inconclusive).
+  double violation_upper_bound = 1.0, violation_upper_bound_conservative = 1.0;
+  double epsilon = 0.01;
+  long long samples_needed = 0;  ///< zero-violation samples that certify P ≤ ε at the confidence
+  long long worst = -1;          ///< position in the outcome list of the largest score
+  std::map<std::string, long long> divergence_causes;  ///< CauseName → count
+};
+VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes);
+
+}  // namespace ftq::verify

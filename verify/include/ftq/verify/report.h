@@ -1,0 +1,36 @@
+// report.json of `ftquad verify` (fields documented in docs/verify-reference.md) and the pieces
+// that replay a sample exactly.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "ftq/verify/falsify.h"
+#include "ftq/verify/lyapunov.h"
+#include "ftq/verify/monte_carlo.h"
+
+namespace ftq::verify {
+
+/// The scenario whose initial state is that of the sample: `ftquad simulate --scenario` on its YAML
+/// (ScenarioToYaml writes 17 significant digits) reproduces the run bit for bit.
+Scenario ReplayScenario(const VerifyProblem& p, const OffsetVector& offsets);
+/// "initial.position=[..]" and the like: the same replay as --set overrides of the scenario file.
+std::vector<std::string> ReplayOverrides(const VerifyProblem& p, const OffsetVector& offsets);
+
+/// One sample: index, shell, offsets, initial state, status, settling times, verdicts, score.
+nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o);
+nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationResult& f);
+
+struct Timing {
+  double monte_carlo_s = 0, falsification_s = 0, lyapunov_s = 0;
+  int threads = 0;
+};
+
+/// The whole report; `falsification` and `lyapunov` may be null (not run).
+nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
+                            const VerifySummary& s, const FalsificationResult* falsification,
+                            const LyapunovReport* lyapunov, const Timing& timing);
+
+}  // namespace ftq::verify

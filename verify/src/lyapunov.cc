@@ -1,0 +1,479 @@
+#include "ftq/verify/lyapunov.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "ftq/trajectory.h"
+#include "ftq/verify/settling.h"
+
+namespace ftq::verify {
+namespace {
+
+constexpr int kNodes = 25;  // 5 × 5 centres of core's RBF grid
+
+double Norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+double NormSq(const Vec3& v) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; }
+
+/// s_k(X) = exp(−‖X − c_k‖²/η²), in the node order of ReferenceMath::RbfNormSq.
+std::array<double, kNodes> Basis(double e1, double e2) {
+  std::array<double, kNodes> s{};
+  int n = 0;
+  for (double ca : kRbfCenters) {
+    for (double cb : kRbfCenters) {
+      const double d1 = e1 - ca, d2 = e2 - cb;
+      s[n++] = std::exp(-(d1 * d1 + d2 * d2) / kRbfWidthSq);
+    }
+  }
+  return s;
+}
+
+DesiredT<double> DesiredAt(const TrajectorySpec& spec, double t) {
+  const Desired d = EvaluateTrajectory(spec, t);
+  DesiredT<double> out{};
+  for (int i = 0; i < 3; ++i) {
+    out.p[i] = d.p[i];
+    out.v[i] = d.v[i];
+  }
+  out.yaw = d.yaw;
+  return out;
+}
+
+/// One closed-loop right-hand side, as simulate.cc's Rhs with continuous control.
+void ClosedLoopRhs(const KernelParams<double>& k, const double* x, const DesiredT<double>& d, double* dx,
+                   ControlOutput<double>& out) {
+  const AttitudeTrig<double> tr(x + kAtt);
+  EvaluateController<ReferenceMath>(k, x, tr, d, dx, out);
+  double applied[4];
+  EvaluatePlant(k, x, tr, out.u, dx, applied);
+}
+
+/// ‖S(X)‖² W-residual: r = S(X)·W − f, ∂r/∂W = S(X).
+class RbfResidual final : public ceres::SizedCostFunction<1, kNodes> {
+ public:
+  RbfResidual(double e1, double e2, double f) : s_(Basis(e1, e2)), f_(f) {}
+  bool Evaluate(double const* const* w, double* r, double** jac) const override {
+    double sum = -f_;
+    for (int n = 0; n < kNodes; ++n) sum += s_[n] * w[0][n];
+    r[0] = sum;
+    if (jac != nullptr && jac[0] != nullptr) {
+      for (int n = 0; n < kNodes; ++n) jac[0][n] = s_[n];
+    }
+    return true;
+  }
+
+ private:
+  std::array<double, kNodes> s_;
+  double f_;
+};
+
+/// √(λN) W: the ridge term that picks the small-norm solution where the data leave nodes unseen.
+class RidgeResidual final : public ceres::SizedCostFunction<kNodes, kNodes> {
+ public:
+  explicit RidgeResidual(double scale) : scale_(scale) {}
+  bool Evaluate(double const* const* w, double* r, double** jac) const override {
+    for (int n = 0; n < kNodes; ++n) r[n] = scale_ * w[0][n];
+    if (jac != nullptr && jac[0] != nullptr) {
+      for (int i = 0; i < kNodes * kNodes; ++i) jac[0][i] = 0.0;
+      for (int n = 0; n < kNodes; ++n) jac[0][n * kNodes + n] = scale_;
+    }
+    return true;
+  }
+
+ private:
+  double scale_;
+};
+
+bool Inside(double e1, double e2, double radius) { return std::fabs(e1) <= radius && std::fabs(e2) <= radius; }
+
+/// V of one instant: tracking part, and the full V2 of (38) with θ̃ = θ − θ̂ weighted by 1/β.
+double LyapunovValue(const SubsystemSeries& s, size_t k, bool full, const Vec3& theta, const Vec3& beta) {
+  double v = 0.5 * NormSq(s.e1[k]) + 0.5 * NormSq(s.e2[k]);
+  if (full) {
+    for (int j = 0; j < 3; ++j) {
+      const double tt = theta[j] - s.estimate[k][j];
+      v += 0.5 * tt * tt / beta[j];
+    }
+  }
+  return v;
+}
+
+nlohmann::json DecayToJson(const DecayCheck& c) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (size_t i = 0; i < c.run_samples.size(); ++i) {
+    runs.push_back({{"sample", c.run_samples[i]},
+                    {"reached_residual_set", static_cast<bool>(c.run_reached[i])},
+                    {"time_in_residual_set",
+                     c.run_reached[i] ? nlohmann::json(c.run_time_in_set[i]) : nlohmann::json(nullptr)}});
+  }
+  nlohmann::json worst = nullptr;
+  if (c.outside_residual > 0) {
+    worst = {{"sample", c.worst_sample}, {"t", c.worst_t},         {"V", c.worst_v},
+             {"Vdot", c.worst_vdot},     {"bound", c.worst_bound}, {"excess", c.worst_excess}};
+  }
+  return {{"points", c.points},
+          {"points_in_fit_region", c.points_in_region},
+          {"outside_residual_set", c.outside_residual},
+          {"violations", c.violations},
+          {"violations_in_fit_region", c.violations_in_region},
+          {"violations_without_C", c.violations_without_c},
+          {"worst", worst},
+          {"runs", runs}};
+}
+
+}  // namespace
+
+DecayCheck CheckDecay(const std::vector<const SubsystemSeries*>& series,
+                      const std::vector<long long>& samples, const DecaySpec& spec) {
+  const SubsystemBound& b = spec.bound;
+  const double radius = spec.residual_radius;
+  DecayCheck c;
+  bool have_worst = false;
+  for (size_t r = 0; r < series.size(); ++r) {
+    const SubsystemSeries& s = *series[r];
+    const size_t n = s.t.size();
+    std::vector<double> v(n);
+    for (size_t k = 0; k < n; ++k) v[k] = LyapunovValue(s, k, spec.full, spec.theta, spec.beta);
+    for (size_t k = 1; k + 1 < n; ++k) {
+      ++c.points;
+      bool in_region = true;
+      for (int j = 0; j < 3; ++j) in_region = in_region && Inside(s.e1[k][j], s.e2[k][j], spec.fit_radius);
+      c.points_in_region += in_region;
+      if (!(v[k] > radius)) continue;
+      ++c.outside_residual;
+      const double vdot = (v[k + 1] - v[k - 1]) / (s.t[k + 1] - s.t[k - 1]);
+      const double decay = -b.rho_h_tilde * std::pow(v[k], spec.mu) - b.rho_l * std::pow(v[k], spec.nu);
+      const double bound = decay + spec.C;
+      if (vdot > bound) {
+        ++c.violations;
+        c.violations_in_region += in_region;
+      }
+      if (vdot > decay) ++c.violations_without_c;
+      const double excess = vdot - bound;
+      if (!have_worst || excess > c.worst_excess) {
+        have_worst = true;
+        c.worst_excess = excess;
+        c.worst_sample = samples[r];
+        c.worst_t = s.t[k] - spec.t_start;
+        c.worst_v = v[k];
+        c.worst_vdot = vdot;
+        c.worst_bound = bound;
+      }
+    }
+    const SettlingResult in_set = SettlingFromSamples(s.t, v, radius);
+    c.run_samples.push_back(samples[r]);
+    c.run_reached.push_back(in_set.settled);
+    c.run_time_in_set.push_back(in_set.settled ? in_set.time - spec.t_start : 0.0);
+  }
+  return c;
+}
+
+Vec3 PositionXi2(const KernelParams<double>& k, const Vec3& xi1, const Vec3& v, const Vec3& vd) {
+  const double norm = Norm(xi1);
+  const bool norm_switching = IsSet(k.norm_switching);
+  Vec3 xi2{};
+  for (int i = 0; i < 3; ++i) {
+    double s_mu, s_nu;
+    ReferenceMath::SigPair(xi1[i], k.exp_mu, k.exp_nu, s_mu, s_nu);
+    const double region = norm_switching ? norm : std::fabs(xi1[i]);
+    const double a_term =
+        SwitchedTerm(xi1[i], s_nu, k.lambda12[i], k.pos_beta1[i], k.pos_beta2[i], region < k.eps2);
+    const double alpha2 = -k.lambda11[i] * s_mu + a_term + vd[i];  // eq. (42)
+    xi2[i] = v[i] - alpha2;
+  }
+  return xi2;
+}
+
+Vec3 AttitudeZ2(const KernelParams<double>& k, const Vec3& att, const Vec3& rate, const Vec3& z1,
+                const Vec3& zeta2) {
+  const AttitudeTrig<double> tr(att.data());
+  const double q_s_r_c = rate[1] * tr.sphi + rate[2] * tr.cphi;
+  const double f1[3] = {tr.ttheta * q_s_r_c, -rate[2] * tr.sphi, tr.sphi / tr.ctheta * rate[1]};  // F1, eq. (4)
+  const double lambda1_inv[3] = {1.0, 1.0 / tr.cphi, tr.ctheta / tr.cphi};  // Λ1⁻¹
+  const double norm = Norm(z1);
+  const bool norm_switching = IsSet(k.norm_switching);
+  Vec3 z2{};
+  for (int j = 0; j < 3; ++j) {
+    double s_mu, s_nu;
+    ReferenceMath::SigPair(z1[j], k.exp_mu, k.exp_nu, s_mu, s_nu);
+    const double region = norm_switching ? norm : std::fabs(z1[j]);
+    const double a_term =
+        SwitchedTerm(z1[j], s_nu, k.rho12[j], k.att_beta1[j], k.att_beta2[j], region < k.eps1);
+    // eq. (18): α1 = −ρ11 sig^(2μ−1)(Z1) + A1 − Λ1⁻¹F1 + Λ1⁻¹Θ̇_d, Θ̇_d := ζ2
+    const double alpha1 = -k.rho11[j] * s_mu + a_term - lambda1_inv[j] * f1[j] + lambda1_inv[j] * zeta2[j];
+    z2[j] = rate[j] - alpha1;
+  }
+  return z2;
+}
+
+RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, const SimOptions& sim,
+                              const Recording& rec, const InstanceResult& result) {
+  if (sim.record_every() != 1) {
+    throw std::invalid_argument("Reconstruct needs a recording at every step (record_interval = dt)");
+  }
+  if (ControlEvery(in.controller, sim) != 1) {
+    throw std::invalid_argument("Reconstruct supports continuous control only (control_rate = 0)");
+  }
+  const KernelParams<double> k = MakeKernelParams(in.plant, in.gains, in.controller, in.model());
+  const PlantParams& model = in.model();
+  RunReconstruction out;
+  out.complete = !result.diverged();
+  const auto& rows = rec.rows;
+  const size_t n = rows.size();
+  if (n == 0) return out;
+
+  double c[12];  // ϑ̂, θ̂, ζ1, ζ2: the controller part of the 24-state
+  for (int i = 0; i < 3; ++i) {
+    c[i] = in.initial.vartheta_hat[i];
+    c[3 + i] = in.initial.theta_hat[i];
+  }
+  auto full_state = [&](const RecordRow& row, const double* ctrl, double* x) {
+    for (int i = 0; i < 12; ++i) x[i] = row[1 + i];
+    for (int i = 0; i < 12; ++i) x[12 + i] = ctrl[i];
+  };
+  double x[kStateSize], dx[kStateSize];
+  ControlOutput<double> o;
+  {  // command filter starts at the first command (as the driver does)
+    for (int i = 6; i < 12; ++i) c[i] = 0.0;
+    full_state(rows[0], c, x);
+    ClosedLoopRhs(k, x, DesiredAt(traj, rows[0][0]), dx, o);
+    for (int j = 0; j < 3; ++j) c[6 + j] = o.att_d[j];
+  }
+  SubsystemSeries& ps = out.position;
+  SubsystemSeries& as = out.attitude;
+  for (SubsystemSeries* s : {&ps, &as}) {
+    s->t.resize(n);
+    s->e1.resize(n);
+    s->e2.resize(n);
+    s->estimate.resize(n);
+    s->unknown.assign(n, Vec3{0.0, 0.0, 0.0});
+  }
+  for (size_t r = 0; r < n; ++r) {
+    const RecordRow& row = rows[r];
+    const double t = row[0];
+    const DesiredT<double> d = DesiredAt(traj, t);
+    full_state(row, c, x);
+    ClosedLoopRhs(k, x, d, dx, o);
+    for (int j = 0; j < 3; ++j) {
+      out.desired_attitude_error = std::max(out.desired_attitude_error, std::fabs(o.att_d[j] - row[16 + j]));
+    }
+    const Vec3 xi1{o.xi1[0], o.xi1[1], o.xi1[2]};
+    const Vec3 z1{o.z1[0], o.z1[1], o.z1[2]};
+    ps.t[r] = as.t[r] = t;
+    ps.e1[r] = xi1;
+    ps.e2[r] = PositionXi2(k, xi1, {row[4], row[5], row[6]}, {d.v[0], d.v[1], d.v[2]});
+    ps.estimate[r] = {c[0], c[1], c[2]};
+    as.e1[r] = z1;
+    as.e2[r] = AttitudeZ2(k, {row[7], row[8], row[9]}, {row[10], row[11], row[12]}, z1, {c[9], c[10], c[11]});
+    as.estimate[r] = {c[3], c[4], c[5]};
+    if (r + 1 == n) break;
+    // One RK4 step of the closed loop from the recorded plant state; keep the controller part.
+    const double h = rows[r + 1][0] - t;
+    double k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], xs[kStateSize];
+    for (int i = 0; i < kStateSize; ++i) k1[i] = dx[i];
+    const DesiredT<double> d_half = DesiredAt(traj, t + 0.5 * h);
+    for (int i = 0; i < kStateSize; ++i) xs[i] = x[i] + 0.5 * h * k1[i];
+    ClosedLoopRhs(k, xs, d_half, k2, o);
+    for (int i = 0; i < kStateSize; ++i) xs[i] = x[i] + 0.5 * h * k2[i];
+    ClosedLoopRhs(k, xs, d_half, k3, o);
+    for (int i = 0; i < kStateSize; ++i) xs[i] = x[i] + h * k3[i];
+    ClosedLoopRhs(k, xs, DesiredAt(traj, rows[r + 1][0]), k4, o);
+    for (int i = 0; i < 12; ++i) {
+      const int s = 12 + i;
+      c[i] = x[s] + h / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
+    }
+  }
+  for (int i = 0; i < 12; ++i) {
+    out.controller_state_error = std::max(out.controller_state_error, std::fabs(c[i] - result.final_state[12 + i]));
+  }
+  // Unknown functions by central differences (interior instants).
+  for (size_t r = 1; r + 1 < n; ++r) {
+    const RecordRow& row = rows[r];
+    const double inv_2h = 1.0 / (rows[r + 1][0] - rows[r - 1][0]);
+    const AttitudeTrig<double> tr(&row[7]);
+    const double re3[3] = {tr.cphi * tr.stheta * tr.cpsi + tr.sphi * tr.spsi,
+                           tr.cphi * tr.stheta * tr.spsi - tr.sphi * tr.cpsi, tr.cphi * tr.ctheta};
+    for (int j = 0; j < 3; ++j) {
+      // eq. (26): U(X) = S1F2 + Bτ − α̇1 = ż2 − S̃1 U, with S̃1 = J⁻¹ of the controller's model
+      as.unknown[r][j] = (as.e2[r + 1][j] - as.e2[r - 1][j]) * inv_2h - row[20 + j] / model.inertia[j];
+      // position analogue: Λ2F_uc − α̇2 = ξ̇2 − Ũ, Ũ of eq. (2) at the actual attitude
+      const double u_tilde = row[19] / model.mass * re3[j] - (j == 2 ? in.plant.gravity : 0.0);
+      ps.unknown[r][j] = (ps.e2[r + 1][j] - ps.e2[r - 1][j]) * inv_2h - u_tilde;
+    }
+  }
+  return out;
+}
+
+RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const LyapunovOptions& o) {
+  RbfFit fit;
+  double sum_sq = 0.0;
+  long long n_res = 0;
+  double worst_cost = -1.0;
+  for (int j = 0; j < 3; ++j) {
+    ceres::Problem::Options problem_options;
+    ceres::Problem problem(problem_options);
+    double* w = fit.weights[j].data();
+    problem.AddParameterBlock(w, kNodes);
+    long long used = 0;
+    for (const SubsystemSeries* s : series) {
+      const size_t n = s->t.size();
+      for (size_t k = 1; k + 1 < n; k += static_cast<size_t>(o.fit_stride)) {
+        const double e1 = s->e1[k][j], e2 = s->e2[k][j];
+        if (!Inside(e1, e2, o.fit_radius)) {
+          ++fit.samples_outside;
+          continue;
+        }
+        problem.AddResidualBlock(new RbfResidual(e1, e2, s->unknown[k][j]), nullptr, w);
+        ++used;
+      }
+    }
+    fit.samples_used += used;
+    if (used == 0) continue;
+    if (o.ridge > 0.0) {
+      problem.AddResidualBlock(new RidgeResidual(std::sqrt(o.ridge * static_cast<double>(used))), nullptr, w);
+    }
+    ceres::Solver::Options so;
+    so.linear_solver_type = ceres::DENSE_QR;
+    so.logging_type = ceres::SILENT;
+    so.minimizer_progress_to_stdout = false;
+    so.max_num_iterations = 50;
+    so.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    if (summary.final_cost > worst_cost) {
+      worst_cost = summary.final_cost;
+      fit.solver_report = "axis " + std::to_string(j) + ": " + summary.BriefReport();
+    }
+    fit.theta[j] = std::inner_product(w, w + kNodes, w, 0.0);
+  }
+  // Residuals: RMS over the fit samples, δ̄ over every interior instant with all axes in Ω_z.
+  for (const SubsystemSeries* s : series) {
+    const size_t n = s->t.size();
+    for (size_t k = 1; k + 1 < n; ++k) {
+      bool all_inside = true;
+      double delta_sq = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        const double e1 = s->e1[k][j], e2 = s->e2[k][j];
+        const bool inside = Inside(e1, e2, o.fit_radius);
+        all_inside = all_inside && inside;
+        const auto basis = Basis(e1, e2);
+        const double r = std::inner_product(basis.begin(), basis.end(), fit.weights[j].begin(), 0.0) -
+                         s->unknown[k][j];
+        delta_sq += r * r;
+        if (inside && (k - 1) % static_cast<size_t>(o.fit_stride) == 0) {
+          sum_sq += r * r;
+          ++n_res;
+        }
+      }
+      if (all_inside) fit.delta_bar = std::max(fit.delta_bar, std::sqrt(delta_sq));
+    }
+  }
+  fit.rms_residual = n_res > 0 ? std::sqrt(sum_sq / static_cast<double>(n_res)) : 0.0;
+  return fit;
+}
+
+LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<SampleOutcome>& mc) {
+  LyapunovReport rep;
+  const LyapunovOptions& lo = p.options.lyapunov;
+  if (lo.runs == 0 || mc.empty()) {
+    rep.skipped = "lyapunov.runs = 0";
+    return rep;
+  }
+  if (p.scenario.controller.control_rate > 0.0) {
+    rep.skipped = "zero-order-hold control (controller.control_rate > 0) is not supported";
+    return rep;
+  }
+  // Runs spread over the initial position error: the quantiles (i + 1/2)/runs of the outcomes.
+  std::vector<size_t> order(mc.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return mc[a].initial_position_error < mc[b].initial_position_error;
+  });
+  std::vector<size_t> chosen;
+  const size_t runs = std::min(mc.size(), static_cast<size_t>(lo.runs));
+  for (size_t i = 0; i < runs; ++i) {
+    const size_t pos = std::min(mc.size() - 1, (2 * i + 1) * mc.size() / (2 * runs));
+    if (chosen.empty() || chosen.back() != order[pos]) chosen.push_back(order[pos]);
+  }
+  std::vector<OffsetVector> offsets;
+  for (size_t c : chosen) offsets.push_back(mc[c].offsets);
+  BatchProblem batch = MakeBatch(p, offsets);
+  batch.simulation.record_interval = batch.simulation.dt;
+  batch.record.resize(offsets.size());
+  std::iota(batch.record.begin(), batch.record.end(), 0);
+  const BatchResult res = SimulateBatch(batch, BatchOptions{p.options.threads});
+
+  std::vector<long long> samples;
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    RunReconstruction r = Reconstruct(batch.instances[i], batch.trajectories[0], batch.simulation,
+                                      res.recordings[i], res.instances[i]);
+    r.sample = mc[chosen[i]].index;
+    samples.push_back(r.sample);
+    rep.runs.push_back(std::move(r));
+  }
+  const Gains& g = p.scenario.gains;
+  struct Sub {
+    SubsystemLyapunov* out;
+    const SubsystemBound* bound;
+    double a;
+    Vec3 beta;
+    SubsystemSeries RunReconstruction::*series;
+  };
+  const Sub subs[] = {{&rep.position, &p.bounds.position, g.a_tilde, g.beta_pos, &RunReconstruction::position},
+                      {&rep.attitude, &p.bounds.attitude, g.a, g.beta_att, &RunReconstruction::attitude}};
+  for (const Sub& s : subs) {
+    std::vector<const SubsystemSeries*> series;
+    for (const RunReconstruction& r : rep.runs) series.push_back(&(r.*s.series));
+    s.out->fit = FitNetworks(series, lo);
+    s.out->C = ResidualConstant(*s.bound, s.out->fit.theta, s.out->fit.delta_bar, s.a, g.mu, g.nu);
+    s.out->residual_radius = ResidualRadius(*s.bound, s.out->C, g.mu, g.nu);
+    for (bool full : {false, true}) {
+      DecayCheck& dc = full ? s.out->full : s.out->tracking;
+      DecaySpec spec;
+      spec.bound = *s.bound;
+      spec.C = s.out->C;
+      spec.residual_radius = s.out->residual_radius;
+      spec.mu = g.mu;
+      spec.nu = g.nu;
+      spec.theta = s.out->fit.theta;
+      spec.beta = s.beta;
+      spec.full = full;
+      spec.fit_radius = lo.fit_radius;
+      spec.t_start = p.scenario.simulation.t_start;
+      dc = CheckDecay(series, samples, spec);
+    }
+  }
+  for (RunReconstruction& r : rep.runs) r.position = r.attitude = SubsystemSeries{};
+  rep.ran = true;
+  return rep;
+}
+
+nlohmann::json LyapunovReportToJson(const LyapunovReport& r) {
+  if (!r.ran) return {{"ran", false}, {"skipped", r.skipped}};
+  nlohmann::json runs = nlohmann::json::array();
+  for (const RunReconstruction& run : r.runs) {
+    runs.push_back({{"sample", run.sample},
+                    {"complete", run.complete},
+                    {"controller_state_error", run.controller_state_error},
+                    {"desired_attitude_error", run.desired_attitude_error}});
+  }
+  auto sub = [](const SubsystemLyapunov& s) {
+    return nlohmann::json{{"theta", s.fit.theta},
+                          {"delta_bar", s.fit.delta_bar},
+                          {"C", s.C},
+                          {"residual_radius", s.residual_radius},
+                          {"fit",
+                           {{"samples_used", s.fit.samples_used},
+                            {"samples_outside_region", s.fit.samples_outside},
+                            {"rms_residual", s.fit.rms_residual},
+                            {"solver", s.fit.solver_report}}},
+                          {"tracking", DecayToJson(s.tracking)},
+                          {"full", DecayToJson(s.full)}};
+  };
+  return {{"ran", true}, {"runs", runs}, {"position", sub(r.position)}, {"attitude", sub(r.attitude)}};
+}
+
+}  // namespace ftq::verify

@@ -1,0 +1,211 @@
+#include "ftq/verify/monte_carlo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "ftq/trajectory.h"
+
+namespace ftq::verify {
+namespace {
+
+Verdict SubsystemVerdict(const InstanceResult& r, bool settled, double t_s, double t_max,
+                         double horizon, bool diverged_is_violation) {
+  if (r.diverged()) return diverged_is_violation ? Verdict::kViolation : Verdict::kInconclusive;
+  if (settled) return t_s > t_max ? Verdict::kViolation : Verdict::kHolds;
+  return horizon >= t_max ? Verdict::kViolation : Verdict::kInconclusive;
+}
+
+Verdict Combine(Verdict a, Verdict b) {
+  if (a == Verdict::kViolation || b == Verdict::kViolation) return Verdict::kViolation;
+  if (a == Verdict::kInconclusive || b == Verdict::kInconclusive) return Verdict::kInconclusive;
+  return Verdict::kHolds;
+}
+
+}  // namespace
+
+const char* StatusName(SampleStatus s) {
+  switch (s) {
+    case SampleStatus::kSettled: return "settled";
+    case SampleStatus::kNotSettled: return "not_settled";
+    case SampleStatus::kDiverged: return "diverged";
+  }
+  return "unknown";
+}
+
+const char* VerdictName(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds: return "holds";
+    case Verdict::kViolation: return "violation";
+    case Verdict::kInconclusive: return "inconclusive";
+  }
+  return "unknown";
+}
+
+VerifyProblem VerifyProblem::Make(const Scenario& scenario, const VerifyOptions& options) {
+  scenario.Validate();
+  options.Validate();
+  VerifyProblem p;
+  p.scenario = scenario;
+  p.options = options;
+  p.bounds = ComputeFixedTimeBounds(scenario.gains, options.eta);
+  p.horizon = scenario.simulation.t_end - scenario.simulation.t_start;
+  // A sample must start inside the simulator's attitude domain (otherwise it "diverges" at t_start).
+  const double limit = scenario.simulation.divergence_angle_deg * M_PI / 180.0;
+  const OffsetVector h = options.sampling.HalfWidths();
+  for (int i = 0; i < 2; ++i) {
+    const double worst = std::fabs(scenario.initial.attitude[i]) + h[6 + i];
+    if (!(worst < limit)) {
+      std::ostringstream m;
+      m << "sampling.attitude = " << h[6 + i] << " (component " << i << ") lets |initial "
+        << (i == 0 ? "roll" : "pitch") << "| reach " << worst * 180.0 / M_PI
+        << " deg, violating < simulation.divergence_angle_deg = "
+        << scenario.simulation.divergence_angle_deg;
+      throw FieldError("sampling.attitude", m.str());
+    }
+  }
+  return p;
+}
+
+Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets) {
+  Instance in = InstanceFromScenario(p.scenario);
+  in.initial = ApplyOffsets(p.scenario.initial, offsets);
+  return in;
+}
+
+BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets) {
+  BatchProblem b = ProblemFromScenario(p.scenario, /*record=*/false);
+  b.settling.position = p.options.settling.position;
+  b.settling.attitude = p.options.settling.attitude;
+  b.instances.clear();
+  b.instances.reserve(offsets.size());
+  for (const OffsetVector& o : offsets) b.instances.push_back(MakeInstance(p, o));
+  return b;
+}
+
+SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const OffsetVector& offsets,
+                       long long index) {
+  const SimOptions& sim = p.scenario.simulation;
+  const StatisticsOptions& st = p.options.statistics;
+  SampleOutcome o;
+  o.index = index;
+  o.shell = index >= 0 ? ShellOf(p.options.sampling, static_cast<std::uint64_t>(index)) : -1;
+  o.offsets = offsets;
+  const Desired d0 = EvaluateTrajectory(p.scenario.trajectory, sim.t_start);
+  double e2 = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    const double e = p.scenario.initial.position[i] + offsets[i] - d0.p[i];
+    e2 += e * e;
+  }
+  o.initial_position_error = std::sqrt(e2);
+
+  const Metrics& m = r.metrics;
+  o.position.settled = !r.diverged() && m.position_settled;
+  o.attitude.settled = !r.diverged() && m.attitude_settled;
+  o.position.settling_time = o.position.settled ? m.settling_time_position - sim.t_start : 0.0;
+  o.attitude.settling_time = o.attitude.settled ? m.settling_time_attitude - sim.t_start : 0.0;
+  o.position.verdict = SubsystemVerdict(r, o.position.settled, o.position.settling_time,
+                                        p.bounds.position.T_max, p.horizon, st.diverged_is_violation);
+  o.attitude.verdict = SubsystemVerdict(r, o.attitude.settled, o.attitude.settling_time,
+                                        p.bounds.attitude.T_max, p.horizon, st.diverged_is_violation);
+  o.verdict = Combine(o.position.verdict, o.attitude.verdict);
+  if (r.diverged()) {
+    o.status = SampleStatus::kDiverged;
+    o.diverged_at = r.diverged_at;
+    o.cause = r.cause;
+    o.cause_value = r.cause_value;
+    o.score = p.horizon + 3.0 + (sim.t_end - r.diverged_at) / p.horizon;
+  } else if (o.position.settled && o.attitude.settled) {
+    o.status = SampleStatus::kSettled;
+    o.score = std::max(o.position.settling_time, o.attitude.settling_time);
+  } else {
+    o.status = SampleStatus::kNotSettled;
+    o.score = p.horizon + (o.position.settled ? 0.0 : 1.0) + (o.attitude.settled ? 0.0 : 1.0);
+  }
+  return o;
+}
+
+std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
+                                           int threads) {
+  const BatchResult res = SimulateBatch(MakeBatch(p, offsets), BatchOptions{threads});
+  std::vector<SampleOutcome> out;
+  out.reserve(offsets.size());
+  for (size_t i = 0; i < offsets.size(); ++i) {
+    out.push_back(Classify(p, res.instances[i], offsets[i], -1 - static_cast<long long>(i)));
+  }
+  return out;
+}
+
+std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressFn& progress) {
+  const VerifyOptions& o = p.options;
+  const auto seed = static_cast<std::uint64_t>(o.seed);
+  std::vector<SampleOutcome> out;
+  out.reserve(static_cast<size_t>(o.samples));
+  if (progress) progress(0, o.samples);
+  for (long long first = 0; first < o.samples; first += o.chunk) {
+    const long long last = std::min(o.samples, first + o.chunk);
+    std::vector<OffsetVector> offsets;
+    offsets.reserve(static_cast<size_t>(last - first));
+    for (long long i = first; i < last; ++i) {
+      offsets.push_back(SampleOffsets(o.sampling, seed, static_cast<std::uint64_t>(i)));
+    }
+    const BatchResult res = SimulateBatch(MakeBatch(p, offsets), BatchOptions{o.threads});
+    for (long long i = first; i < last; ++i) {
+      out.push_back(Classify(p, res.instances[i - first], offsets[i - first], i));
+    }
+    if (progress) progress(last, o.samples);
+  }
+  return out;
+}
+
+VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes) {
+  VerifySummary s;
+  s.samples = static_cast<long long>(outcomes.size());
+  s.confidence = p.options.statistics.confidence;
+  s.epsilon = p.options.statistics.epsilon;
+  s.position.T_max = p.bounds.position.T_max;
+  s.attitude.T_max = p.bounds.attitude.T_max;
+  std::vector<double> both, pos, att;
+  double worst_score = -1.0;
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    const SampleOutcome& o = outcomes[i];
+    switch (o.status) {
+      case SampleStatus::kSettled: ++s.settled; break;
+      case SampleStatus::kNotSettled: ++s.not_settled; break;
+      case SampleStatus::kDiverged:
+        ++s.diverged;
+        ++s.divergence_causes[CauseName(o.cause)];
+        break;
+    }
+    switch (o.verdict) {
+      case Verdict::kHolds: ++s.holds; break;
+      case Verdict::kViolation: ++s.violations; break;
+      case Verdict::kInconclusive: ++s.inconclusive; break;
+    }
+    const std::pair<const SubsystemOutcome*, SubsystemSummary*> subs[] = {{&o.position, &s.position},
+                                                                           {&o.attitude, &s.attitude}};
+    for (const auto& [so, ss] : subs) {
+      if (so->settled) ++ss->settled;
+      if (!so->settled && o.status != SampleStatus::kDiverged) ++ss->not_settled;
+      if (so->verdict == Verdict::kViolation) ++ss->violations;
+      if (so->verdict == Verdict::kInconclusive) ++ss->inconclusive;
+    }
+    if (o.position.settled) pos.push_back(o.position.settling_time);
+    if (o.attitude.settled) att.push_back(o.attitude.settling_time);
+    if (o.status == SampleStatus::kSettled) both.push_back(o.score);
+    if (o.score > worst_score) {  // strict: the first of equal scores (lowest index) is the worst
+      worst_score = o.score;
+      s.worst = static_cast<long long>(i);
+    }
+  }
+  s.settling = SummarizeTimes(std::move(both));
+  s.position.settling = SummarizeTimes(std::move(pos));
+  s.attitude.settling = SummarizeTimes(std::move(att));
+  s.violation_upper_bound = ClopperPearsonUpper(s.violations, s.samples - s.inconclusive, s.confidence);
+  s.violation_upper_bound_conservative =
+      ClopperPearsonUpper(s.violations + s.inconclusive, s.samples, s.confidence);
+  s.samples_needed = SamplesForZeroViolations(s.epsilon, s.confidence);
+  return s;
+}
+
+}  // namespace ftq::verify

@@ -1,0 +1,139 @@
+#include "ftq/verify/report.h"
+
+#include <algorithm>
+
+#include "ftq/scenario_io.h"
+#include "ftq/verify/bound_report.h"
+
+namespace ftq::verify {
+namespace {
+
+nlohmann::json SubsystemOutcomeToJson(const SubsystemOutcome& s) {
+  return {{"settled", s.settled},
+          {"settling_time", s.settled ? nlohmann::json(s.settling_time) : nlohmann::json(nullptr)},
+          {"verdict", VerdictName(s.verdict)}};
+}
+
+nlohmann::json SubsystemSummaryToJson(const SubsystemSummary& s) {
+  return {{"T_max", s.T_max},           {"settled", s.settled},
+          {"not_settled", s.not_settled}, {"violations", s.violations},
+          {"inconclusive", s.inconclusive}, {"settling_time", TimeStatsToJson(s.settling)}};
+}
+
+nlohmann::json Vec(const Vec3& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
+
+}  // namespace
+
+Scenario ReplayScenario(const VerifyProblem& p, const OffsetVector& offsets) {
+  Scenario s = p.scenario;
+  s.initial = ApplyOffsets(p.scenario.initial, offsets);
+  return s;
+}
+
+std::vector<std::string> ReplayOverrides(const VerifyProblem& p, const OffsetVector& offsets) {
+  const InitialState s = ApplyOffsets(p.scenario.initial, offsets);
+  // nlohmann::json prints the shortest text that reads back to the same double.
+  return {"initial.position=" + Vec(s.position).dump(), "initial.velocity=" + Vec(s.velocity).dump(),
+          "initial.attitude=" + Vec(s.attitude).dump(), "initial.body_rates=" + Vec(s.body_rates).dump()};
+}
+
+nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
+  const InitialState s = ApplyOffsets(p.scenario.initial, o.offsets);
+  nlohmann::json offsets = nlohmann::json::object();
+  for (int i = 0; i < kOffsetDims; ++i) offsets[kOffsetNames[i]] = o.offsets[i];
+  nlohmann::json j = {
+      {"index", o.index >= 0 ? nlohmann::json(o.index) : nlohmann::json(nullptr)},
+      {"shell", o.shell >= 0 ? nlohmann::json(o.shell) : nlohmann::json(nullptr)},
+      {"offsets", offsets},
+      {"initial",
+       {{"position", Vec(s.position)},
+        {"velocity", Vec(s.velocity)},
+        {"attitude", Vec(s.attitude)},
+        {"body_rates", Vec(s.body_rates)}}},
+      {"initial_position_error", o.initial_position_error},
+      {"status", StatusName(o.status)},
+      {"position", SubsystemOutcomeToJson(o.position)},
+      {"attitude", SubsystemOutcomeToJson(o.attitude)},
+      {"verdict", VerdictName(o.verdict)},
+      {"score", o.score},
+      {"diverged_at", o.status == SampleStatus::kDiverged ? nlohmann::json(o.diverged_at) : nlohmann::json(nullptr)},
+      {"cause", o.status == SampleStatus::kDiverged ? nlohmann::json(CauseName(o.cause)) : nlohmann::json(nullptr)},
+      {"cause_value", o.status == SampleStatus::kDiverged ? nlohmann::json(o.cause_value) : nlohmann::json(nullptr)},
+      {"replay_set", ReplayOverrides(p, o.offsets)},
+  };
+  if (o.index >= 0) {
+    j["replay_sample"] = {{"seed", p.options.seed},
+                          {"index", o.index},
+                          {"mode", kSampleModeNames[static_cast<size_t>(p.options.sampling.mode)]}};
+  }
+  return j;
+}
+
+nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationResult& f) {
+  nlohmann::json dims = nlohmann::json::array();
+  for (int d : f.dims) dims.push_back(kOffsetNames[d]);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const FalsificationRun& r : f.runs) {
+    runs.push_back({{"start_sample", r.start_sample},
+                    {"start_score", r.search.start_value},
+                    {"best_score", r.search.best_value},
+                    {"confirmed_score", r.best.score},
+                    {"evaluations", r.search.evaluations},
+                    {"failed", r.search.failed},
+                    {"stop", r.search.stop},
+                    {"best", OutcomeToJson(p, r.best)}});
+  }
+  nlohmann::json best = nullptr;
+  if (f.best_run >= 0) best = OutcomeToJson(p, f.runs[f.best_run].best);
+  return {{"ran", !f.runs.empty()},
+          {"algorithm", p.options.falsification.algorithm},
+          {"dimensions", dims},
+          {"simulations", f.simulations},
+          {"failed", f.failed},
+          {"best_run", f.best_run >= 0 ? nlohmann::json(f.best_run) : nlohmann::json(nullptr)},
+          {"worst", best},
+          {"runs", runs}};
+}
+
+nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
+                            const VerifySummary& s, const FalsificationResult* falsification,
+                            const LyapunovReport* lyapunov, const Timing& timing) {
+  nlohmann::json causes = nlohmann::json::object();
+  for (const auto& [name, count] : s.divergence_causes) causes[name] = count;
+  nlohmann::json j = {
+      {"T_max", std::max(p.bounds.position.T_max, p.bounds.attitude.T_max)},
+      {"bounds", FixedTimeBoundsToJson(p.bounds)},
+      {"horizon", p.horizon},
+      {"resolution", p.scenario.simulation.dt},
+      {"tolerances", {{"position", p.options.settling.position}, {"attitude", p.options.settling.attitude}}},
+      {"samples", s.samples},
+      {"settled", s.settled},
+      {"not_settled", s.not_settled},
+      {"diverged", s.diverged},
+      {"holds", s.holds},
+      {"violations", s.violations},
+      {"inconclusive", s.inconclusive},
+      {"settling_time", TimeStatsToJson(s.settling)},
+      {"position", SubsystemSummaryToJson(s.position)},
+      {"attitude", SubsystemSummaryToJson(s.attitude)},
+      {"confidence", s.confidence},
+      {"violation_upper_bound", s.violation_upper_bound},
+      {"violation_upper_bound_conservative", s.violation_upper_bound_conservative},
+      {"epsilon", s.epsilon},
+      {"samples_needed", s.samples_needed},
+      {"divergence_causes", causes},
+      {"worst", s.worst >= 0 ? OutcomeToJson(p, outcomes[s.worst]) : nlohmann::json(nullptr)},
+      {"falsification", falsification ? FalsificationToJson(p, *falsification) : nlohmann::json(nullptr)},
+      {"lyapunov", lyapunov ? LyapunovReportToJson(*lyapunov) : nlohmann::json(nullptr)},
+      {"timing",
+       {{"monte_carlo_s", timing.monte_carlo_s},
+        {"falsification_s", timing.falsification_s},
+        {"lyapunov_s", timing.lyapunov_s},
+        {"threads", timing.threads}}},
+      {"options", VerifyOptionsToJson(p.options)},
+      {"scenario", ScenarioToJson(p.scenario)},
+  };
+  return j;
+}
+
+}  // namespace ftq::verify
