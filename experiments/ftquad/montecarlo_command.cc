@@ -6,6 +6,7 @@
 // causes, worst samples and sensitivities. Under `mpirun -n K` the samples are sharded across the
 // ranks (mpi_shard.h) and rank 0 writes the same bytes a single process writes.
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -125,6 +126,7 @@ void PrintSummary(const nlohmann::json& report, const robustness::Summary& s, do
 
 int RunMontecarlo(const MontecarloArgs& a) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   std::unique_ptr<MpiWorld> world;
   try {
     world = std::make_unique<MpiWorld>();
@@ -209,6 +211,7 @@ int RunMontecarlo(const MontecarloArgs& a) {
                {"threads_per_rank", threads},
                {"simulation_wall_time_s", sim_s},
                {"total_wall_time_s", wall_s},
+               {"rank0_cpu_time_s", static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC},
                {"samples_per_second", sim_s > 0 ? n / sim_s : 0.0},
                {"instance_steps_per_second",
                 sim_s > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps()) / sim_s : 0.0},

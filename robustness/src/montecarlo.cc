@@ -5,6 +5,7 @@
 #include <numeric>
 #include <tuple>
 
+#include "ftq/json_fields.h"
 #include "ftq/scenario_io.h"
 
 namespace ftq::robustness {
@@ -19,13 +20,18 @@ nlohmann::json OptionalJson(const std::optional<double>& x) {
   return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
 }
 
-/// The scenario with a different truth plant and disturbances, for writing them with the core's
-/// field lists.
-Scenario WithPlant(const Scenario& s, const PlantParams& plant, const DisturbanceParams& d) {
-  Scenario out = s;
-  out.plant = plant;
-  out.disturbances = d;
-  return out;
+nlohmann::json PlantJson(const PlantParams& p) {
+  nlohmann::json j = nlohmann::json::object();
+  JsonWriter w(j);
+  VisitPlant(w, p);
+  return j;
+}
+
+nlohmann::json DisturbancesJson(const DisturbanceParams& d) {
+  nlohmann::json j = nlohmann::json::object();
+  JsonWriter w(j);
+  VisitDisturbances(w, d);
+  return j;
 }
 
 /// Up to `k` (column, ρ) of one sensitivity row, largest |ρ| first, ties by column.
@@ -159,7 +165,7 @@ nlohmann::json SampleJson(const Sampler& sampler, long long index, const Instanc
   metrics["attitude_settled"] = r.metrics.attitude_settled;
   j["metrics"] = metrics;
   j["draws"] = draws;
-  j["truth_plant"] = ScenarioToJson(WithPlant(sampler.nominal(), in.plant, in.disturbances))["plant"];
+  j["truth_plant"] = PlantJson(in.plant);
   return j;
 }
 
@@ -191,7 +197,6 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
   success["bounds"] = bounds;
   DisturbanceParams dist = st.disturbances;
   dist.seed = static_cast<double>(NoiseSeed(st.seed));
-  const nlohmann::json truth = ScenarioToJson(WithPlant(sampler.nominal(), st.plant, dist));
   j["study"] = {{"name", st.name},
                 {"file", st.file},
                 {"seed", st.seed},
@@ -199,8 +204,8 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
                 {"samples", s.samples},
                 {"controller_model", kControllerModelNames[static_cast<int>(st.controller_model)]},
                 {"parameters", params},
-                {"truth_plant", truth["plant"]},
-                {"disturbances", truth["disturbances"]},
+                {"truth_plant", PlantJson(st.plant)},
+                {"disturbances", DisturbancesJson(dist)},
                 {"success", success},
                 {"settling", {{"position", st.settling.position}, {"attitude", st.settling.attitude}}},
                 {"worst_metric", MetricTable()[st.worst_metric].name}};
@@ -238,8 +243,10 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
   sens["null_sd_completed"] = s.completed > 1 ? 1.0 / std::sqrt(s.completed - 1.0) : 0.0;
   sens["null_sd_all"] = s.samples > 1 ? 1.0 / std::sqrt(s.samples - 1.0) : 0.0;
   nlohmann::json matrix = nlohmann::json::object(), top = nlohmann::json::object();
+  sens["metrics"] = nlohmann::json::array();  // the rows, in MetricTable order, then "failure"
   for (int m = 0; m <= kMetricCount; ++m) {
     const std::string name = m < kMetricCount ? MetricTable()[m].name : "failure";
+    sens["metrics"].push_back(name);
     nlohmann::json row = nlohmann::json::object();
     for (size_t c = 0; c < cols.size(); ++c) row[cols[c].name] = OptionalJson(s.sensitivity[m][c]);
     matrix[name] = row;

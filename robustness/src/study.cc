@@ -1,8 +1,6 @@
 #include "ftq/robustness/study.h"
 
 #include <cmath>
-#include <fstream>
-#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,42 +11,11 @@
 namespace ftq::robustness {
 namespace {
 
-/// The value under `key`, nothing when absent; a present key without a value is an error.
-std::optional<YAML::Node> Child(const YAML::Node& map, const std::string& key,
-                                const std::string& path, const YamlSource& src) {
-  if (!map || !map.IsMap()) return std::nullopt;
-  const YAML::Node n = map[key];
-  if (!n.IsDefined()) return std::nullopt;
-  if (n.IsNull()) src.Fail(n, path, path + " has no value");
-  return n;
-}
-
-std::string Join(const std::string& prefix, const std::string& key) {
-  return prefix.empty() ? key : prefix + "." + key;
-}
-
 std::string Num(double x) {
   std::ostringstream s;
   s.precision(12);
   s << x;
   return s.str();
-}
-
-/// The node a dotted path of a Validate() error names ("plant.inertia" → root.plant.inertia), or
-/// the nearest parent present in the file.
-YAML::Node NodeFor(const YAML::Node& root, const std::string& path) {
-  YAML::Node node;
-  node.reset(root);
-  std::stringstream ss(path);
-  for (std::string part; std::getline(ss, part, '.');) {
-    const auto bracket = part.find('[');
-    if (bracket != std::string::npos) part = part.substr(0, bracket);
-    if (!node.IsMap()) break;
-    const YAML::Node child = static_cast<const YAML::Node&>(node)[part];
-    if (!child.IsDefined()) break;
-    node.reset(child);
-  }
-  return node;
 }
 
 const char* const kTopKeys[] = {"name",         "samples",  "seed",    "controller_model",
@@ -71,11 +38,11 @@ UncertainParameter ReadUncertain(const YAML::Node& node, const FieldInfo& info,
   UncertainParameter u;
   u.field = info.field;
   u.where = src.Where(node, path);
-  if (const auto n = Child(node, "distribution", path + ".distribution", src)) {
+  if (const auto n = ChildOf(node, "distribution", path + ".distribution", src)) {
     u.distribution = ReadEnum<Distribution>(*n, path + ".distribution", src, kDistributionNames);
   }
-  const auto rel = Child(node, "relative", path + ".relative", src);
-  const auto abs = Child(node, "absolute", path + ".absolute", src);
+  const auto rel = ChildOf(node, "relative", path + ".relative", src);
+  const auto abs = ChildOf(node, "absolute", path + ".absolute", src);
   if (rel && abs) {
     src.Fail(*abs, path, path + ": give either relative or absolute, not both");
   }
@@ -86,7 +53,7 @@ UncertainParameter ReadUncertain(const YAML::Node& node, const FieldInfo& info,
   u.relative = rel.has_value();
   const YAML::Node spread_node = rel ? *rel : *abs;
   const std::string spread_path = path + (rel ? ".relative" : ".absolute");
-  if (const auto n = Child(node, "per_axis", path + ".per_axis", src)) {
+  if (const auto n = ChildOf(node, "per_axis", path + ".per_axis", src)) {
     u.per_axis = ReadBool(*n, path + ".per_axis", src);
   }
   if (info.vector) {
@@ -106,7 +73,7 @@ UncertainParameter ReadUncertain(const YAML::Node& node, const FieldInfo& info,
                spread_path + " = " + Num(u.spread[a]) + ": a spread must be finite and >= 0");
     }
   }
-  if (const auto n = Child(node, "truncate", path + ".truncate", src)) {
+  if (const auto n = ChildOf(node, "truncate", path + ".truncate", src)) {
     if (u.distribution != Distribution::kNormal) {
       src.Fail(*n, path + ".truncate", path + ".truncate applies to distribution: normal only");
     }
@@ -212,21 +179,21 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
   st.file = file;
   st.plant = nominal.plant;
   st.disturbances = nominal.disturbances;
-  if (const auto n = Child(root, "name", "name", src)) st.name = ReadString(*n, "name", src);
-  if (const auto n = Child(root, "samples", "samples", src)) {
+  if (const auto n = ChildOf(root, "name", "name", src)) st.name = ReadString(*n, "name", src);
+  if (const auto n = ChildOf(root, "samples", "samples", src)) {
     st.samples = ReadInteger(*n, "samples", src);
     if (st.samples < 1) src.Fail(*n, "samples", "samples = " + Describe(*n) + ": expected >= 1");
   }
-  if (const auto n = Child(root, "seed", "seed", src)) {
+  if (const auto n = ChildOf(root, "seed", "seed", src)) {
     const long long seed = ReadInteger(*n, "seed", src);
     if (seed < 0) src.Fail(*n, "seed", "seed = " + Describe(*n) + ": expected a whole number >= 0");
     st.seed = static_cast<std::uint64_t>(seed);
   }
-  if (const auto n = Child(root, "controller_model", "controller_model", src)) {
+  if (const auto n = ChildOf(root, "controller_model", "controller_model", src)) {
     st.controller_model =
         ReadEnum<ControllerModel>(*n, "controller_model", src, kControllerModelNames);
   }
-  if (const auto n = Child(root, "chunk_size", "chunk_size", src)) {
+  if (const auto n = ChildOf(root, "chunk_size", "chunk_size", src)) {
     st.chunk_size = ReadInteger(*n, "chunk_size", src);
     if (st.chunk_size < 1) {
       src.Fail(*n, "chunk_size", "chunk_size = " + Describe(*n) + ": expected >= 1");
@@ -234,15 +201,15 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
   }
 
   // Fixed changes of the truth model, then the random processes: the core's field lists.
-  if (const auto n = Child(root, "plant", "plant", src)) {
+  if (const auto n = ChildOf(root, "plant", "plant", src)) {
     RequireMap(*n, "plant", src);
     YamlReader reader(*n, "plant", src);
     VisitPlant(reader, st.plant);
     reader.Finish();
   }
-  if (const auto n = Child(root, "disturbances", "disturbances", src)) {
+  if (const auto n = ChildOf(root, "disturbances", "disturbances", src)) {
     RequireMap(*n, "disturbances", src);
-    if (const auto s = Child(*n, "seed", "disturbances.seed", src)) {
+    if (const auto s = ChildOf(*n, "seed", "disturbances.seed", src)) {
       src.Fail(*s, "disturbances.seed",
                "disturbances.seed: a study draws every sample's noise from its own stream of the "
                "study seed (--seed); remove this key");
@@ -257,10 +224,10 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
     d.seed = 0;  // replaced per sample
     d.Validate("disturbances");
   } catch (const FieldError& e) {
-    src.Fail(NodeFor(root, e.path()), e.path(), e.what());
+    src.Fail(NodeAt(root, e.path()), e.path(), e.what());
   }
 
-  if (const auto n = Child(root, "uncertain", "uncertain", src)) {
+  if (const auto n = ChildOf(root, "uncertain", "uncertain", src)) {
     RequireMap(*n, "uncertain", src);
     std::vector<std::string> keys;
     for (const FieldInfo& f : UncertainFields()) keys.push_back(f.key);
@@ -270,13 +237,13 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
       int seen = 0;
       for (const auto& kv : *n) seen += kv.first.Scalar() == f.key;
       if (seen > 1) src.Fail(*n, path, path + " appears " + std::to_string(seen) + " times");
-      if (const auto entry = Child(*n, f.key, path, src)) {
+      if (const auto entry = ChildOf(*n, f.key, path, src)) {
         st.uncertain.push_back(ReadUncertain(*entry, f, path, st.plant, src));
       }
     }
   }
 
-  if (const auto n = Child(root, "success", "success", src)) {
+  if (const auto n = ChildOf(root, "success", "success", src)) {
     RequireMap(*n, "success", src);
     std::vector<std::string> keys{"position_settled", "attitude_settled"};
     for (const MetricDef& m : MetricTable()) keys.push_back(m.name);
@@ -284,7 +251,7 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
     for (const auto& kv : *n) {
       const std::string key = kv.first.Scalar();
       const std::string path = "success." + key;
-      if (kv.second.IsNull()) src.Fail(kv.second, path, path + " has no value");
+      if (kv.second.IsNull()) src.Fail(kv.first, path, path + " has no value");
       if (key == "position_settled") {
         st.success.position_settled = ReadBool(kv.second, path, src);
       } else if (key == "attitude_settled") {
@@ -299,14 +266,14 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
     }
   }
 
-  if (const auto n = Child(root, "settling", "settling", src)) {
+  if (const auto n = ChildOf(root, "settling", "settling", src)) {
     RequireMap(*n, "settling", src);
     CheckKeys(*n, "settling", {"position", "attitude"}, src);
     const std::pair<const char*, double*> fields[] = {{"position", &st.settling.position},
                                                       {"attitude", &st.settling.attitude}};
     for (const auto& [key, value] : fields) {
-      const std::string path = Join("settling", key);
-      if (const auto c = Child(*n, key, path, src)) {
+      const std::string path = JoinKey("settling", key);
+      if (const auto c = ChildOf(*n, key, path, src)) {
         *value = ReadDouble(*c, path, src);
         if (!(*value > 0.0) || !std::isfinite(*value)) {
           src.Fail(*c, path, path + " = " + Describe(*c) + ": expected a tolerance > 0");
@@ -315,17 +282,17 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
     }
   }
 
-  if (const auto n = Child(root, "worst", "worst", src)) {
+  if (const auto n = ChildOf(root, "worst", "worst", src)) {
     RequireMap(*n, "worst", src);
     CheckKeys(*n, "worst", {"count", "metric"}, src);
-    if (const auto c = Child(*n, "count", "worst.count", src)) {
+    if (const auto c = ChildOf(*n, "count", "worst.count", src)) {
       const long long count = ReadInteger(*c, "worst.count", src);
       if (count < 0 || count > 1000) {
         src.Fail(*c, "worst.count", "worst.count = " + Describe(*c) + ": expected 0 .. 1000");
       }
       st.worst_count = static_cast<int>(count);
     }
-    if (const auto c = Child(*n, "metric", "worst.metric", src)) {
+    if (const auto c = ChildOf(*n, "metric", "worst.metric", src)) {
       const std::string name = ReadString(*c, "worst.metric", src);
       st.worst_metric = MetricIndex(name);
       if (st.worst_metric < 0) {
@@ -337,11 +304,7 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
 }
 
 Study LoadStudy(const std::string& path, const Scenario& nominal) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", "cannot open study file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseStudy(ss.str(), path, nominal);
+  return ParseStudy(ReadTextFile(path), path, nominal);
 }
 
 }  // namespace ftq::robustness

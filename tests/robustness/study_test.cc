@@ -157,7 +157,7 @@ TEST(StudyFile, BadInputNamesFileLineKeyValueAndReason) {
       {"settling:\n  position: 0\n", {"bad.yaml:2", "settling.position", "> 0"}},
       {"worst:\n  metric: speed\n", {"bad.yaml:2", "worst.metric", "'speed'", "rms_position_error"}},
       {"worst:\n  count: -1\n", {"bad.yaml:2", "worst.count"}},
-      {"name:\n", {"bad.yaml:", "name has no value"}},  // yaml-cpp marks an empty value at the next line
+      {"name:\n", {"bad.yaml:1", "name has no value"}},
       {"uncertain: [mass]\n", {"bad.yaml:1", "uncertain", "mapping"}},
       {"uncertain:\n  mass: {relative: 0.1\n", {"bad.yaml", "YAML syntax error"}},
   };
