@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 #include "ftq/yaml_fields.h"
 
@@ -27,6 +28,13 @@ struct NameCollector {
   void Field(const char* key, Vec3&) { names.push_back(key); }
   void Field(const char* key, double&) { names.push_back(key); }
 };
+
+std::string Num(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
 
 FieldFinder Find(Gains& g, const std::string& field) {
   FieldFinder f{field.c_str()};
@@ -121,17 +129,15 @@ ParameterSpace::ParameterSpace(const TuningSpec& spec, const Gains& base)
         if (v[0] != v[1] || v[1] != v[2]) {
           throw ConfigError(p.where, "parameters." + p.name,
                             "parameters." + p.name + ": the scenario's three axes differ (" +
-                                std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
-                                std::to_string(v[2]) +
+                                Num(v[0]) + ", " + Num(v[1]) + ", " + Num(v[2]) +
                                 "); give 'initial' or free the axes one by one (" + p.name + "[0], ...)");
         }
       }
     }
     if (!(start >= p.lower && start <= p.upper)) {
       throw ConfigError(p.where, "parameters." + p.name,
-                        "parameters." + p.name + ": start value " + std::to_string(start) +
-                            " lies outside [" + std::to_string(p.lower) + ", " +
-                            std::to_string(p.upper) + "]; widen the bounds or set 'initial'");
+                        "parameters." + p.name + ": start value " + Num(start) + " lies outside [" +
+                            Num(p.lower) + ", " + Num(p.upper) + "]; widen the bounds or set 'initial'");
     }
     initial_values_.push_back(start);
   }

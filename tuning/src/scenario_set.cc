@@ -1,5 +1,7 @@
 #include "ftq/tuning/scenario_set.h"
 
+#include <cmath>
+
 #include "ftq/random.h"
 #include "ftq/yaml_fields.h"
 
@@ -74,6 +76,15 @@ ScenarioSet BuildScenarioSet(const Scenario& base, const ScenarioSetSpec& spec) 
         } catch (const FieldError& e) {
           throw ConfigError("scenario_set", "scenario_set",
                             "scenario_set: sample (" + label + ") is not a valid scenario: " + e.what());
+        }
+        // A start beyond the divergence angle would "diverge" at t_0 and teach the tuner nothing.
+        const double limit = base.simulation.divergence_angle_deg * M_PI / 180.0;
+        if (std::fabs(initial.attitude[0]) >= limit || std::fabs(initial.attitude[1]) >= limit) {
+          throw ConfigError("scenario_set", "scenario_set.initial.attitude",
+                            "scenario_set.initial.attitude: sample (" + label +
+                                ") starts with |roll| or |pitch| at or beyond simulation."
+                                "divergence_angle_deg = " +
+                                std::to_string(base.simulation.divergence_angle_deg) + " deg");
         }
         set.instances.push_back(in);
         set.labels.push_back(label);

@@ -289,7 +289,19 @@ void ReadScenarioSet(const YAML::Node& root, const YamlSource& src, ScenarioSetS
     }
   }
   if (set.size() == 0) {
-    src.Fail(*node, "scenario_set",
+    // point at what made it empty: the empty list or the zero count
+    YAML::Node culprit = *node;
+    if (set.trajectories && set.trajectories->empty()) {
+      culprit = *s.Get("trajectories");
+    } else {
+      for (const char* sub : {"initial", "plant"}) {
+        const auto n = s.Get(sub);
+        if (n && (*n)["count"] && (sub[0] == 'i' ? set.initial.count : set.plant.count) == 0) {
+          culprit = (*n)["count"];
+        }
+      }
+    }
+    src.Fail(culprit, "scenario_set",
              "scenario_set: empty scenario set (trajectories x initial.count x plant.count = " +
                  std::to_string(set.trajectories ? set.trajectories->size() : 1) + " x " +
                  std::to_string(set.initial.count) + " x " + std::to_string(set.plant.count) + " = 0)");

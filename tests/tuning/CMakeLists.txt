@@ -1,0 +1,11 @@
+add_executable(tuning_tests
+  tuning_spec_test.cc
+  parameter_space_test.cc
+  scenario_set_test.cc
+  cost_test.cc
+  journal_test.cc
+  refine_test.cc
+  tuner_test.cc
+)
+target_link_libraries(tuning_tests PRIVATE ftq::tuning GTest::gtest_main)
+gtest_discover_tests(tuning_tests DISCOVERY_TIMEOUT 60)
