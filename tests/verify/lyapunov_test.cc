@@ -161,8 +161,7 @@ TEST(Lyapunov, FitRecoversAPlantedNetwork) {
   s.unknown.push_back({0, 0, 0});
   LyapunovOptions o;
   o.fit_stride = 1;
-  o.ridge = 0.0;
-  const RbfFit fit = FitNetworks({&s}, o);
+  const RbfFit fit = FitNetworks({&s}, o, /*ridge=*/0.0);
   for (int j = 0; j < 3; ++j) {
     double theta = 0.0;
     for (double v : w_true[j]) theta += v * v;

@@ -115,6 +115,7 @@ nlohmann::json DecayToJson(const DecayCheck& c) {
              {"Vdot", c.worst_vdot},     {"bound", c.worst_bound}, {"excess", c.worst_excess}};
   }
   return {{"points", c.points},
+          {"vacuous", c.outside_residual == 0},
           {"points_in_fit_region", c.points_in_region},
           {"outside_residual_set", c.outside_residual},
           {"violations", c.violations},
@@ -307,8 +308,10 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
   return out;
 }
 
-RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const LyapunovOptions& o) {
+RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const LyapunovOptions& o,
+                   double ridge) {
   RbfFit fit;
+  fit.ridge = ridge;
   double sum_sq = 0.0;
   long long n_res = 0;
   double worst_cost = -1.0;
@@ -332,8 +335,8 @@ RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const Lyap
     }
     fit.samples_used += used;
     if (used == 0) continue;
-    if (o.ridge > 0.0) {
-      problem.AddResidualBlock(new RidgeResidual(std::sqrt(o.ridge * static_cast<double>(used))), nullptr, w);
+    if (ridge > 0.0) {
+      problem.AddResidualBlock(new RidgeResidual(std::sqrt(ridge * static_cast<double>(used))), nullptr, w);
     }
     ceres::Solver::Options so;
     so.linear_solver_type = ceres::DENSE_QR;
@@ -427,24 +430,38 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<Sample
   for (const Sub& s : subs) {
     std::vector<const SubsystemSeries*> series;
     for (const RunReconstruction& r : rep.runs) series.push_back(&(r.*s.series));
-    s.out->fit = FitNetworks(series, lo);
-    s.out->C = ResidualConstant(*s.bound, s.out->fit.theta, s.out->fit.delta_bar, s.a, g.mu, g.nu);
-    s.out->residual_radius = ResidualRadius(*s.bound, s.out->C, g.mu, g.nu);
-    for (bool full : {false, true}) {
-      DecayCheck& dc = full ? s.out->full : s.out->tracking;
-      DecaySpec spec;
-      spec.bound = *s.bound;
-      spec.C = s.out->C;
-      spec.residual_radius = s.out->residual_radius;
-      spec.mu = g.mu;
-      spec.nu = g.nu;
-      spec.theta = s.out->fit.theta;
-      spec.beta = s.beta;
-      spec.full = full;
-      spec.fit_radius = lo.fit_radius;
-      spec.t_start = p.scenario.simulation.t_start;
-      dc = CheckDecay(series, samples, spec);
+    std::vector<double> ridges{lo.ridge};
+    if (lo.ridge_sweep) {
+      for (double r : {1e-6, 1e-4, 1e-2, 1.0, 100.0}) ridges.push_back(r);
     }
+    for (double ridge : ridges) {
+      const RbfFit fit = FitNetworks(series, lo, ridge);
+      const double C = ResidualConstant(*s.bound, fit.theta, fit.delta_bar, s.a, g.mu, g.nu);
+      s.out->ridge_tried.emplace_back(ridge, C);
+      if (s.out->ridge_tried.size() == 1 || C < s.out->C) {
+        s.out->fit = fit;
+        s.out->C = C;
+      }
+    }
+    s.out->residual_radius = ResidualRadius(*s.bound, s.out->C, g.mu, g.nu);
+    DecaySpec spec;
+    spec.bound = *s.bound;
+    spec.mu = g.mu;
+    spec.nu = g.nu;
+    spec.theta = s.out->fit.theta;
+    spec.beta = s.beta;
+    spec.fit_radius = lo.fit_radius;
+    spec.t_start = p.scenario.simulation.t_start;
+    spec.C = s.out->C;
+    spec.residual_radius = s.out->residual_radius;
+    for (bool full : {false, true}) {
+      spec.full = full;
+      (full ? s.out->full : s.out->tracking) = CheckDecay(series, samples, spec);
+    }
+    spec.full = false;
+    spec.C = 0.0;
+    spec.residual_radius = 0.0;
+    s.out->ideal = CheckDecay(series, samples, spec);
   }
   for (RunReconstruction& r : rep.runs) r.position = r.attitude = SubsystemSeries{};
   rep.ran = true;
@@ -461,6 +478,8 @@ nlohmann::json LyapunovReportToJson(const LyapunovReport& r) {
                     {"desired_attitude_error", run.desired_attitude_error}});
   }
   auto sub = [](const SubsystemLyapunov& s) {
+    nlohmann::json tried = nlohmann::json::array();
+    for (const auto& [ridge, C] : s.ridge_tried) tried.push_back({{"ridge", ridge}, {"C", C}});
     return nlohmann::json{{"theta", s.fit.theta},
                           {"delta_bar", s.fit.delta_bar},
                           {"C", s.C},
@@ -469,9 +488,12 @@ nlohmann::json LyapunovReportToJson(const LyapunovReport& r) {
                            {{"samples_used", s.fit.samples_used},
                             {"samples_outside_region", s.fit.samples_outside},
                             {"rms_residual", s.fit.rms_residual},
+                            {"ridge", s.fit.ridge},
+                            {"ridge_tried", tried},
                             {"solver", s.fit.solver_report}}},
                           {"tracking", DecayToJson(s.tracking)},
-                          {"full", DecayToJson(s.full)}};
+                          {"full", DecayToJson(s.full)},
+                          {"ideal", DecayToJson(s.ideal)}};
   };
   return {{"ran", true}, {"runs", runs}, {"position", sub(r.position)}, {"attitude", sub(r.attitude)}};
 }

@@ -3,10 +3,10 @@
 #include <nlopt.h>
 
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
+#include "ftq/json_fields.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::verify {
@@ -71,53 +71,13 @@ class OptionsReader {
     keys_.push_back(key);
     if (const auto n = Child(key)) read(*n);
   }
-  std::optional<YAML::Node> Child(const char* key) const {
-    if (!map_.IsDefined() || !map_.IsMap()) return std::nullopt;
-    const YAML::Node n = static_cast<const YAML::Node&>(map_)[key];
-    if (!n.IsDefined()) return std::nullopt;
-    if (n.IsNull()) src_.Fail(n, Path(key), Path(key) + " has no value");
-    return n;
-  }
-  std::string Path(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  std::optional<YAML::Node> Child(const char* key) const { return ChildOf(map_, key, Path(key), src_); }
+  std::string Path(const char* key) const { return JoinKey(prefix_, key); }
   YAML::Node map_;
   std::string prefix_;
   const YamlSource& src_;
   std::vector<std::string> keys_;
 };
-
-class JsonWriter {
- public:
-  explicit JsonWriter(nlohmann::json& j) : j_(j) {}
-  template <class T>
-  void Field(const char* key, const T& v) { j_[key] = v; }
-  template <class E, size_t N>
-  void Enum(const char* key, E v, const std::array<const char*, N>& names) {
-    j_[key] = names[static_cast<size_t>(v)];
-  }
-  template <class F>
-  void Section(const char* key, F&& visit) {
-    nlohmann::json child = nlohmann::json::object();
-    JsonWriter w(child);
-    visit(w);
-    j_[key] = child;
-  }
-
- private:
-  nlohmann::json& j_;
-};
-
-/// The node a dotted key names ("settling.position"), to point a Validate() error at its line.
-YAML::Node NodeOfKey(const YAML::Node& root, const std::string& dotted) {
-  YAML::Node node;
-  node.reset(root);
-  std::stringstream ss(dotted);
-  for (std::string key; std::getline(ss, key, '.');) {
-    if (!node.IsMap() || !node[key].IsDefined()) return YAML::Node();
-    const YAML::Node child = node[key];
-    node.reset(child);
-  }
-  return node;
-}
 
 }  // namespace
 
@@ -181,7 +141,7 @@ VerifyOptions ParseVerifyOptionsOrThrow(const std::string& text, const std::stri
   try {
     opts.Validate();
   } catch (const FieldError& e) {
-    src.Fail(NodeOfKey(root, e.path()), e.path(), e.what());
+    src.Fail(NodeAt(root, e.path()), e.path(), e.what());
   }
   return opts;
 }
@@ -199,11 +159,7 @@ VerifyOptions ParseVerifyOptions(const std::string& text, const std::string& fil
 
 VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::string>& overrides) {
   if (path.empty()) return ParseVerifyOptions("", "(default verify options)", overrides);
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", "cannot open verify options file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseVerifyOptions(ss.str(), path, overrides);
+  return ParseVerifyOptions(ReadTextFile(path), path, overrides);
 }
 
 nlohmann::json VerifyOptionsToJson(const VerifyOptions& o) {

@@ -81,10 +81,12 @@ struct RbfFit {
   long long samples_outside = 0;  ///< fit samples outside Ω_z (summed over the axes)
   double rms_residual = 0.0;      ///< over the fit samples
   std::string solver_report;      ///< Ceres' one-line summary of the worst axis
+  double ridge = 0.0;             ///< λ used
 };
 /// Fits the three networks of one subsystem on the series of every run (every fit_stride-th
-/// interior instant).
-RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const LyapunovOptions& options);
+/// interior instant) with ridge weight λ = `ridge`.
+RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const LyapunovOptions& options,
+                   double ridge);
 
 /// Inequality (41) along the runs, for one form of V.
 struct DecayCheck {
@@ -121,9 +123,13 @@ DecayCheck CheckDecay(const std::vector<const SubsystemSeries*>& series,
                       const std::vector<long long>& samples, const DecaySpec& spec);
 
 struct SubsystemLyapunov {
-  RbfFit fit;
+  RbfFit fit;                      ///< the fit with the smallest C among the ridge values tried
+  std::vector<std::pair<double, double>> ridge_tried;  ///< (λ, C) of every fit tried
   double C = 0.0, residual_radius = 0.0;
-  DecayCheck tracking, full;
+  /// (41) with the fitted C outside the residual set, for V tracking and full; and `ideal`: the
+  /// tracking V against the decay alone (C = 0, residual radius 0), what (41) would demand with
+  /// perfect networks, at every instant with V > 0.
+  DecayCheck tracking, full, ideal;
 };
 
 struct LyapunovReport {

@@ -41,6 +41,10 @@ struct LyapunovOptions {
   double fit_radius = 3.0;   ///< Ω_z = [−R, R]² of each network's input (e1, e2), R > 0
   int fit_stride = 5;        ///< fit every k-th recorded sample, ≥ 1
   double ridge = 1e-8;       ///< λ: min Σ(S W − f)² + λ N ‖W‖² (N samples); ≥ 0
+  /// Also try λ ∈ {1e-6, 1e-4, 1e-2, 1, 100} and keep the fit with the smallest C: least squares
+  /// does not pick the weights that make the residual set smallest, and with an ill-conditioned
+  /// basis the plain fit buys a small δ̄ with an enormous θ = ‖W‖².
+  bool ridge_sweep = true;
 };
 
 struct VerifyOptions {
@@ -99,6 +103,7 @@ template <class V, class O> void VisitVerifyOptions(V& v, O& o) {
     c.Field("fit_radius", o.lyapunov.fit_radius);
     c.Field("fit_stride", o.lyapunov.fit_stride);
     c.Field("ridge", o.lyapunov.ridge);
+    c.Field("ridge_sweep", o.lyapunov.ridge_sweep);
   });
 }
 

@@ -1,0 +1,254 @@
+// ftquad verify [--scenario FILE] [--config FILE] --samples N --seed S --out DIR [--shells K]
+//               [--set key.path=value ...] [--option key.path=value ...] [--replay I] ...
+//
+// Monte-Carlo verification of the fixed-time claim (docs/verify-reference.md): N initial conditions
+// around the scenario's start (regulation to a set-point by default), their settling times against
+// T_max of Lemma 4, a Clopper–Pearson bound on the violation probability, an NLopt search for the
+// worst case from the worst samples, and an empirical check of inequality (41) with fitted RBF
+// networks. Writes DIR/report.json, DIR/samples.csv, DIR/worst_scenario.yaml and two figures.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands.h"
+#include "ftq/scenario_io.h"
+#include "ftq/verify/falsify.h"
+#include "ftq/verify/lyapunov.h"
+#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/report.h"
+#include "ftq/yaml_fields.h"
+#include "output.h"
+
+namespace ftq::cli {
+namespace {
+
+using verify::SampleOutcome;
+using verify::VerifyProblem;
+
+/// Regulation to the origin for 20 s: what `ftquad verify` checks when no scenario is given.
+constexpr const char* kBuiltinRegulation =
+    "name: regulation\n"
+    "trajectory: {type: setpoint, position: [0, 0, 0]}\n"
+    "simulation: {t_end: 20}\n";
+
+struct VerifyArgs {
+  std::string scenario, config, out;
+  std::vector<std::string> overrides, options;
+  std::optional<long long> samples, seed, replay;
+  std::optional<int> shells, falsify, lyapunov_runs, threads;
+  std::optional<std::string> mode;
+  std::optional<double> position_tol, attitude_tol, confidence;
+  bool no_plots = false;
+};
+
+/// Command-line flags on top of the options file, as --option assignments (one rule set).
+std::vector<std::string> FlagOverrides(const VerifyArgs& a) {
+  std::vector<std::string> o = a.options;
+  auto add = [&](const char* key, const auto& v) {
+    if (v) o.push_back(std::string(key) + "=" + nlohmann::json(*v).dump());
+  };
+  add("samples", a.samples);
+  add("seed", a.seed);
+  add("sampling.shells", a.shells);
+  add("falsification.starts", a.falsify);
+  add("lyapunov.runs", a.lyapunov_runs);
+  add("threads", a.threads);
+  add("settling.position", a.position_tol);
+  add("settling.attitude", a.attitude_tol);
+  add("statistics.confidence", a.confidence);
+  if (a.mode) o.push_back("sampling.mode=" + *a.mode);
+  return o;
+}
+
+std::string Cell(double x) { return FormatDouble(x); }
+
+void WriteSamplesCsv(const std::filesystem::path& path, const std::vector<SampleOutcome>& outs) {
+  std::string header = "index,shell";
+  for (const char* n : verify::kOffsetNames) header += std::string(",") + n;
+  header +=
+      ",initial_position_error,status,position_settled,position_settling_time,attitude_settled,"
+      "attitude_settling_time,verdict,score,diverged_at,cause";
+  CsvWriter csv(path, header);
+  for (const SampleOutcome& o : outs) {
+    std::vector<std::string> c{std::to_string(o.index), o.shell >= 0 ? std::to_string(o.shell) : ""};
+    for (double d : o.offsets) c.push_back(Cell(d));
+    c.push_back(Cell(o.initial_position_error));
+    c.push_back(verify::StatusName(o.status));
+    c.push_back(o.position.settled ? "1" : "0");
+    c.push_back(o.position.settled ? Cell(o.position.settling_time) : "");
+    c.push_back(o.attitude.settled ? "1" : "0");
+    c.push_back(o.attitude.settled ? Cell(o.attitude.settling_time) : "");
+    c.push_back(verify::VerdictName(o.verdict));
+    c.push_back(Cell(o.score));
+    const bool div = o.status == verify::SampleStatus::kDiverged;
+    c.push_back(div ? Cell(o.diverged_at) : "");
+    c.push_back(div ? CauseName(o.cause) : "");
+    csv.Row(c);
+  }
+  csv.Flush();
+}
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// --replay I: sample I alone with its trajectory recorded.
+int RunReplay(const VerifyProblem& p, long long index, const std::filesystem::path& out) {
+  const verify::OffsetVector d =
+      verify::SampleOffsets(p.options.sampling, static_cast<std::uint64_t>(p.options.seed),
+                            static_cast<std::uint64_t>(index));
+  BatchProblem pb = verify::MakeBatch(p, {d});
+  pb.record = {0};
+  const BatchResult res = SimulateBatch(pb, BatchOptions{p.options.threads});
+  const SampleOutcome o = verify::Classify(p, res.instances[0], d, index);
+  EnsureDir(out);
+  nlohmann::json j = verify::OutcomeToJson(p, o);
+  j["T_max"] = {{"position", p.bounds.position.T_max}, {"attitude", p.bounds.attitude.T_max}};
+  j["metrics"] = MetricsToJson(res.instances[0].metrics);
+  WriteJson(out / "sample.json", j);
+  CsvWriter csv(out / "trajectory.csv", kRecordHeader);
+  for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
+  csv.Flush();
+  WriteText(out / "scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, d)));
+  std::cout << "sample " << index << ": " << verify::StatusName(o.status) << ", verdict "
+            << verify::VerdictName(o.verdict) << "\nwrote " << (out / "sample.json").string() << ", "
+            << (out / "trajectory.csv").string() << " and " << (out / "scenario.yaml").string() << "\n";
+  return kExitOk;
+}
+
+void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double mc_worst_score,
+                  const verify::FalsificationResult& f, const verify::Timing& t) {
+  auto stats = [](const verify::TimeStats& ts) {
+    if (ts.count == 0) return std::string("none settled");
+    char b[200];
+    std::snprintf(b, sizeof(b), "max %.3f mean %.3f p50 %.3f p95 %.3f p99 %.3f s (n = %lld)", ts.max,
+                  ts.mean, ts.p50, ts.p95, ts.p99, ts.count);
+    return std::string(b);
+  };
+  std::printf("T_max: position %.6g s, attitude %.6g s; horizon %.6g s\n", p.bounds.position.T_max,
+              p.bounds.attitude.T_max, p.horizon);
+  std::printf("samples %lld: settled %lld, not settled %lld, diverged %lld\n", s.samples, s.settled,
+              s.not_settled, s.diverged);
+  std::printf("verdicts: holds %lld, violations %lld, inconclusive %lld\n", s.holds, s.violations,
+              s.inconclusive);
+  std::printf("settling time (both): %s\n", stats(s.settling).c_str());
+  std::printf("  position (%lld settled): %s\n", s.position.settled, stats(s.position.settling).c_str());
+  std::printf("  attitude (%lld settled): %s\n", s.attitude.settled, stats(s.attitude.settling).c_str());
+  std::printf("P(violation) <= %.4g at confidence %.3g (conclusive samples); <= %.4g counting "
+              "inconclusive as violations\n",
+              s.violation_upper_bound, s.confidence, s.violation_upper_bound_conservative);
+  if (f.best_run >= 0) {
+    std::printf("falsification: %lld simulations, worst score %.6g (Monte-Carlo worst %.6g)\n",
+                f.simulations, f.runs[f.best_run].best.score, mc_worst_score);
+  }
+  std::printf("wall time: Monte Carlo %.1f s, falsification %.1f s, Lyapunov %.1f s\n", t.monte_carlo_s,
+              t.falsification_s, t.lyapunov_s);
+}
+
+int RunVerify(const VerifyArgs& a) {
+  VerifyProblem p;
+  try {
+    const Scenario s = a.scenario.empty()
+                           ? ParseScenario(kBuiltinRegulation, "(built-in regulation scenario)", a.overrides)
+                           : LoadScenario(a.scenario, a.overrides);
+    const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, FlagOverrides(a));
+    p = VerifyProblem::Make(s, o);
+  } catch (const ConfigError& e) {
+    std::cerr << "ftquad verify: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // FieldError of a rule across scenario and options
+    std::cerr << "ftquad verify: " << e.what() << '\n';
+    return kExitBadInput;
+  }
+  try {
+    const std::filesystem::path out(a.out);
+    if (a.replay) {
+      if (*a.replay < 0) {
+        std::cerr << "ftquad verify: --replay " << *a.replay << " is not a sample index\n";
+        return kExitBadInput;
+      }
+      return RunReplay(p, *a.replay, out);
+    }
+    EnsureDir(out);
+    verify::Timing timing;
+    timing.threads = p.options.threads;
+
+    auto t0 = std::chrono::steady_clock::now();
+    Progress progress("verify: samples", p.options.samples);
+    const std::vector<SampleOutcome> outcomes =
+        verify::RunMonteCarlo(p, [&](long long done, long long) { progress.Update(done); });
+    progress.Finish();
+    timing.monte_carlo_s = Seconds(t0);
+    const verify::VerifySummary summary = verify::Summarize(p, outcomes);
+
+    t0 = std::chrono::steady_clock::now();
+    if (p.options.falsification.starts > 0) {
+      std::cerr << "verify: falsification, " << p.options.falsification.starts << " searches of up to "
+                << p.options.falsification.evaluations << " simulations\n";
+    }
+    const verify::FalsificationResult fals = verify::FalsifySettling(p, outcomes);
+    timing.falsification_s = Seconds(t0);
+
+    t0 = std::chrono::steady_clock::now();
+    if (p.options.lyapunov.runs > 0) {
+      std::cerr << "verify: Lyapunov check on " << p.options.lyapunov.runs << " runs\n";
+    }
+    const verify::LyapunovReport lyap = verify::RunLyapunovCheck(p, outcomes);
+    timing.lyapunov_s = Seconds(t0);
+
+    nlohmann::json report = verify::ReportToJson(p, outcomes, summary, &fals, &lyap, timing);
+    WriteJson(out / "report.json", report);
+    WriteSamplesCsv(out / "samples.csv", outcomes);
+    // The worst case found (falsification if it beat the Monte Carlo) as a plain scenario.
+    const bool fals_wins = fals.best_run >= 0 && summary.worst >= 0 &&
+                           fals.runs[fals.best_run].best.score > outcomes[summary.worst].score;
+    if (summary.worst >= 0) {
+      const verify::OffsetVector& worst =
+          fals_wins ? fals.runs[fals.best_run].best.offsets : outcomes[summary.worst].offsets;
+      WriteText(out / "worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, worst)));
+    }
+    PrintSummary(p, summary, summary.worst >= 0 ? outcomes[summary.worst].score : 0.0, fals, timing);
+    if (!a.no_plots) {
+      RunPlotScript("verify_settling.py", {out.string()});
+      RunPlotScript("verify_hist.py", {out.string()});
+    }
+    std::cout << "wrote " << (out / "report.json").string() << ", samples.csv, worst_scenario.yaml"
+              << (a.no_plots ? "" : ", settling_vs_initial_error.png, settling_hist.png") << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "ftquad verify: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddVerifyCommand(CLI::App& app, Runner& run) {
+  auto a = std::make_shared<VerifyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify", "Monte-Carlo settling times against T_max, Clopper-Pearson bound, falsification, Lyapunov check");
+  cmd->add_option("--scenario", a->scenario, "Scenario file (YAML); default: regulation to the origin, 20 s");
+  cmd->add_option("--config", a->config, "Verify options file (YAML, docs/verify-reference.md)");
+  cmd->add_option("--out", a->out, "Output directory")->required();
+  cmd->add_option("--samples", a->samples, "Monte-Carlo samples N (default 1000)");
+  cmd->add_option("--seed", a->seed, "Seed; sample i is a function of (seed, i) (default 1)");
+  cmd->add_option("--shells", a->shells, "Shell mode: K initial-error sizes on a log grid (0 = box)");
+  cmd->add_option("--mode", a->mode, "Sampling: uniform or sobol");
+  cmd->add_option("--position-tol", a->position_tol, "Settling tolerance on |xi1| [m] (default 0.05)");
+  cmd->add_option("--attitude-tol", a->attitude_tol, "Settling tolerance on |Z1| [rad] (default 0.02)");
+  cmd->add_option("--confidence", a->confidence, "Confidence of the Clopper-Pearson bound (default 0.95)");
+  cmd->add_option("--falsify", a->falsify, "Falsification starts (0 = off, default 4)");
+  cmd->add_option("--lyapunov-runs", a->lyapunov_runs, "Runs for the Lyapunov check (0 = off, default 4)");
+  cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
+  cmd->add_option("--set", a->overrides, "Override a scenario key: key.path=value (repeatable)");
+  cmd->add_option("--option", a->options, "Override a verify option: key.path=value (repeatable)");
+  cmd->add_option("--replay", a->replay, "Simulate sample I alone, with its trajectory recorded");
+  cmd->add_flag("--no-plots", a->no_plots, "Skip the figures");
+  cmd->callback([a, &run] { run = [a] { return RunVerify(*a); }; });
+}
+
+FTQ_REGISTER_COMMAND(AddVerifyCommand);
+
+}  // namespace ftq::cli
