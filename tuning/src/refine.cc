@@ -103,6 +103,10 @@ RefineSummary Refine(const RefineOracle& oracle, const std::vector<double>& u0, 
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;  // the oracle parallelises the simulations itself
+  // With bounds, Ceres would line-search along the projected step, evaluating a full Jacobian
+  // (2p + 1 simulated gain sets) at every candidate before knowing whether it is accepted; a
+  // projected trust-region step alone costs one residual evaluation per candidate.
+  options.max_num_line_search_step_size_iterations = 0;
   InterruptCallback callback(interrupt);
   options.callbacks.push_back(&callback);
   ceres::Solver::Summary s;
