@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "ftq/random.h"
 #include "ftq/trajectory.h"
@@ -115,44 +116,69 @@ std::string DescribeCause(const InstanceResult& r, const SimOptions& sim) {
 
 namespace {
 
-/// Per-instance metric sums, updated once per step from lane values.
-struct MetricAccumulator {
-  double max_pos_sq = 0, max_att_sq = 0, min_cos_tilt = 1;
-  double tol_pos_sq = 0, tol_att_sq = 0;
-  long long last_pos_above = -1, last_att_above = -1, last_step = -1;  ///< step indices
-  void Add(Metrics& m, long long step, double t_rel, double w, double pos_sq, double att_sq,
-           const double* u, double cos_tilt) {
-    last_step = step;
-    if (pos_sq > tol_pos_sq) last_pos_above = step;
-    if (att_sq > tol_att_sq) last_att_above = step;
-    const double ep = std::sqrt(pos_sq), ea = std::sqrt(att_sq);
-    m.ise_position += w * pos_sq;
-    m.iae_position += w * ep;
-    m.itae_position += w * t_rel * ep;
-    m.ise_attitude += w * att_sq;
-    m.iae_attitude += w * ea;
-    m.itae_attitude += w * t_rel * ea;
-    m.control_effort_thrust += w * u[0] * u[0];
-    m.control_effort_torque += w * (u[1] * u[1] + u[2] * u[2] + u[3] * u[3]);
-    m.max_thrust = std::max(m.max_thrust, u[0]);
-    max_pos_sq = std::max(max_pos_sq, pos_sq);
-    max_att_sq = std::max(max_att_sq, att_sq);
-    min_cos_tilt = std::min(min_cos_tilt, cos_tilt);
+template <class T>
+using MaskOf = decltype(std::declval<T>() < std::declval<T>());
+inline void SetLaneMask(bool& m, int, bool value) { m = value; }
+template <int L>
+inline void SetLaneMask(Mask<L>& m, int lane, bool value) {
+  m.v[lane] = value ? -1 : 0;
+}
+
+/// The metric sums of every lane of a block, updated once per step with lane-parallel arithmetic
+/// (no loop over lanes). Each lane's sums see exactly the operations of a scalar accumulation.
+template <class T>
+struct LaneMetrics {
+  T ise_pos{0.0}, iae_pos{0.0}, itae_pos{0.0};
+  T ise_att{0.0}, iae_att{0.0}, itae_att{0.0};
+  T effort_thrust{0.0}, effort_torque{0.0}, max_thrust{0.0};
+  T max_pos_sq{0.0}, max_att_sq{0.0}, min_cos_tilt{1.0};
+  T last_pos_above{-1.0}, last_att_above{-1.0};  ///< last step index above the settling tolerance
+
+  void Add(double step, double t_rel, double w, const T& pos_sq, const T& att_sq, const T* u,
+           const T& cos_tilt, double tol_pos_sq, double tol_att_sq) {
+    last_pos_above = Select(pos_sq > tol_pos_sq, T(step), last_pos_above);
+    last_att_above = Select(att_sq > tol_att_sq, T(step), last_att_above);
+    const T ep = Sqrt(pos_sq), ea = Sqrt(att_sq);
+    const double wt = w * t_rel;
+    ise_pos = ise_pos + w * pos_sq;
+    iae_pos = iae_pos + w * ep;
+    itae_pos = itae_pos + wt * ep;
+    ise_att = ise_att + w * att_sq;
+    iae_att = iae_att + w * ea;
+    itae_att = itae_att + wt * ea;
+    effort_thrust = effort_thrust + w * (u[0] * u[0]);
+    effort_torque = effort_torque + w * (u[1] * u[1] + u[2] * u[2] + u[3] * u[3]);
+    max_thrust = Max(max_thrust, u[0]);
+    max_pos_sq = Max(max_pos_sq, pos_sq);
+    max_att_sq = Max(max_att_sq, att_sq);
+    min_cos_tilt = Min(min_cos_tilt, cos_tilt);
   }
-  /// `diverged`: the run did not reach t_end, so nothing settled.
-  void Finish(Metrics& m, double duration, double t0, double dt, long long n_steps,
+
+  /// Lane `l`'s Metrics over `duration` = `last_step`·dt. `diverged`: the run did not reach t_end,
+  /// so nothing settled.
+  void Finish(int l, Metrics& m, double duration, double t0, double dt, long long last_step,
               bool diverged) const {
+    m.ise_position = LaneOf(ise_pos, l);
+    m.iae_position = LaneOf(iae_pos, l);
+    m.itae_position = LaneOf(itae_pos, l);
+    m.ise_attitude = LaneOf(ise_att, l);
+    m.iae_attitude = LaneOf(iae_att, l);
+    m.itae_attitude = LaneOf(itae_att, l);
+    m.control_effort_thrust = LaneOf(effort_thrust, l);
+    m.control_effort_torque = LaneOf(effort_torque, l);
+    m.max_thrust = LaneOf(max_thrust, l);
     m.duration = duration;
-    const bool complete = !diverged && last_step == n_steps;
-    m.position_settled = complete && last_pos_above < last_step;
-    m.attitude_settled = complete && last_att_above < last_step;
-    m.settling_time_position = t0 + static_cast<double>(last_pos_above + 1) * dt;
-    m.settling_time_attitude = t0 + static_cast<double>(last_att_above + 1) * dt;
+    // the last sample (t_end) is at or below the tolerance iff the last step above it came earlier
+    const double pos_above = LaneOf(last_pos_above, l), att_above = LaneOf(last_att_above, l);
+    m.position_settled = !diverged && pos_above < static_cast<double>(last_step);
+    m.attitude_settled = !diverged && att_above < static_cast<double>(last_step);
+    m.settling_time_position = t0 + (pos_above + 1.0) * dt;
+    m.settling_time_attitude = t0 + (att_above + 1.0) * dt;
     m.rms_position = duration > 0 ? std::sqrt(m.ise_position / duration) : 0.0;
     m.rms_attitude = duration > 0 ? std::sqrt(m.ise_attitude / duration) : 0.0;
-    m.max_position = std::sqrt(max_pos_sq);
-    m.max_attitude = std::sqrt(max_att_sq);
-    m.max_tilt = std::acos(std::clamp(min_cos_tilt, -1.0, 1.0));
+    m.max_position = std::sqrt(LaneOf(max_pos_sq, l));
+    m.max_attitude = std::sqrt(LaneOf(max_att_sq, l));
+    m.max_tilt = std::acos(std::clamp(LaneOf(min_cos_tilt, l), -1.0, 1.0));
   }
 };
 
@@ -161,11 +187,11 @@ struct LaneNoise {
   Rng rng{0, 0};
   double gust[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
   double gust_decay = 0, gust_drive = 0, torque_decay = 0, torque_drive = 0;
-  DisturbanceParams p;
+  const DisturbanceParams* p = nullptr;  ///< the instance's, which outlives the run
   double inv_mass = 0;
 
   void Start(const DisturbanceParams& d, std::uint64_t stream, double dt, double mass) {
-    p = d;
+    p = &d;
     inv_mass = 1.0 / mass;
     rng = Rng(static_cast<std::uint64_t>(d.seed), stream);
     gust_decay = std::exp(-dt / d.gust_time_constant);
@@ -173,15 +199,15 @@ struct LaneNoise {
     torque_decay = std::exp(-dt / d.torque_time_constant);
     torque_drive = std::sqrt(1.0 - torque_decay * torque_decay);
     for (int i = 0; i < 3; ++i) {
-      gust[i] = p.gust_sigma[i] > 0 ? p.gust_sigma[i] * rng.Normal() : 0.0;  // stationary start
-      torque[i] = p.torque_sigma[i] > 0 ? p.torque_sigma[i] * rng.Normal() : 0.0;
+      gust[i] = d.gust_sigma[i] > 0 ? d.gust_sigma[i] * rng.Normal() : 0.0;  // stationary start
+      torque[i] = d.torque_sigma[i] > 0 ? d.torque_sigma[i] * rng.Normal() : 0.0;
     }
   }
   /// Fills lane l of `e` with this step's values, then advances the coloured processes.
   template <class T>
   void Draw(Exogenous<T>& e, int l) {
-    const Vec3* sig[4] = {&p.noise_position, &p.noise_velocity, &p.noise_attitude,
-                          &p.noise_body_rates};
+    const Vec3* sig[4] = {&p->noise_position, &p->noise_velocity, &p->noise_attitude,
+                          &p->noise_body_rates};
     for (int g = 0; g < 4; ++g) {
       for (int i = 0; i < 3; ++i) {
         const double s = (*sig[g])[i];
@@ -191,22 +217,32 @@ struct LaneNoise {
     for (int i = 0; i < 3; ++i) {
       LaneRef(e.force_accel[i], l) = gust[i] * inv_mass;
       LaneRef(e.torque[i], l) = torque[i];
-      if (p.gust_sigma[i] > 0) {
-        gust[i] = gust_decay * gust[i] + p.gust_sigma[i] * gust_drive * rng.Normal();
+      if (p->gust_sigma[i] > 0) {
+        gust[i] = gust_decay * gust[i] + p->gust_sigma[i] * gust_drive * rng.Normal();
       }
-      if (p.torque_sigma[i] > 0) {
-        torque[i] = torque_decay * torque[i] + p.torque_sigma[i] * torque_drive * rng.Normal();
+      if (p->torque_sigma[i] > 0) {
+        torque[i] = torque_decay * torque[i] + p->torque_sigma[i] * torque_drive * rng.Normal();
       }
     }
   }
 };
 
-/// kLanesOf<T> instances flown together: parameters, state, and where their results go.
+/// kLanesOf<T> instances flown together: parameters, state, the integrator's scratch, metric sums,
+/// and where their results go. Everything a step touches lives here (no allocation, no other
+/// per-instance memory), so sizeof(Block<T>) / lanes is the memory per instance.
 template <class T>
 struct Block {
   static constexpr int L = kLanesOf<T>;
   KernelParams<T> k;
-  T x[kStateSize];
+  T x[kStateSize];        ///< state at t_k (initial state on entry, final state on exit)
+  T x_other[kStateSize];  ///< state at t_{k−1} between steps; the RK4 stage state within a step
+  T k_stage[kStateSize];  ///< derivative of the current RK4 stage
+  T k_sum[kStateSize];    ///< k1 + 2 k2 + 2 k3 so far
+  T held[4], applied[4];
+  ControlOutput<T> out;
+  DesiredT<T> d;
+  Exogenous<T> exo;
+  LaneMetrics<T> sums;
   int active = 0;                        ///< lanes [0, active) are real instances
   const TrajectorySpec* traj[L] = {};    ///< distinct trajectories of the block
   int n_traj = 0;
@@ -214,9 +250,19 @@ struct Block {
   InstanceResult* result[L] = {};
   Recording* recording[L] = {};
   bool noisy = false;                    ///< some lane has random disturbances
+  bool any_recording = false;            ///< some lane is recorded
   LaneNoise noise[L];
 
   void DesiredAt(double t, DesiredT<T>& d) const {
+    if (n_traj == 1) {
+      const ftq::Desired v = EvaluateTrajectory(*traj[0], t);
+      for (int i = 0; i < 3; ++i) {
+        d.p[i] = T(v.p[i]);
+        d.v[i] = T(v.v[i]);
+      }
+      d.yaw = T(v.yaw);
+      return;
+    }
     ftq::Desired values[L];
     for (int u = 0; u < n_traj; ++u) values[u] = EvaluateTrajectory(*traj[u], t);
     for (int l = 0; l < L; ++l) {
@@ -230,75 +276,52 @@ struct Block {
   }
 };
 
-/// One closed-loop right-hand side. With `live_control` the controller drives the plant and its
-/// own states; otherwise (zero-order hold) the plant sees `held` and the controller states rest.
-template <class Math, class T, class P>
-inline void Rhs(const KernelParams<P>& k, const T* x, const DesiredT<T>& d, bool live_control,
-                const T* held, const Exogenous<T>* exo, T* dx, ControlOutput<T>& out, T* applied) {
-  const AttitudeTrig<T> tr(x + kAtt);
-  if (exo == nullptr) {
-    EvaluateController<Math>(k, x, tr, d, dx, out);
-  } else {
-    // the controller acts on the measured state; the plant below integrates the true one
-    T xm[kStateSize];
-    for (int i = 0; i < 12; ++i) xm[i] = x[i] + exo->noise[i];
-    for (int i = 12; i < kStateSize; ++i) xm[i] = x[i];
-    EvaluateController<Math>(k, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
-  }
-  if (!live_control) {
-    for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
-  }
-  EvaluatePlant(k, x, tr, live_control ? out.u : held, dx, applied, exo);
-}
-
 template <class Math, class T>
 void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
               const SettlingTolerances& settle) {
+  using M = MaskOf<T>;
   constexpr int L = kLanesOf<T>;
   const long long n_steps = sim.steps();
   const long long rec_every = sim.record_every();
   const double dt = sim.dt, t0 = sim.t_start;
   const double angle_limit = sim.divergence_angle_deg * M_PI / 180.0;
   const double pos_limit_sq = sim.max_position_error * sim.max_position_error;
+  const double tol_pos_sq = settle.position * settle.position;
+  const double tol_att_sq = settle.attitude * settle.attitude;
   const bool zoh = control_every > 1;
   const double control_period = dt * static_cast<double>(control_every);
 
-  bool alive[L];
-  int n_alive = 0;
-  for (int l = 0; l < L; ++l) {
-    alive[l] = l < b.active;
-    n_alive += alive[l];
-  }
-  MetricAccumulator acc[L];
-  for (auto& a : acc) {
-    a.tol_pos_sq = settle.position * settle.position;
-    a.tol_att_sq = settle.attitude * settle.attitude;
-  }
-  T k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], xs[kStateSize];
-  T x_prev[kStateSize];
-  T held[4], applied[4];
-  ControlOutput<T> out, stage_out;
-  DesiredT<T> d;
+  M alive;
+  for (int l = 0; l < L; ++l) SetLaneMask(alive, l, l < b.active);
+  int n_alive = b.active;
+  b.sums = LaneMetrics<T>{};
+  T* x = b.x;            // t_k
+  T* other = b.x_other;  // t_{k−1}, then the stage state
+  T* const ks = b.k_stage;
+  T* const ksum = b.k_sum;
+  T* const held = b.held;
+  T* const applied = b.applied;
+  ControlOutput<T>& out = b.out;
+  DesiredT<T>& d = b.d;
   T stage_asin_ok = T(1.0);
-  Exogenous<T> exo_values;
   Exogenous<T>* exo = nullptr;
   if (b.noisy) {
-    exo = &exo_values;
-    for (int l = 0; l < L; ++l) b.noise[l].Draw(exo_values, l);
+    exo = &b.exo;
+    for (int l = 0; l < L; ++l) b.noise[l].Draw(b.exo, l);
   }
 
   // Command filter starts at the first command: ζ1 = Θ_d(t0), ζ2 = 0 (SPEC §4).
   b.DesiredAt(t0, d);
   {
-    const AttitudeTrig<T> tr(b.x + kAtt);
-    EvaluateController<Math>(b.k, b.x, tr, d, k1, out);  // noise-free: the filter's start value
+    const AttitudeTrig<T> tr(x + kAtt);
+    EvaluateController<Math>(b.k, x, tr, d, ks, out);  // noise-free: the filter's start value
     for (int j = 0; j < 3; ++j) {
-      b.x[kZeta1 + j] = out.att_d[j];
-      b.x[kZeta2 + j] = T(0.0);
+      x[kZeta1 + j] = out.att_d[j];
+      x[kZeta2 + j] = T(0.0);
     }
     for (int i = 0; i < 4; ++i) held[i] = out.u[i];
   }
-  for (int i = 0; i < kStateSize; ++i) x_prev[i] = b.x[i];
+  for (int i = 0; i < kStateSize; ++i) other[i] = x[i];
 
   long long last_step = 0;
   for (long long step = 0;; ++step) {
@@ -306,119 +329,126 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
     b.DesiredAt(t, d);
     const bool sample = !zoh || step % control_every == 0;
     if (b.noisy && step > 0) {
-      for (int l = 0; l < L; ++l) b.noise[l].Draw(exo_values, l);
+      for (int l = 0; l < L; ++l) b.noise[l].Draw(b.exo, l);
     }
-    Rhs<Math>(b.k, b.x, d, !zoh, held, exo, k1, out, applied);
+    EvaluateClosedLoop<Math>(b.k, x, d, !zoh, held, exo, ks, out, applied);  // k1
     if (zoh && sample) {
       // Zero-order hold: U sampled now and held for one controller period; the controller's own
       // states advance by one forward-Euler step of their ODE over that period.
       for (int i = 0; i < 4; ++i) held[i] = out.u[i];
-      for (int i = kVarthetaHat; i < kStateSize; ++i) b.x[i] = b.x[i] + control_period * k1[i];
-      EvaluatePlant(b.k, b.x, AttitudeTrig<T>(b.x + kAtt), held, k1, applied, exo);
+      for (int i = kVarthetaHat; i < kStateSize; ++i) x[i] = x[i] + control_period * ks[i];
+      EvaluatePlant(b.k, x, AttitudeTrig<T>(x + kAtt), held, ks, applied, exo);
     }
 
-    // ---- checks, per lane ----
+    // ---- checks: lane-parallel; the per-lane cause only when some lane failed ----
     T finite_probe = applied[0] + applied[1] + applied[2] + applied[3];
-    for (int i = 0; i < kStateSize; ++i) finite_probe = finite_probe + b.x[i];
+    for (int i = 0; i < kStateSize; ++i) finite_probe = finite_probe + x[i];
     // true tracking errors (the controller's ξ1, Z1 are of the measured state when there is noise)
     T pos_sq = T(0.0), att_sq = T(0.0);
     for (int i = 0; i < 3; ++i) {
-      const T ep = b.x[kPos + i] - d.p[i];
-      const T ea = i < 2 ? b.x[kAtt + i] - out.att_d[i] : WrapAngle(b.x[kAtt + i] - out.att_d[i]);
+      const T ep = x[kPos + i] - d.p[i];
+      const T ea = i < 2 ? x[kAtt + i] - out.att_d[i] : WrapAngle(x[kAtt + i] - out.att_d[i]);
       pos_sq = pos_sq + ep * ep;
       att_sq = att_sq + ea * ea;
     }
-    for (int l = 0; l < L; ++l) {
-      if (!alive[l]) continue;
-      DivergenceCause cause = DivergenceCause::kNone;
-      double value = 0;
-      const double phi = LaneOf(b.x[kAtt], l), theta = LaneOf(b.x[kAtt + 1], l);
-      if (!std::isfinite(LaneOf(finite_probe, l)) || !std::isfinite(LaneOf(pos_sq, l)) ||
-          !std::isfinite(LaneOf(att_sq, l))) {
-        cause = DivergenceCause::kNonFinite;
-      } else if (LaneOf(out.asin_ok, l) == 0.0 || LaneOf(stage_asin_ok, l) == 0.0) {
-        cause = DivergenceCause::kArcsinDomain;
-        value = LaneOf(out.u[0], l);
-      } else if (std::fabs(phi) >= angle_limit || std::fabs(theta) >= angle_limit) {
-        cause = DivergenceCause::kAttitudeLimit;
-        value = std::max(std::fabs(phi), std::fabs(theta)) * 180.0 / M_PI;
-      } else if (LaneOf(pos_sq, l) > pos_limit_sq) {
-        cause = DivergenceCause::kPositionError;
-        value = std::sqrt(LaneOf(pos_sq, l));
-      }
-      if (cause != DivergenceCause::kNone) {
+    const M failed =
+        alive && (!(IsFinite(finite_probe) && IsFinite(pos_sq) && IsFinite(att_sq)) ||
+                  (out.asin_ok == 0.0) || (stage_asin_ok == 0.0) ||
+                  (Abs(x[kAtt]) >= angle_limit) || (Abs(x[kAtt + 1]) >= angle_limit) ||
+                  (pos_sq > pos_limit_sq));
+    if (AnyLane(failed)) [[unlikely]] {
+      for (int l = 0; l < L; ++l) {
+        if (!LaneOf(failed, l)) continue;
+        DivergenceCause cause = DivergenceCause::kNone;
+        double value = 0;
+        const double phi = LaneOf(x[kAtt], l), theta = LaneOf(x[kAtt + 1], l);
+        if (!std::isfinite(LaneOf(finite_probe, l)) || !std::isfinite(LaneOf(pos_sq, l)) ||
+            !std::isfinite(LaneOf(att_sq, l))) {
+          cause = DivergenceCause::kNonFinite;
+        } else if (LaneOf(out.asin_ok, l) == 0.0 || LaneOf(stage_asin_ok, l) == 0.0) {
+          cause = DivergenceCause::kArcsinDomain;
+          value = LaneOf(out.u[0], l);
+        } else if (std::fabs(phi) >= angle_limit || std::fabs(theta) >= angle_limit) {
+          cause = DivergenceCause::kAttitudeLimit;
+          value = std::max(std::fabs(phi), std::fabs(theta)) * 180.0 / M_PI;
+        } else {
+          cause = DivergenceCause::kPositionError;
+          value = std::sqrt(LaneOf(pos_sq, l));
+        }
         InstanceResult& r = *b.result[l];
         r.status = Status::kDiverged;
         r.diverged_at = t;
         r.cause = cause;
         r.cause_value = value;
-        acc[l].Finish(r.metrics, t - t0, t0, dt, n_steps, /*diverged=*/true);
+        b.sums.Finish(l, r.metrics, t - t0, t0, dt, step, /*diverged=*/true);
         for (int i = 0; i < kStateSize; ++i) {
-          r.final_state[i] = LaneOf(x_prev[i], l);
-          LaneRef(b.x[i], l) = LaneOf(x_prev[i], l);  // freeze the lane at its last good state
+          r.final_state[i] = LaneOf(other[i], l);
+          LaneRef(x[i], l) = LaneOf(other[i], l);  // freeze the lane at its last good state
         }
-        alive[l] = false;
+        SetLaneMask(alive, l, false);
         --n_alive;
       }
+      if (n_alive == 0) break;
     }
-    if (n_alive == 0) break;
 
     // ---- metrics and recording at t_k ----
     const double weight = step < n_steps ? dt : 0.0;
-    const bool record_now = step % rec_every == 0;
-    for (int l = 0; l < L; ++l) {
-      if (!alive[l]) continue;
-      double u[4];
-      for (int i = 0; i < 4; ++i) u[i] = LaneOf(applied[i], l);
-      const double cos_tilt = std::cos(LaneOf(b.x[kAtt], l)) * std::cos(LaneOf(b.x[kAtt + 1], l));
-      acc[l].Add(b.result[l]->metrics, step, t - t0, weight, LaneOf(pos_sq, l), LaneOf(att_sq, l), u,
-                 cos_tilt);
-      if (record_now && b.recording[l] != nullptr) {
+    b.sums.Add(static_cast<double>(step), t - t0, weight, pos_sq, att_sq, applied,
+               Cos(x[kAtt]) * Cos(x[kAtt + 1]), tol_pos_sq, tol_att_sq);
+    if (b.any_recording && step % rec_every == 0) {
+      for (int l = 0; l < L; ++l) {
+        if (!LaneOf(alive, l) || b.recording[l] == nullptr) continue;
         RecordRow row;
         row[0] = t;
-        for (int i = 0; i < 12; ++i) row[1 + i] = LaneOf(b.x[i], l);
+        for (int i = 0; i < 12; ++i) row[1 + i] = LaneOf(x[i], l);
         for (int i = 0; i < 3; ++i) {
           row[13 + i] = LaneOf(d.p[i], l);
           row[16 + i] = LaneOf(out.att_d[i], l);
         }
-        for (int i = 0; i < 4; ++i) row[19 + i] = u[i];
+        for (int i = 0; i < 4; ++i) row[19 + i] = LaneOf(applied[i], l);
         b.recording[l]->rows.push_back(row);  // capacity reserved: no allocation here
       }
     }
     last_step = step;
     if (step == n_steps) break;
 
-    // ---- classical RK4 ----
+    // ---- classical RK4; `other` (t_{k−1}, no longer needed) holds the stage states ----
     const double half = 0.5 * dt;
-    for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + half * k1[i];
-    b.DesiredAt(t + half, d);
-    Rhs<Math>(b.k, xs, d, !zoh, held, exo, k2, stage_out, applied);
-    stage_asin_ok = stage_out.asin_ok;
-    for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + half * k2[i];
-    Rhs<Math>(b.k, xs, d, !zoh, held, exo, k3, stage_out, applied);
-    stage_asin_ok = Min(stage_asin_ok, stage_out.asin_ok);
-    for (int i = 0; i < kStateSize; ++i) xs[i] = b.x[i] + dt * k3[i];
-    b.DesiredAt(t0 + static_cast<double>(step + 1) * dt, d);
-    Rhs<Math>(b.k, xs, d, !zoh, held, exo, k4, stage_out, applied);
-    stage_asin_ok = Min(stage_asin_ok, stage_out.asin_ok);
-    const double sixth = dt / 6.0;
     for (int i = 0; i < kStateSize; ++i) {
-      x_prev[i] = b.x[i];
-      b.x[i] = b.x[i] + sixth * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+      ksum[i] = ks[i];
+      other[i] = x[i] + half * ks[i];
     }
-    for (int l = 0; l < L; ++l) {
-      if (alive[l]) continue;
-      for (int i = 0; i < kStateSize; ++i) LaneRef(b.x[i], l) = LaneOf(x_prev[i], l);
+    b.DesiredAt(t + half, d);
+    EvaluateClosedLoop<Math>(b.k, other, d, !zoh, held, exo, ks, out, applied);  // k2
+    stage_asin_ok = out.asin_ok;
+    for (int i = 0; i < kStateSize; ++i) {
+      ksum[i] = ksum[i] + 2.0 * ks[i];
+      other[i] = x[i] + half * ks[i];
     }
+    EvaluateClosedLoop<Math>(b.k, other, d, !zoh, held, exo, ks, out, applied);  // k3
+    stage_asin_ok = Min(stage_asin_ok, out.asin_ok);
+    for (int i = 0; i < kStateSize; ++i) {
+      ksum[i] = ksum[i] + 2.0 * ks[i];
+      other[i] = x[i] + dt * ks[i];
+    }
+    b.DesiredAt(t0 + static_cast<double>(step + 1) * dt, d);
+    EvaluateClosedLoop<Math>(b.k, other, d, !zoh, held, exo, ks, out, applied);  // k4
+    stage_asin_ok = Min(stage_asin_ok, out.asin_ok);
+    const double sixth = dt / 6.0;
+    for (int i = 0; i < kStateSize; ++i) other[i] = x[i] + sixth * (ksum[i] + ks[i]);
+    if (n_alive < L) {  // stopped lanes (and padding) stay at their frozen state
+      for (int i = 0; i < kStateSize; ++i) other[i] = Select(alive, other[i], x[i]);
+    }
+    std::swap(x, other);  // x: t_{k+1}; other: t_k
   }
 
   for (int l = 0; l < L; ++l) {
-    if (!alive[l]) continue;
+    if (!LaneOf(alive, l)) continue;
     InstanceResult& r = *b.result[l];
     r.status = Status::kOk;
-    acc[l].Finish(r.metrics, static_cast<double>(std::min(last_step, n_steps)) * dt, t0, dt, n_steps,
+    b.sums.Finish(l, r.metrics, static_cast<double>(last_step) * dt, t0, dt, last_step,
                   /*diverged=*/false);
-    for (int i = 0; i < kStateSize; ++i) r.final_state[i] = LaneOf(b.x[i], l);
+    for (int i = 0; i < kStateSize; ++i) r.final_state[i] = LaneOf(x[i], l);
   }
 }
 
@@ -520,6 +550,7 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
         b.lane_traj[l] = u;
         b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
         b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
+        b.any_recording = b.any_recording || b.recording[l] != nullptr;
         b.noise[l].Start(in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
         b.noisy = b.noisy || in.disturbances.any();
       }
@@ -558,6 +589,7 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
     recording->rows.reserve(sim.steps() / sim.record_every() + 1);
   }
   b.recording[0] = recording;
+  b.any_recording = recording != nullptr;
   b.noise[0].Start(in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
   b.noisy = in.disturbances.any();
   RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim), settling);

@@ -338,4 +338,29 @@ inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTr
   dx[kRate + 2] = k.coriolis[2] * rate[0] * rate[1] + (applied[3] + tau[2]) * k.inv_inertia[2];
 }
 
+
+/// One right-hand side of the closed loop (24 derivatives), as the simulator evaluates it.
+/// `live_control`: the controller drives the plant and its own states; otherwise (zero-order hold)
+/// the plant sees `held` and the controller states rest (dx[12..24) = 0). With measurement noise
+/// (`exo` set) the controller acts on the measured state x + noise while the plant integrates the
+/// true one. `out` receives the controller's outputs, `applied` the controls after actuator limits.
+template <class Math, class T, class P>
+inline void EvaluateClosedLoop(const KernelParams<P>& k, const T* x, const DesiredT<T>& d,
+                               bool live_control, const T* held, const Exogenous<T>* exo, T* dx,
+                               ControlOutput<T>& out, T* applied) {
+  const AttitudeTrig<T> tr(x + kAtt);
+  if (exo == nullptr) {
+    EvaluateController<Math>(k, x, tr, d, dx, out);
+  } else {
+    T xm[kStateSize];
+    for (int i = 0; i < 12; ++i) xm[i] = x[i] + exo->noise[i];
+    for (int i = 12; i < kStateSize; ++i) xm[i] = x[i];
+    EvaluateController<Math>(k, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
+  }
+  if (!live_control) {
+    for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
+  }
+  EvaluatePlant(k, x, tr, live_control ? out.u : held, dx, applied, exo);
+}
+
 }  // namespace ftq
