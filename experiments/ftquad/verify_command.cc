@@ -136,9 +136,10 @@ void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double
   std::printf("settling time (both): %s\n", stats(s.settling).c_str());
   std::printf("  position (%lld settled): %s\n", s.position.settled, stats(s.position.settling).c_str());
   std::printf("  attitude (%lld settled): %s\n", s.attitude.settled, stats(s.attitude.settling).c_str());
-  std::printf("P(violation) <= %.4g at confidence %.3g (conclusive samples); <= %.4g counting "
-              "inconclusive as violations\n",
-              s.violation_upper_bound, s.confidence, s.violation_upper_bound_conservative);
+  std::printf("P(violation) in [%.4g, %.4g] at confidence %.3g each side (conclusive samples); "
+              "<= %.4g counting inconclusive as violations\n",
+              s.violation_lower_bound, s.violation_upper_bound, s.confidence,
+              s.violation_upper_bound_conservative);
   if (f.best_run >= 0) {
     std::printf("falsification: %lld simulations, worst score %.6g (Monte-Carlo worst %.6g)\n",
                 f.simulations, f.runs[f.best_run].best.score, mc_worst_score);

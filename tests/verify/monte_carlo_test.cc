@@ -78,6 +78,16 @@ TEST(Classify, VerdictsAgainstTmax) {
   EXPECT_EQ(o.verdict, Verdict::kHolds);  // 19 s ≪ T_max = 4389 s
 }
 
+TEST(Classify, MinimumDwellBeforeTheEnd) {
+  VerifyOptions o = SmallOptions(1);
+  o.settling.min_dwell = 1.0;
+  const VerifyProblem p = VerifyProblem::Make(Regulation(20.0), o);
+  const SampleOutcome late = Classify(p, FakeRun(true, 19.5, true, 2.0), OffsetVector{}, 0);
+  EXPECT_FALSE(late.position.settled);  // inside for the last 0.5 s only
+  EXPECT_EQ(late.status, SampleStatus::kNotSettled);
+  EXPECT_TRUE(Classify(p, FakeRun(true, 19.0, true, 2.0), OffsetVector{}, 0).position.settled);
+}
+
 TEST(Classify, SettlingTimesAreRelativeToTStart) {
   Scenario s = Regulation(12.0);
   s.simulation.t_start = 2.0;

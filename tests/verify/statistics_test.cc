@@ -57,6 +57,16 @@ TEST(ClopperPearson, EdgesAndErrors) {
   EXPECT_LT(ClopperPearsonUpper(0, 1000, 0.95), ClopperPearsonUpper(0, 100, 0.95));
 }
 
+TEST(ClopperPearson, LowerBound) {
+  // k = n: P(X = n | p) = p^n = 1 − c → p_l = (1 − c)^(1/n); 0.05^(1/210) = 0.985836..
+  EXPECT_NEAR(ClopperPearsonLower(210, 210, 0.95), std::pow(0.05, 1.0 / 210), 1e-12);
+  EXPECT_EQ(ClopperPearsonLower(0, 50, 0.95), 0.0);
+  // 9 of 10: the complement of 1 of 10, 1 − 0.394163302436505.
+  EXPECT_NEAR(ClopperPearsonLower(9, 10, 0.95), 1.0 - 0.394163302436505, 1e-12);
+  EXPECT_LT(ClopperPearsonLower(5, 10, 0.95), 0.5);
+  EXPECT_GT(ClopperPearsonUpper(5, 10, 0.95), 0.5);
+}
+
 TEST(SamplesNeeded, ZeroViolationFormula) {
   // ln(0.05)/ln(0.99) = 298.07 → 299;  ln(0.01)/ln(0.999) = 4602.87 → 4603.
   EXPECT_EQ(SamplesForZeroViolations(0.01, 0.95), 299);

@@ -100,8 +100,9 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
   o.initial_position_error = std::sqrt(e2);
 
   const Metrics& m = r.metrics;
-  o.position.settled = !r.diverged() && m.position_settled;
-  o.attitude.settled = !r.diverged() && m.attitude_settled;
+  const double dwell = p.options.settling.min_dwell;
+  o.position.settled = !r.diverged() && m.position_settled && sim.t_end - m.settling_time_position >= dwell;
+  o.attitude.settled = !r.diverged() && m.attitude_settled && sim.t_end - m.settling_time_attitude >= dwell;
   o.position.settling_time = o.position.settled ? m.settling_time_position - sim.t_start : 0.0;
   o.attitude.settling_time = o.attitude.settled ? m.settling_time_attitude - sim.t_start : 0.0;
   o.position.verdict = SubsystemVerdict(r, o.position.settled, o.position.settling_time,
@@ -202,6 +203,7 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
   s.position.settling = SummarizeTimes(std::move(pos));
   s.attitude.settling = SummarizeTimes(std::move(att));
   s.violation_upper_bound = ClopperPearsonUpper(s.violations, s.samples - s.inconclusive, s.confidence);
+  s.violation_lower_bound = ClopperPearsonLower(s.violations, s.samples - s.inconclusive, s.confidence);
   s.violation_upper_bound_conservative =
       ClopperPearsonUpper(s.violations + s.inconclusive, s.samples, s.confidence);
   s.samples_needed = SamplesForZeroViolations(s.epsilon, s.confidence);

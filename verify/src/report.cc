@@ -119,6 +119,7 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
       {"confidence", s.confidence},
       {"violation_upper_bound", s.violation_upper_bound},
       {"violation_upper_bound_conservative", s.violation_upper_bound_conservative},
+      {"violation_lower_bound", s.violation_lower_bound},
       {"epsilon", s.epsilon},
       {"samples_needed", s.samples_needed},
       {"divergence_causes", causes},

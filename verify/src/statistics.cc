@@ -23,6 +23,15 @@ double ClopperPearsonUpper(long long k, long long n, double c) {
   return boost::math::ibeta_inv(static_cast<double>(k + 1), static_cast<double>(n - k), c);
 }
 
+double ClopperPearsonLower(long long k, long long n, double c) {
+  if (k < 0 || k > n) {
+    throw std::invalid_argument("violations = " + std::to_string(k) + " is not in [0, samples = " +
+                                std::to_string(n) + "]");
+  }
+  if (n == 0 || k == 0) return 0.0;
+  return 1.0 - ClopperPearsonUpper(n - k, n, c);  // the bound on the complementary event
+}
+
 long long SamplesForZeroViolations(double eps, double c) {
   if (!(eps > 0.0 && eps < 1.0)) {
     throw std::invalid_argument("epsilon = " + std::to_string(eps) + " violates 0 < epsilon < 1");

@@ -92,6 +92,8 @@ void VerifyOptions::Validate() const {
           settling.position, "settling.position > 0");
   Require(settling.attitude > 0.0 && std::isfinite(settling.attitude), "settling.attitude",
           settling.attitude, "settling.attitude > 0");
+  Require(settling.min_dwell >= 0.0 && std::isfinite(settling.min_dwell), "settling.min_dwell",
+          settling.min_dwell, "settling.min_dwell >= 0");
   Require(statistics.confidence > 0.0 && statistics.confidence < 1.0, "statistics.confidence",
           statistics.confidence, "0 < confidence < 1");
   Require(statistics.epsilon > 0.0 && statistics.epsilon < 1.0, "statistics.epsilon",

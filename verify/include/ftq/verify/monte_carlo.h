@@ -12,7 +12,8 @@
 //   not settled, h < T_s               → inconclusive (the horizon cannot decide)
 //   diverged                           → violation (or inconclusive with diverged_is_violation off)
 // and the sample's verdict is a violation if either subsystem's is, else inconclusive if either
-// subsystem's is, else holds. Settling times are relative to t_start.
+// subsystem's is, else holds. Settling times are relative to t_start. With settling.min_dwell > 0 a
+// subsystem whose t_s lies less than min_dwell before t_end counts as not settled.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -105,6 +106,7 @@ struct VerifySummary {
   /// inconclusive, k = violations); and conservatively with every inconclusive sample counted as a
   /// violation (n = samples, k = violations + inconclusive).
   double violation_upper_bound = 1.0, violation_upper_bound_conservative = 1.0;
+  double violation_lower_bound = 0.0;  ///< one-sided lower bound over the conclusive samples
   double epsilon = 0.01;
   long long samples_needed = 0;  ///< zero-violation samples that certify P ≤ ε at the confidence
   long long worst = -1;          ///< position in the outcome list of the largest score

@@ -18,6 +18,9 @@ namespace ftq::verify {
 
 /// One-sided upper bound on the violation probability. Requires 0 ≤ k ≤ n, 0 < c < 1; n = 0 gives 1.
 double ClopperPearsonUpper(long long violations, long long samples, double confidence);
+/// One-sided lower bound p_l: P(X ≥ k | p_l) = 1 − c, i.e. p_l = 1 − ClopperPearsonUpper(n − k, n, c);
+/// 0 for k = 0. Says how often violations happen at least, when they do.
+double ClopperPearsonLower(long long violations, long long samples, double confidence);
 /// ⌈ln(1 − c)/ln(1 − ε)⌉ for 0 < ε < 1, 0 < c < 1.
 long long SamplesForZeroViolations(double epsilon, double confidence);
 /// Nearest-rank percentile of `sorted` (ascending, non-empty), 0 < p ≤ 1.

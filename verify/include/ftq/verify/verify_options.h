@@ -18,6 +18,10 @@ namespace ftq::verify {
 struct SettlingOptions {
   double position = 0.05;  ///< δ_pos on ‖ξ1‖ [m], > 0
   double attitude = 0.02;  ///< δ_att on ‖Z1‖ [rad], > 0
+  /// A subsystem counts as settled only if it stayed inside for at least this long before t_end:
+  /// t_end − t_s ≥ min_dwell [s], ≥ 0. 0 is SPEC §6 exactly; a positive dwell keeps an oscillating
+  /// error that happens to be inside during the last few steps from counting as settled.
+  double min_dwell = 0.0;
 };
 
 struct StatisticsOptions {
@@ -85,6 +89,7 @@ template <class V, class O> void VisitVerifyOptions(V& v, O& o) {
   v.Section("settling", [&](V& c) {
     c.Field("position", o.settling.position);
     c.Field("attitude", o.settling.attitude);
+    c.Field("min_dwell", o.settling.min_dwell);
   });
   v.Section("statistics", [&](V& c) {
     c.Field("confidence", o.statistics.confidence);

@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Histograms of the measured settling times: DIR/samples.csv + DIR/report.json ->
+DIR/settling_hist.png.
+
+One panel per subsystem over the samples whose subsystem settled, with p50, p95 and p99 marked;
+T_max is drawn when it lies within reach of the horizon, otherwise named in the title (a bound of
+thousands of seconds against times of seconds is the finding itself). The counts of samples that
+did not settle or diverged are given in the legend. Usage: verify_hist.py DIR
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(out_dir):
+    report = json.load(open(os.path.join(out_dir, "report.json")))
+    rows = list(csv.DictReader(open(os.path.join(out_dir, "samples.csv"))))
+    horizon = report["horizon"]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    for ax, sub in zip(axes, ["position", "attitude"]):
+        t = [float(r[sub + "_settling_time"]) for r in rows if r[sub + "_settled"] == "1"]
+        not_settled = sum(1 for r in rows if r["status"] != "diverged" and r[sub + "_settled"] != "1")
+        diverged = sum(1 for r in rows if r["status"] == "diverged")
+        stats = report[sub]["settling_time"]
+        t_max = report[sub]["T_max"]
+        if t:
+            ax.hist(t, bins=50, range=(0, horizon), color="tab:blue", alpha=0.8,
+                    label=f"settled ({len(t)})")
+            for key, style in [("p50", "-"), ("p95", "--"), ("p99", ":")]:
+                ax.axvline(stats[key], color="black", ls=style, lw=1, label=f"{key} = {stats[key]:.3g} s")
+        else:
+            ax.text(0.5, 0.5, "no sample settled", transform=ax.transAxes, ha="center")
+        ax.plot([], [], " ", label=f"not settled in {horizon:g} s: {not_settled}")
+        ax.plot([], [], " ", label=f"diverged: {diverged}")
+        if t_max <= horizon:
+            ax.axvline(t_max, color="red", ls="--", lw=1.5, label=f"T_max = {t_max:.4g} s")
+            ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g})")
+        else:
+            ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g}); "
+                         f"T_max = {t_max:.4g} s, off scale")
+        ax.set_xlim(0, horizon)
+        ax.set_xlabel("settling time t_s [s]")
+        ax.set_ylabel("samples")
+        ax.legend(fontsize=8)
+        ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "settling_hist.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: verify_hist.py DIR")
+    main(sys.argv[1])
