@@ -121,7 +121,7 @@ using MaskOf = decltype(std::declval<T>() < std::declval<T>());
 inline void SetLaneMask(bool& m, int, bool value) { m = value; }
 template <int L>
 inline void SetLaneMask(Mask<L>& m, int lane, bool value) {
-  m.v[lane] = value ? -1 : 0;
+  m.c[lane / Mask<L>::kW][lane % Mask<L>::kW] = value ? -1 : 0;
 }
 
 /// The metric sums of every lane of a block, updated once per step with lane-parallel arithmetic
@@ -473,7 +473,7 @@ static_assert(sizeof(KernelParams<LanePack>) == kKernelFields * sizeof(LanePack)
 void SetLane(KernelParams<LanePack>& dst, int lane, const KernelParams<double>& src) {
   const double* s = reinterpret_cast<const double*>(&src);
   LanePack* d = reinterpret_cast<LanePack*>(&dst);
-  for (int i = 0; i < kKernelFields; ++i) d[i].v[lane] = s[i];
+  for (int i = 0; i < kKernelFields; ++i) d[i][lane] = s[i];
 }
 
 }  // namespace
@@ -542,7 +542,7 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
         SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
         double x0[kStateSize];
         LoadInitialState(in.initial, x0);
-        for (int i = 0; i < kStateSize; ++i) b.x[i].v[l] = x0[i];
+        for (int i = 0; i < kStateSize; ++i) b.x[i][l] = x0[i];
         const TrajectorySpec* spec = &pb.trajectories[in.trajectory];
         int u = 0;
         while (u < b.n_traj && b.traj[u] != spec) ++u;

@@ -114,20 +114,22 @@ struct ReferenceMath {
 };
 
 struct FastMath {
+  /// One logarithm for both exponents: sign(x)·exp(a·log|x|) (SigPowPair in pack.h: one log2 and
+  /// two exp2 vector kernels for Pack; std::log / std::exp for double). sig(0) = 0 without a branch.
   template <class T, class P>
   static void SigPair(const T& x, const P& a_mu, const P& a_nu, T& s_mu, T& s_nu) {
-    // |x| = 0 gives log = −inf and exp(−inf) = 0: sig(0) = 0 without a branch.
-    const T l = Log(Abs(x));
-    s_mu = CopySign(Exp(a_mu * l), x);
-    s_nu = CopySign(Exp(a_nu * l), x);
+    SigPowPair(x, a_mu, a_nu, s_mu, s_nu);
   }
   /// Σ_c exp(−(u − c)²) over c ∈ {−2..2} = e^{−u²}(1 + e^{−1}(r + 1/r) + e^{−4}(r² + 1/r²)),
-  /// r = e^{2u}. |u| is clamped to 30 where every term is below the smallest double anyway.
+  /// r = e^{2u}. |u| is clamped to kAxisClamp: beyond it the sum is below 1e-262 (it returns the
+  /// value at the clamp), and both exponentials stay normal numbers (ExpFinite needs no special
+  /// cases).
+  static constexpr double kAxisClamp = 26.6;
   template <class T>
   static T AxisSum(const T& u_raw) {
-    const T u = Min(Max(u_raw, T(-30.0)), T(30.0));
-    const T base = Exp(-u * u);
-    const T r = Exp(2.0 * u);
+    const T u = Min(Max(u_raw, T(-kAxisClamp)), T(kAxisClamp));
+    const T base = ExpFinite(-u * u);
+    const T r = ExpFinite(2.0 * u);
     const T ir = 1.0 / r;
     constexpr double kE1 = 0.36787944117144233;   // e^{-1}
     constexpr double kE4 = 0.018315638888734179;  // e^{-4}
