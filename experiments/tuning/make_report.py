@@ -57,7 +57,7 @@ def main():
       f"(mass ±{plant['mass']:g}, inertia ±{plant['inertia'][0]:g}, drag ±{plant['drag_coefficient']:g} relative, "
       f"constant wind ±{plant['wind_force'][0]:g} N; seed {tuning['scenario_set']['seed']}); the controller keeps "
       f"Table 1's plant as its model. All {n} instances of a candidate are one `SimulateBatch` call (one "
-      f"8-lane block).")
+      f"block of ftq::kLanes = 16 lanes in the current core).")
     w("- Cost: mean over instances of " + " + ".join(f"{v:g}·{k}" for k, v in weights.items()) +
       f"; a diverged instance costs {tuning['cost']['divergence_penalty']:g}·(2 − t_div/50 s).")
     w(f"- Free parameters ({len(paper['free_parameters'])}, each tied across its three axes): " +

@@ -1,6 +1,7 @@
 # Tunes Table 1's gains on the paper's Section IV flight (50 s, dt = 1 ms, safeguard on), robustly:
-# the nominal plant plus 7 perturbed plants (mass, inertia, drag, a small constant wind) fly in the
-# 8 lanes of one batched block, so the set costs no more wall time than the nominal flight alone.
+# the nominal plant plus 15 perturbed plants (mass, inertia, drag, a small constant wind) fly in the
+# 16 lanes of one batched block (ftq::kLanes), so the set costs no more wall time than the nominal
+# flight alone.
 # Reference: docs/tuning-reference.md.  Run: experiments/tuning/run
 parameters:
   rho11:    {lower: 0.2,   upper: 200,   scale: log}
@@ -27,7 +28,7 @@ cost:
 scenario_set:
   seed: 2024
   plant:
-    count: 8                   # nominal + 7 perturbed truth models; the controller keeps Table 1's
+    count: 16                  # nominal + 15 perturbed truth models; the controller keeps Table 1's
     mass: 0.1
     inertia: [0.1, 0.1, 0.1]
     drag_coefficient: 0.2
@@ -37,8 +38,9 @@ algorithm:
   stages:
     - {name: GN_DIRECT_L, max_evaluations: 200}
     - {name: LN_BOBYQA, max_evaluations: 100, initial_step: 0.05}
-refine:
+refine:                      # Levenberg-Marquardt on the sampled position and attitude errors
   enabled: true
   max_iterations: 3
   sample_interval_s: 0.05
   step: 0.002
+  initial_trust_region_radius: 1

@@ -100,6 +100,8 @@ RefineSummary Refine(const RefineOracle& oracle, const std::vector<double>& u0, 
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = spec.max_iterations;
   options.function_tolerance = spec.function_tolerance;
+  options.initial_trust_region_radius = spec.initial_trust_region_radius;
+  options.max_trust_region_radius = std::max(options.max_trust_region_radius, spec.initial_trust_region_radius);
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;  // the oracle parallelises the simulations itself

@@ -91,7 +91,7 @@ class Run {
     residual_request_.attitude_weight = spec.refine.attitude_weight;
     budget_ = 1;
     for (const StageSpec& s : spec.algorithm.stages) budget_ += s.max_evaluations;
-    if (spec.refine.enabled) budget_ += spec.refine.max_iterations * (2LL * space_.size() + 2);
+    if (spec.refine.enabled) budget_ += (spec.refine.max_iterations + 1) * (2LL * space_.size() + 2) + 1;
     result_.parameter_names = space_.names();
     result_.instances = evaluator_.instances();
   }

@@ -440,7 +440,7 @@ void ReadRefine(const YAML::Node& root, const YamlSource& src, RefineSpec& r) {
   if (!node) return;
   const Section s(*node, "refine", src,
                   {"enabled", "max_iterations", "step", "sample_interval_s", "position_weight",
-                   "attitude_weight", "function_tolerance"});
+                   "attitude_weight", "function_tolerance", "initial_trust_region_radius"});
   s.Read("enabled", r.enabled);
   s.Read("max_iterations", r.max_iterations);
   s.Read("step", r.step);
@@ -448,6 +448,7 @@ void ReadRefine(const YAML::Node& root, const YamlSource& src, RefineSpec& r) {
   s.Read("position_weight", r.position_weight);
   s.Read("attitude_weight", r.attitude_weight);
   s.Read("function_tolerance", r.function_tolerance);
+  s.Read("initial_trust_region_radius", r.initial_trust_region_radius);
   s.Require(r.max_iterations > 0, "max_iterations", r.max_iterations, "max_iterations > 0");
   s.Require(r.step > 0.0 && r.step <= 0.25, "step", r.step, "0 < step <= 0.25 (unit coordinates)");
   s.Require(r.sample_interval_s > 0.0 && std::isfinite(r.sample_interval_s), "sample_interval_s",
@@ -458,6 +459,8 @@ void ReadRefine(const YAML::Node& root, const YamlSource& src, RefineSpec& r) {
             "position_weight + attitude_weight > 0");
   s.Require(r.function_tolerance >= 0.0, "function_tolerance", r.function_tolerance,
             "function_tolerance >= 0");
+  s.Require(r.initial_trust_region_radius > 0.0 && std::isfinite(r.initial_trust_region_radius),
+            "initial_trust_region_radius", r.initial_trust_region_radius, "initial_trust_region_radius > 0");
 }
 
 }  // namespace
@@ -593,7 +596,8 @@ nlohmann::json TuningToJson(const TuningSpec& spec) {
         {"sample_interval_s", r.sample_interval_s},
         {"position_weight", r.position_weight},
         {"attitude_weight", r.attitude_weight},
-        {"function_tolerance", r.function_tolerance}}},
+        {"function_tolerance", r.function_tolerance},
+        {"initial_trust_region_radius", r.initial_trust_region_radius}}},
   };
 }
 

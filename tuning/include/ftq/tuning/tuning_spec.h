@@ -145,6 +145,11 @@ struct RefineSpec {
   double position_weight = 1.0;   ///< w_p ≥ 0
   double attitude_weight = 1.0;   ///< w_a ≥ 0, w_p + w_a > 0
   double function_tolerance = 1e-6;  ///< Ceres' relative cost change to stop
+  /// Ceres' initial trust-region radius: LM damps the Gauss–Newton step with 1/radius (Jacobi
+  /// scaled). Ceres' own default 1e4 means an almost undamped first step, which the rugged cost of
+  /// a long flight rejects again and again (seen on the paper flight: no accepted step in 5
+  /// iterations); 1 starts between a Gauss–Newton and a short gradient step.
+  double initial_trust_region_radius = 1.0;
 };
 
 struct TuningSpec {
