@@ -56,7 +56,10 @@ TEST(Classify, VerdictsAgainstTmax) {
   o = Classify(p, FakeRun(false, 0.0, true, 1.0), zero, 2);  // never settles although h ≥ T_max
   EXPECT_EQ(o.status, SampleStatus::kNotSettled);
   EXPECT_EQ(o.verdict, Verdict::kViolation);
-  EXPECT_EQ(o.score, p.horizon + 1.0);
+  EXPECT_EQ(o.score, p.horizon + 1.0);  // max‖ξ1‖ = 0: the bottom of its band
+  InstanceResult strayed = FakeRun(false, 0.0, false, 0.0);
+  strayed.metrics.max_position = 50.0;  // half of max_position_error = 100 m
+  EXPECT_NEAR(Classify(p, strayed, zero, 2).score, p.horizon + 2.0 + 0.999 * 0.5, 1e-12);
 
   InstanceResult div = FakeRun(false, 0.0, false, 0.0);
   div.status = Status::kDiverged;

@@ -121,7 +121,12 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
     o.score = std::max(o.position.settling_time, o.attitude.settling_time);
   } else {
     o.status = SampleStatus::kNotSettled;
-    o.score = p.horizon + (o.position.settled ? 0.0 : 1.0) + (o.attitude.settled ? 0.0 : 1.0);
+    // Graded inside its band by how far the run strayed, so that the falsifier climbs toward
+    // divergence instead of facing a plateau: kBand · max‖ξ1‖ / max_position_error < 1.
+    constexpr double kBand = 0.999;
+    const double strayed = std::min(1.0, m.max_position / sim.max_position_error);
+    o.score = p.horizon + (o.position.settled ? 0.0 : 1.0) + (o.attitude.settled ? 0.0 : 1.0) +
+              kBand * strayed;
   }
   return o;
 }

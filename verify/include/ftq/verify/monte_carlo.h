@@ -55,7 +55,8 @@ struct SampleOutcome {
   SubsystemOutcome position, attitude;
   Verdict verdict = Verdict::kHolds;
   /// Badness, larger is worse, finite: settled → max(t_s,pos, t_s,att) ∈ [0, h];
-  /// not settled → h + (number of unsettled subsystems) ∈ [h + 1, h + 2];
+  /// not settled → h + (number of unsettled subsystems) + 0.999 max‖ξ1‖/max_position_error
+  ///   ∈ [h + 1, h + 3) (graded by how far the run strayed, a slope for the falsifier);
   /// diverged → h + 3 + (t_end − t_div)/h ∈ [h + 3, h + 4] (earlier is worse).
   /// The worst sample maximises it, and so does the falsifier.
   double score = 0.0;
