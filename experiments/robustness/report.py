@@ -5,6 +5,7 @@ usage: report.py OUT_DIR [--published] > REPORT.md
 Every number comes from OUT_DIR/<run>/report.json and run.json (and OUT_DIR/scaling/*); figure
 links point into OUT_DIR, or into experiments/robustness/figures/ with --published.
 """
+import csv
 import json
 import os
 import sys
@@ -191,6 +192,58 @@ def main(out, published):
         p("The machine's 2 cores are shared with other work, so speed-ups below 2 include "
           "contention (see the load averages above).")
         p()
+
+    # ---- motor saturation on the nominal flight ----
+    nom = os.path.join(out, "nominal")
+    if os.path.isdir(nom):
+        p("## Motor saturation on the nominal flight")
+        p()
+        p("The nominal Table 1 flight (no uncertainty, no noise) with the paper's ideal actuators, "
+          "with every rotor speed clamped to [0, 400 rad/s], and with the upper limit raised to "
+          "10,000 rad/s so that only the ϖ² ≥ 0 clamp acts (`ftquad simulate --set "
+          "plant.actuator_limits=true [--set plant.max_rotor_speed=10000]`):")
+        p()
+        p("| actuators | status | RMS pos. error [m] | max pos. error [m] |")
+        p("|---|---|---|---|")
+        for name, label in (("ideal", "ideal (paper)"), ("limits-400", "ϖ ∈ [0, 400] rad/s"),
+                            ("limits-10000", "ϖ ∈ [0, 10000] rad/s")):
+            path = os.path.join(nom, name, "summary.json")
+            if not os.path.exists(path):
+                continue
+            sm = load(path)
+            status = sm["status"] if sm["status"] == "ok" else \
+                f"diverged at {fmt(sm['diverged_at'])} s: {sm['cause']}"
+            p(f"| {label} | {status} | {fmt(sm['metrics']['rms_position_error'])} | "
+              f"{fmt(sm['metrics']['max_position_error'])} |")
+        p()
+        ideal = os.path.join(nom, "ideal")
+        if os.path.exists(os.path.join(ideal, "trajectory.csv")):
+            pl = load(os.path.join(ideal, "summary.json"))["scenario"]["plant"]
+            ct, cq, arm = pl["thrust_coefficient"], pl["torque_coefficient"], pl["arm_length"]
+            first, lowest, negative, rows, peak = None, float("inf"), 0, 0, [0.0, 0.0, 0.0]
+            for r in csv.DictReader(open(os.path.join(ideal, "trajectory.csv"))):
+                u = [float(r[f"U{i}"]) for i in range(1, 5)]
+                base = u[0] / (4 * ct)  # eq. (46), SPEC §2
+                w2 = [base - u[2] / (2 * arm * ct) + u[3] / (4 * cq),
+                      base + u[1] / (2 * arm * ct) - u[3] / (4 * cq),
+                      base + u[2] / (2 * arm * ct) + u[3] / (4 * cq),
+                      base - u[1] / (2 * arm * ct) - u[3] / (4 * cq)]
+                rows += 1
+                for k in range(3):
+                    peak[k] = max(peak[k], abs(u[k + 1]))
+                if min(w2) < 0:
+                    negative += 1
+                    first = first if first is not None else float(r["t"])
+                lowest = min(lowest, min(w2))
+            hover = pl["mass"] * pl["gravity"] / (4 * ct)
+            p(f"Rotor demand of the ideal flight, from its recorded U1..U4 through eq. (46): some "
+              f"ϖi² is negative in {100 * negative / rows:.1f} % of the recorded samples, first at "
+              f"t = {fmt(first) if first is not None else '–'} s (the first corner of the "
+              f"trajectory); the lowest ϖi² is {fmt(lowest)} rad²/s² against {fmt(hover)} at "
+              f"hover; peak torques |U2|, |U3|, |U4| = {fmt(peak[0])}, {fmt(peak[1])}, "
+              f"{fmt(peak[2])} N m (hover thrust m g = {fmt(pl['mass'] * pl['gravity'])} N "
+              f"on a {fmt(arm)} m arm).")
+            p()
 
     # ---- figures ----
     p("## Figures")
