@@ -227,9 +227,17 @@ struct LaneNoise {
   }
 };
 
+/// The random processes of a block and the exogenous values of the current step; only a block
+/// with some noisy lane has one (sizeof(BlockNoise) / lanes is what noise adds per instance).
+template <class T>
+struct BlockNoise {
+  Exogenous<T> exo;
+  LaneNoise lanes[kLanesOf<T>];
+};
+
 /// kLanesOf<T> instances flown together: parameters, state, the integrator's scratch, metric sums,
-/// and where their results go. Everything a step touches lives here (no allocation, no other
-/// per-instance memory), so sizeof(Block<T>) / lanes is the memory per instance.
+/// and where their results go. Everything a noise-free step touches lives here (no allocation, no
+/// other per-instance memory), so sizeof(Block<T>) / lanes is the memory per instance.
 template <class T>
 struct Block {
   static constexpr int L = kLanesOf<T>;
@@ -241,7 +249,6 @@ struct Block {
   T held[4], applied[4];
   ControlOutput<T> out;
   DesiredT<T> d;
-  Exogenous<T> exo;
   LaneMetrics<T> sums;
   int active = 0;                        ///< lanes [0, active) are real instances
   const TrajectorySpec* traj[L] = {};    ///< distinct trajectories of the block
@@ -249,9 +256,8 @@ struct Block {
   int lane_traj[L] = {};                 ///< index into traj per lane
   InstanceResult* result[L] = {};
   Recording* recording[L] = {};
-  bool noisy = false;                    ///< some lane has random disturbances
   bool any_recording = false;            ///< some lane is recorded
-  LaneNoise noise[L];
+  BlockNoise<T>* noise = nullptr;        ///< set when some lane has random disturbances
 
   void DesiredAt(double t, DesiredT<T>& d) const {
     if (n_traj == 1) {
@@ -305,9 +311,9 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
   DesiredT<T>& d = b.d;
   T stage_asin_ok = T(1.0);
   Exogenous<T>* exo = nullptr;
-  if (b.noisy) {
-    exo = &b.exo;
-    for (int l = 0; l < L; ++l) b.noise[l].Draw(b.exo, l);
+  if (b.noise != nullptr) {
+    exo = &b.noise->exo;
+    for (int l = 0; l < L; ++l) b.noise->lanes[l].Draw(*exo, l);
   }
 
   // Command filter starts at the first command: ζ1 = Θ_d(t0), ζ2 = 0 (SPEC §4).
@@ -328,8 +334,8 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
     const double t = t0 + static_cast<double>(step) * dt;
     b.DesiredAt(t, d);
     const bool sample = !zoh || step % control_every == 0;
-    if (b.noisy && step > 0) {
-      for (int l = 0; l < L; ++l) b.noise[l].Draw(b.exo, l);
+    if (exo != nullptr && step > 0) {
+      for (int l = 0; l < L; ++l) b.noise->lanes[l].Draw(*exo, l);
     }
     EvaluateClosedLoop<Math>(b.k, x, d, !zoh, held, exo, ks, out, applied);  // k1
     if (zoh && sample) {
@@ -465,15 +471,82 @@ void LoadInitialState(const InitialState& s, double* x) {
   }
 }
 
-using LanePack = Pack<kLanes>;
 constexpr int kKernelFields = sizeof(KernelParams<double>) / sizeof(double);
-static_assert(sizeof(KernelParams<LanePack>) == kKernelFields * sizeof(LanePack),
-              "KernelParams must be a flat array of P");
 
-void SetLane(KernelParams<LanePack>& dst, int lane, const KernelParams<double>& src) {
+template <int L>
+void SetLane(KernelParams<Pack<L>>& dst, int lane, const KernelParams<double>& src) {
+  static_assert(sizeof(KernelParams<Pack<L>>) == kKernelFields * sizeof(Pack<L>),
+                "KernelParams must be a flat array of P");
   const double* s = reinterpret_cast<const double*>(&src);
-  LanePack* d = reinterpret_cast<LanePack*>(&dst);
+  Pack<L>* d = reinterpret_cast<Pack<L>*>(&dst);
   for (int i = 0; i < kKernelFields; ++i) d[i][lane] = s[i];
+}
+
+/// Block widths of the batched path: kLanes (two vector registers per operator, the faster per
+/// instance) or one register's worth, so that a small batch still spreads over the threads. Every
+/// lane runs the same per-register arithmetic either way, so the width changes no result bit
+/// (tests/core/fast_math_test.cc checks it).
+constexpr int kNarrowLanes = simd::kNativeLanes < kLanes ? simd::kNativeLanes : kLanes;
+/// Time of a narrow block relative to a wide one (bench/rhs_bench: 8 lanes run at 78 % of the
+/// per-instance rate of 16, so a block of 8 takes 0.64 of a block of 16).
+constexpr double kNarrowBlockCost = 0.64;
+
+/// True when wide blocks finish the batch sooner: blocks per thread (the busiest thread's share)
+/// times the cost of a block.
+bool UseWideBlocks(int n, int threads) {
+  const auto rounds = [&](int lanes) {
+    const int blocks = (n + lanes - 1) / lanes;
+    return static_cast<double>((blocks + threads - 1) / threads);
+  };
+  return rounds(kLanes) <= rounds(kNarrowLanes) * kNarrowBlockCost;
+}
+
+/// Instance memory of the batched path (issue 3: ≤ 2 KB per instance): the whole block — state,
+/// integrator scratch, parameters, metric sums, noise processes — per lane.
+static_assert(sizeof(Block<Pack<kLanes>>) <= 2048 * kLanes, "block state exceeds 2 KB per instance");
+
+template <int L>
+void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recording*>& rec_of,
+               long long control_every, int threads) {
+  const int n = static_cast<int>(pb.instances.size());
+  const int n_blocks = (n + L - 1) / L;
+  auto run_blocks = [&](const tbb::blocked_range<int>& range) {
+    for (int blk = range.begin(); blk != range.end(); ++blk) {
+      Block<Pack<L>> b;
+      BlockNoise<Pack<L>> noise;  // touched only when some lane is noisy
+      const int first = blk * L;
+      b.active = std::min(L, n - first);
+      for (int l = 0; l < L; ++l) {
+        // padding lanes repeat the block's first instance and are never reported
+        const int idx = first + (l < b.active ? l : 0);
+        const Instance& in = pb.instances[idx];
+        SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
+        double x0[kStateSize];
+        LoadInitialState(in.initial, x0);
+        for (int i = 0; i < kStateSize; ++i) b.x[i][l] = x0[i];
+        const TrajectorySpec* spec = &pb.trajectories[in.trajectory];
+        int u = 0;
+        while (u < b.n_traj && b.traj[u] != spec) ++u;
+        if (u == b.n_traj) b.traj[b.n_traj++] = spec;
+        b.lane_traj[l] = u;
+        b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
+        b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
+        b.any_recording = b.any_recording || b.recording[l] != nullptr;
+        if (in.disturbances.any()) b.noise = &noise;
+      }
+      if (b.noise != nullptr) {
+        for (int l = 0; l < L; ++l) {
+          const Instance& in = pb.instances[first + (l < b.active ? l : 0)];
+          noise.lanes[l].Start(in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
+        }
+      }
+      RunBlock<FastMath>(b, pb.simulation, control_every, pb.settling);
+    }
+  };
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, n_blocks, 1), run_blocks, tbb::simple_partitioner());
+  });
 }
 
 }  // namespace
@@ -528,41 +601,18 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
   }
   if (n == 0) return res;
   const long long control_every = ControlEvery(pb.instances[0].controller, pb.simulation);
-  const int n_blocks = (n + kLanes - 1) / kLanes;
-
-  auto run_blocks = [&](const tbb::blocked_range<int>& range) {
-    for (int blk = range.begin(); blk != range.end(); ++blk) {
-      Block<LanePack> b;
-      const int first = blk * kLanes;
-      b.active = std::min(kLanes, n - first);
-      for (int l = 0; l < kLanes; ++l) {
-        // padding lanes repeat the block's first instance and are never reported
-        const int idx = first + (l < b.active ? l : 0);
-        const Instance& in = pb.instances[idx];
-        SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
-        double x0[kStateSize];
-        LoadInitialState(in.initial, x0);
-        for (int i = 0; i < kStateSize; ++i) b.x[i][l] = x0[i];
-        const TrajectorySpec* spec = &pb.trajectories[in.trajectory];
-        int u = 0;
-        while (u < b.n_traj && b.traj[u] != spec) ++u;
-        if (u == b.n_traj) b.traj[b.n_traj++] = spec;
-        b.lane_traj[l] = u;
-        b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
-        b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
-        b.any_recording = b.any_recording || b.recording[l] != nullptr;
-        b.noise[l].Start(in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
-        b.noisy = b.noisy || in.disturbances.any();
-      }
-      RunBlock<FastMath>(b, pb.simulation, control_every, pb.settling);
-    }
-  };
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(threads);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, n_blocks, 1), run_blocks, tbb::simple_partitioner());
-  });
+  if (UseWideBlocks(n, threads)) {
+    FlyBlocks<kLanes>(pb, res, rec_of, control_every, threads);
+  } else {
+    FlyBlocks<kNarrowLanes>(pb, res, rec_of, control_every, threads);
+  }
   return res;
+}
+
+std::size_t BatchBytesPerInstance(bool with_noise) {
+  return (sizeof(Block<Pack<kLanes>>) + (with_noise ? sizeof(BlockNoise<Pack<kLanes>>) : 0)) /
+         kLanes;
 }
 
 InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
@@ -590,8 +640,11 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
   }
   b.recording[0] = recording;
   b.any_recording = recording != nullptr;
-  b.noise[0].Start(in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
-  b.noisy = in.disturbances.any();
+  BlockNoise<double> noise;
+  if (in.disturbances.any()) {
+    noise.lanes[0].Start(in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
+    b.noise = &noise;
+  }
   RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim), settling);
   return result;
 }

@@ -5,8 +5,15 @@ add_executable(core_tests
   integrator_test.cc
   batch_test.cc
   scenario_test.cc
+  fast_math_test.cc
 )
 target_link_libraries(core_tests PRIVATE ftq::core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE FTQ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/experiments/scenarios"
                                              FTQ_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
+
+# Counts heap allocations by replacing the global operator new: its own program, so that the
+# replacement touches no other test.
+add_executable(core_alloc_tests alloc_test.cc)
+target_link_libraries(core_alloc_tests PRIVATE ftq::core GTest::gtest_main)
+gtest_discover_tests(core_alloc_tests DISCOVERY_TIMEOUT 60)

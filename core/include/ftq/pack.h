@@ -32,7 +32,7 @@
 //            error), so the result does not lose the |y|·2^-53 that exp(a·log|x|) loses.
 // Accuracy against glibc (tests/core/fast_math_test.cc measures it):
 //   Exp, ExpFinite, Log, Sin, Cos, Atan ≤ 1 ulp; Asin ≤ 2 ulp; Sin/Cos ≤ 2 ulp for |x| up to 1e5;
-//   SigPowPair ≤ 2 ulp against pow (with FMA; without it ≤ (2 + 0.7·|a·log2|x||) ulp);
+//   SigPowPair ≤ 1 ulp against pow (with FMA; without it ≤ (2 + 0.7·|a·log2|x||) ulp);
 //   it saturates outside the normal range: |x|^a below 2^-1022 returns 2^-1022 (|x| ≥ 2^-1022) or
 //   0 (|x| < 2^-1022), above 2^1023 returns ≤ 2^1024·(1 − 2^-53) instead of inf; ±inf and NaN pass.
 // The scalar overloads (T = double: the reference path; ceres::Jet) keep calling std::.
@@ -325,9 +325,9 @@ inline D<W> Exp(D<W> x) {
 template <int W>
 inline D<W> Exp2Finite(D<W> y, D<W> y_lo = D<W>{}) {
   const D<W> t = y + kRoundShifter;
-  const D<W> nd = t - kRoundShifter;
+  const D<W> nd = t - kRoundShifter;  // round(y)
   const I<W> n = (I<W>)t - kRoundShifterBits;
-  const D<W> f = (y - nd) + y_lo;  // y − nd is exact, |f| ≤ 1/2 + 2^-40
+  const D<W> f = (y - nd) + y_lo;  // y − nd is exact, |f| ≤ 1/2 + |y_lo|
   // 2^f = 1 + f q(f): Chebyshev fit of degree 11, 2.0e-17 relative
   D<W> q = f * 4.4549605981865186e-10 + 7.0725859492692230e-09;
   q = q * f + 1.0178062445845774e-07;
@@ -369,7 +369,7 @@ inline D<W> Lookup16(const double (&table)[16], U<W> i) {
   return r;
 }
 
-/// log2(x) = hi + lo for a normal positive finite x, |lo| ≤ 2^-52 |hi| + 2^-50: the double-double
+/// log2(x) = hi + lo for a normal positive finite x, |lo| ≤ ulp(hi)/2: the double-double
 /// the exponent y = a·log2 x of SigPowPair is formed from. Absolute error of hi + lo ≤ 2^-54.
 /// Not a general log2 (no special values).
 template <int W>
@@ -393,8 +393,12 @@ inline void Log2Finite(D<W> x, D<W>& hi, D<W>& lo) {
   // k + log2 c as hi + error (Fast2Sum: |k| ≥ |log2 c| or k = 0), the polynomial into the low part
   const D<W> kd = __builtin_convertvector(k, D<W>);
   const D<W> logc = Lookup16<W>(kLog2C, i);
-  hi = kd + logc;
-  lo = ((kd - hi) + logc) + r * q;
+  const D<W> h = kd + logc;
+  const D<W> l = ((kd - h) + logc) + r * q;
+  // renormalised (Fast2Sum again: hi and lo share a binade at worst, |x| just below 1), so that
+  // |lo| ≤ ulp(hi)/2 and the exponent's low part stays tiny
+  hi = h + l;
+  lo = (h - hi) + l;
 }
 
 /// sign(x)|x|^a and sign(x)|x|^b (a, b > 0) from one log2 and two exp2. See the header comment

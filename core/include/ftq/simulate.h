@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -124,6 +125,12 @@ struct BatchResult {
 /// its lanes over the whole horizon (state and parameters stay in L1). Blocks never interact, so
 /// the result is bit-identical for any thread count.
 BatchResult SimulateBatch(const BatchProblem& problem, const BatchOptions& options = {});
+
+/// Memory of the batched path per instance [bytes]: one block of kLanes instances (state, RK4
+/// scratch, parameters, metric sums, result pointers) over kLanes. `with_noise` adds what a block
+/// with random disturbances also keeps (the processes and the step's held exogenous values).
+/// Nothing else is touched per step and nothing is allocated.
+std::size_t BatchBytesPerInstance(bool with_noise = false);
 
 /// The reference path: one instance, T = double, ReferenceMath.
 InstanceResult SimulateReference(const Instance& instance, const TrajectorySpec& trajectory,

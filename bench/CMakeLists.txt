@@ -1,0 +1,10 @@
+# Google Benchmark programs (<topic>_bench.cc). Built with the project flags (FTQ_NATIVE: -march=native)
+# and -O3 from the Release build type. `bench/run` builds them, runs them and writes bench/RESULTS.md.
+find_package(benchmark REQUIRED)
+find_package(Boost REQUIRED)  # header-only boost::numeric::odeint, the C++ baseline
+
+foreach(topic rhs step workload)
+  add_executable(${topic}_bench ${topic}_bench.cc)
+  target_link_libraries(${topic}_bench PRIVATE ftq::core benchmark::benchmark)
+endforeach()
+target_link_libraries(step_bench PRIVATE Boost::headers)

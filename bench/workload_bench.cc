@@ -1,0 +1,73 @@
+// The workloads the project runs, as plain SimulateBatch calls of the same shape (the tuning and
+// verify libraries build exactly such batches; they are not linked here so that the benchmark
+// measures the simulator alone):
+//   BM_PaperFlight        the workload that counts: the paper scenario, N = 4096 distinct
+//                         initial states, dt = 1 ms, metrics on, no recording. Per iteration the
+//                         first 5 s (20.5 M instance-steps); BM_PaperFlightFull runs the whole
+//                         50-s flight once (204.8 M instance-steps).
+//   BM_TuningEvaluation   one cost evaluation of one candidate: a scenario set of 16 (4 trajectories
+//                         × 4 initial offsets), 20 s each.
+//   BM_VerifySampleBatch  one chunk of Monte-Carlo verification: 1024 regulation samples (hover
+//                         set-point, random initial position, velocity and attitude errors), 2 s.
+// Items are instance-steps; real time (TBB workers do the work).
+#include <benchmark/benchmark.h>
+
+#include "bench_util.h"
+
+namespace ftq::bench {
+namespace {
+
+void Fly(benchmark::State& state, const BatchProblem& pb) {
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    BatchResult r = SimulateBatch(pb, {.threads = threads});
+    benchmark::DoNotOptimize(r.instances.data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * InstanceSteps(pb)));
+  state.counters["instances"] = static_cast<double>(pb.instances.size());
+  state.counters["threads"] = threads;
+}
+
+void BM_PaperFlight(benchmark::State& state) { Fly(state, PaperProblem(4096, 5.0)); }
+BENCHMARK(BM_PaperFlight)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()
+    ->Unit(benchmark::kSecond);
+
+void BM_PaperFlightFull(benchmark::State& state) { Fly(state, PaperProblem(4096, 50.0)); }
+BENCHMARK(BM_PaperFlightFull)->ArgName("threads")->Arg(2)->Iterations(1)->UseRealTime()
+    ->Unit(benchmark::kSecond);
+
+BatchProblem TuningProblem() {
+  BatchProblem pb = PaperProblem(16, 20.0);
+  TrajectorySpec hover, helix, eight;
+  hover.type = TrajectoryType::kSetpoint;
+  hover.position = {0.0, 0.0, 1.0};
+  helix.type = TrajectoryType::kHelix;
+  eight.type = TrajectoryType::kFigureEight;
+  pb.trajectories = {pb.trajectories[0], hover, helix, eight};
+  for (int i = 0; i < 16; ++i) pb.instances[i].trajectory = i % 4;
+  return pb;
+}
+void BM_TuningEvaluation(benchmark::State& state) { Fly(state, TuningProblem()); }
+BENCHMARK(BM_TuningEvaluation)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+BatchProblem VerifyProblem() {
+  BatchProblem pb = PaperProblem(1024, 2.0);
+  TrajectorySpec hover;
+  hover.type = TrajectoryType::kSetpoint;
+  hover.position = {0.0, 0.0, 1.0};
+  pb.trajectories = {hover};
+  for (int i = 0; i < 1024; ++i) {
+    Rng rng(11, static_cast<std::uint64_t>(i));
+    for (int a = 0; a < 3; ++a) pb.instances[i].initial.velocity[a] = rng.Uniform(-0.5, 0.5);
+  }
+  return pb;
+}
+void BM_VerifySampleBatch(benchmark::State& state) { Fly(state, VerifyProblem()); }
+BENCHMARK(BM_VerifySampleBatch)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace ftq::bench
+
+BENCHMARK_MAIN();
