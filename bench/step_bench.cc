@@ -49,7 +49,7 @@ void BM_RK4StepReference(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * InstanceSteps(pb)));
 }
-BENCHMARK(BM_RK4StepReference)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RK4StepReference)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 /// boost::odeint runge_kutta4 over the reference right-hand side (no metrics, no checks): the
 /// closed loop as a C++ user would integrate it.
@@ -102,7 +102,7 @@ void BM_RK4StepOdeint(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * steps));
 }
-BENCHMARK(BM_RK4StepOdeint)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RK4StepOdeint)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ftq::bench

@@ -12,6 +12,8 @@
 // Items are instance-steps; real time (TBB workers do the work).
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "bench_util.h"
 
 namespace ftq::bench {
@@ -70,4 +72,15 @@ BENCHMARK(BM_VerifySampleBatch)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime
 }  // namespace
 }  // namespace ftq::bench
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // the memory claim of the issue, reported next to the numbers (BatchBytesPerInstance)
+  benchmark::AddCustomContext("bytes_per_instance", std::to_string(ftq::BatchBytesPerInstance()));
+  benchmark::AddCustomContext("bytes_per_instance_with_disturbances",
+                              std::to_string(ftq::BatchBytesPerInstance(true)));
+  benchmark::AddCustomContext("lanes_per_block", std::to_string(ftq::kLanes));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
