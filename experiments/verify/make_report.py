@@ -42,6 +42,35 @@ def stats_line(st):
             f"p95 {g(st['p95'])} s, p99 {g(st['p99'])} s (n = {st['count']})")
 
 
+def replay_stats(path, t_from=1.0):
+    """max tilt, max |xi1| and max |Z1| of a recorded replay over t >= t_from."""
+    import math
+    f = os.path.join(path, "trajectory.csv")
+    if not os.path.exists(f):
+        return None
+    tilt = pos = att = 0.0
+    first_big_tilt = None
+    for r in csv.DictReader(open(f)):
+        t = float(r["t"])
+        phi, theta = float(r["phi"]), float(r["theta"])
+        big = max(abs(phi), abs(theta))
+        if first_big_tilt is None and big > 0.3:
+            first_big_tilt = t
+        if t < t_from:
+            continue
+        e = math.sqrt(sum((float(r[a]) - float(r[a + "d"])) ** 2 for a in "xyz"))
+        dpsi = float(r["psi"]) - float(r["psid"])
+        dpsi -= 2 * math.pi * math.ceil((dpsi - math.pi) / (2 * math.pi))
+        z = math.sqrt((phi - float(r["phid"])) ** 2 + (theta - float(r["thetad"])) ** 2 + dpsi ** 2)
+        tilt, pos, att = max(tilt, big), max(pos, e), max(att, z)
+    return {"tilt": tilt, "pos": pos, "att": att, "first_big_tilt": first_big_tilt}
+
+
+def late_settled(rows, sub, horizon, window=1.0):
+    """Samples whose subsystem 'settled' less than `window` seconds before the end."""
+    return sum(1 for r in rows if r[sub + "_settled"] == "1" and float(r[sub + "_settling_time"]) > horizon - window)
+
+
 def bound_table(out):
     lines = ["| constant | " + " | ".join(f"{label.split(' (')[0]} att. | pos." for _, label, _ in CASES) + " |",
              "|---|" + "---|---|" * len(CASES)]
@@ -139,6 +168,92 @@ def shell_section(label, name, data):
     return out
 
 
+def judge(out, key, box, sh):
+    """Sentences about one gain set, each conditional on the numbers it states."""
+    res = []
+    ref = box or sh
+    rep = ref[0]
+    tp, ta, h = rep["position"]["T_max"], rep["attitude"]["T_max"], rep["horizon"]
+    res.append(f"- T_max = {g(tp, 5)} s (position), {g(ta, 5)} s (attitude) against a horizon of {g(h)} s: "
+               + ("a run that has not settled by the end is inconclusive, so this study cannot refute the "
+                  "claim by slowness, only by divergence; and every settling time it can observe is far below "
+                  "the bound, which therefore says nothing about the observed speed."
+                  if h < min(tp, ta) else
+                  "the horizon exceeds T_max, so a run that has not settled by the end violates the claim."))
+    if box:
+        b, rows, _ = box
+        n = b["samples"]
+        late = late_settled(rows, "attitude", b["horizon"])
+        res.append(f"- Box: {b['position']['settled']} of {n} samples ({pct(b['position']['settled'], n)}) brought "
+                   f"‖ξ1‖ within {b['tolerances']['position']} m, {b['attitude']['settled']} "
+                   f"({pct(b['attitude']['settled'], n)}) brought ‖Z1‖ within {b['tolerances']['attitude']} rad, "
+                   f"{b['settled']} both; {b['diverged']} diverged."
+                   + (f" Of the attitude 'settled' samples, {late} did so in the last second of the horizon — an "
+                      f"oscillating error that happened to be inside the tolerance at the end (SPEC §6 counts it; "
+                      f"`settling.min_dwell: 1` would not)." if late else ""))
+        if b["violations"] and b["inconclusive"] == 0:
+            res.append(f"- Box: {b['violations']} of {n} samples violate the fixed-time claim; at confidence "
+                       f"{b['confidence']}, P(violation) ≥ {g(b['violation_lower_bound'])}.")
+        elif b["violations"] == 0 and b["inconclusive"] == 0:
+            res.append(f"- Box: no violation in {n} samples; at confidence {b['confidence']}, P(violation) ≤ "
+                       f"{g(b['violation_upper_bound'])} (uniform samples, the bound's i.i.d. premise holds).")
+        elif b["inconclusive"]:
+            res.append(f"- Box: {b['inconclusive']} inconclusive samples; the bounds conditioned on the "
+                       f"{n - b['inconclusive']} conclusive ones are biased by that selection, the conservative "
+                       f"bound (inconclusive = violation) is {g(b['violation_upper_bound_conservative'])}.")
+        ly = b.get("lyapunov")
+        if ly and ly["ran"]:
+            for sub in ["position", "attitude"]:
+                x = ly[sub]
+                if x["tracking"]["vacuous"]:
+                    res.append(f"- Lyapunov ({sub}): the fitted networks leave δ̄ = {g(x['delta_bar'])}, so "
+                               f"C = {g(x['C'])} and the residual set V ≤ {g(x['residual_radius'])} contains every "
+                               f"sampled state: inequality (41) cannot be contradicted, and it guarantees nothing "
+                               f"at these errors. Against the decay alone, V̇ exceeded −ρ̃_h V^μ − ρ_l V^ν at "
+                               f"{pct(x['ideal']['violations'], x['ideal']['points'])} of the instants.")
+                else:
+                    res.append(f"- Lyapunov ({sub}): outside the residual set (V > {g(x['residual_radius'])}), "
+                               f"V̇ exceeded the right-hand side of (41) at {x['tracking']['violations']} of "
+                               f"{x['tracking']['outside_residual_set']} instants.")
+    if sh:
+        s_rep, rows, _ = sh
+        shells = {}
+        for r in rows:
+            shells.setdefault(int(r["shell"]), []).append(r)
+        small = [r for k in shells for r in shells[k] if float(r["initial_position_error"]) <= 0.0400001]
+        small_att = sum(1 for r in small if r["attitude_settled"] == "1")
+        res.append(f"- Shells: with only a position offset of 1–4 cm (below the 5 cm tolerance), "
+                   f"{small_att} of {len(small)} runs brought ‖Z1‖ within {s_rep['tolerances']['attitude']} rad.")
+        rp = replay_stats(os.path.join(out, key + "-shells", "replay-0"))
+        rq = replay_stats(os.path.join(out, key + "-shells", "replay-0-dt0.25ms"))
+        if rp and rq:
+            res.append(f"- Replay of the first 1 cm sample (`--replay 0`): over t ≥ 1 s max tilt {g(rp['tilt'], 3)} rad, "
+                       f"max ‖ξ1‖ {g(rp['pos'], 3)} m, max ‖Z1‖ {g(rp['att'], 3)} rad"
+                       + (f", tilt above 0.3 rad from t = {g(rp['first_big_tilt'], 3)} s" if rp["first_big_tilt"] is not None else "")
+                       + f"; at dt = 0.25 ms: {g(rq['tilt'], 3)} rad, {g(rq['pos'], 3)} m, {g(rq['att'], 3)} rad"
+                       + (" — the same picture at a quarter of the step, so it is the closed loop, not the integrator."
+                          if rp["tilt"] > 0.1 and rq["tilt"] > 0.1 else "."))
+        worst_max = []
+        for k in sorted(shells):
+            ts = [float(r["position_settling_time"]) for r in shells[k] if r["position_settled"] == "1"]
+            div = sum(1 for r in shells[k] if r["status"] == "diverged")
+            r0 = max(float(r["initial_position_error"]) for r in shells[k])
+            worst_max.append((r0, max(ts) if len(ts) == len(shells[k]) else None, div))
+        all_settle = [w for w in worst_max if w[1] is not None]
+        if all_settle:
+            r_last = max(w[0] for w in all_settle)
+            res.append(f"- Shells: every run's position settled up to ‖ξ1(0)‖ = {g(r_last, 3)} m; the per-shell maximum "
+                       f"settling time grows from {g(all_settle[0][1], 3)} s to {g(max(w[1] for w in all_settle), 3)} s "
+                       f"over that range — it depends on the initial error, which a bound uniform in the initial "
+                       f"error allows (T_max is far above) but which is not the behaviour the word 'fixed-time' suggests.")
+        divs = sum(w[2] for w in worst_max)
+        if divs:
+            first = min(w[0] for w in worst_max if w[2])
+            res.append(f"- Shells: {divs} runs diverged, the smallest initial error among them {g(first, 3)} m "
+                       f"(causes {s_rep['divergence_causes']}): boundedness, part of the claim, fails there.")
+    return res
+
+
 def main(out, quick):
     lines = ["# Verifier experiment: T_max of Lemma 4 against measured settling times", "",
              "Generated by `experiments/verify/run` from the outputs in `experiments/verify/out/`; every number "
@@ -163,31 +278,21 @@ def main(out, quick):
             lines += sec + [""]
         if sh:
             lines += shell_section(label, key + "-shells", sh)
-        for data, kind in [(box, "box"), (sh, "shells")]:
-            if data is None:
-                continue
-            rep = data[0]
-            n = rep["samples"]
-            tmax = max(rep["position"]["T_max"], rep["attitude"]["T_max"])
-            mx = rep["settling_time"]["max"]
-            findings.append(
-                f"- {label}, {kind}: {rep['settled']} of {n} samples settled in both subsystems "
-                f"({pct(rep['settled'], n)}), {rep['diverged']} diverged; "
-                + (f"the slowest settled sample took {g(mx)} s against T_max = {g(tmax, 5)} s"
-                   if mx is not None else "no sample settled in both subsystems")
-                + (f"; {rep['violations']} conclusive violations of the fixed-time claim" if rep['violations']
-                   else "; no conclusive violation")
-                + (f", {rep['inconclusive']} inconclusive (horizon {g(rep['horizon'])} s < T_max)" if rep['inconclusive'] else "")
-                + ".")
-    lines += ["## What holds and what does not", ""] + findings + [""]
-    t1 = load(out, "table1-box")
-    if t1:
-        wall = t1[2]
-        lines += ["## Timing", "",
-                  f"The Table 1 box case (10,000 samples unless quick): `{wall['command']}` took {g(wall['wall_s'], 3)} s wall on "
-                  f"{wall['nproc']} cores, of which the Monte Carlo itself {g(t1[0]['timing']['monte_carlo_s'], 3)} s "
-                  f"({g(t1[0]['samples'] * t1[0]['horizon'] / t1[0]['timing']['monte_carlo_s'], 4)} simulated seconds "
-                  f"per wall second).", ""]
+        findings += [f"### {label}", ""] + judge(out, key, box, sh) + [""]
+    lines += ["## What holds and what does not", ""] + findings
+    lines += ["## Timing", ""]
+    for name, what in [("table1-timing", "Monte Carlo only"), ("table1-box", "with falsification, Lyapunov check and figures")]:
+        t = load(out, name)
+        if not t:
+            continue
+        rep, _, wall = t
+        lines.append(f"- {what}: `{wall['command']}` took {g(wall['wall_s'], 3)} s wall on {wall['nproc']} cores "
+                     f"(load average {wall.get('load_before', '?')} before, {wall.get('load_after', '?')} after; the "
+                     f"machine is shared), of which the Monte Carlo {g(rep['timing']['monte_carlo_s'], 3)} s: "
+                     f"{g(rep['samples'] * rep['horizon'] / rep['timing']['monte_carlo_s'], 4)} simulated seconds "
+                     f"per wall second, {g(rep['samples'] * rep['horizon'] / rep['scenario']['simulation']['dt'] * 4 / rep['timing']['monte_carlo_s'] / 1e6, 3)} "
+                     f"million right-hand sides per second.")
+    lines.append("")
     print("\n".join(lines))
 
 

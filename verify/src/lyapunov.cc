@@ -172,19 +172,30 @@ DecayCheck CheckDecay(const std::vector<const SubsystemSeries*>& series,
   return c;
 }
 
-Vec3 PositionXi2(const KernelParams<double>& k, const Vec3& xi1, const Vec3& v, const Vec3& vd) {
-  const double norm = Norm(xi1);
+namespace {
+
+/// The error feedback shared by α1 (eq. 18) and α2 (eq. 42), per axis:
+/// −k1 sig^(2μ−1)(e) + A(e; ε, k2), the switched term on |e_i| or on ‖e‖ as the controller does.
+Vec3 ErrorFeedback(const KernelParams<double>& k, const Vec3& e, const double* k1, const double* k2,
+                   const double* beta1, const double* beta2, double eps) {
+  const double norm = Norm(e);
   const bool norm_switching = IsSet(k.norm_switching);
-  Vec3 xi2{};
+  Vec3 out{};
   for (int i = 0; i < 3; ++i) {
     double s_mu, s_nu;
-    ReferenceMath::SigPair(xi1[i], k.exp_mu, k.exp_nu, s_mu, s_nu);
-    const double region = norm_switching ? norm : std::fabs(xi1[i]);
-    const double a_term =
-        SwitchedTerm(xi1[i], s_nu, k.lambda12[i], k.pos_beta1[i], k.pos_beta2[i], region < k.eps2);
-    const double alpha2 = -k.lambda11[i] * s_mu + a_term + vd[i];  // eq. (42)
-    xi2[i] = v[i] - alpha2;
+    ReferenceMath::SigPair(e[i], k.exp_mu, k.exp_nu, s_mu, s_nu);
+    const double region = norm_switching ? norm : std::fabs(e[i]);
+    out[i] = -k1[i] * s_mu + SwitchedTerm(e[i], s_nu, k2[i], beta1[i], beta2[i], region < eps);
   }
+  return out;
+}
+
+}  // namespace
+
+Vec3 PositionXi2(const KernelParams<double>& k, const Vec3& xi1, const Vec3& v, const Vec3& vd) {
+  const Vec3 fb = ErrorFeedback(k, xi1, k.lambda11, k.lambda12, k.pos_beta1, k.pos_beta2, k.eps2);
+  Vec3 xi2{};
+  for (int i = 0; i < 3; ++i) xi2[i] = v[i] - (fb[i] + vd[i]);  // eq. (42): α2 = fb + Ẋ_d
   return xi2;
 }
 
@@ -194,17 +205,11 @@ Vec3 AttitudeZ2(const KernelParams<double>& k, const Vec3& att, const Vec3& rate
   const double q_s_r_c = rate[1] * tr.sphi + rate[2] * tr.cphi;
   const double f1[3] = {tr.ttheta * q_s_r_c, -rate[2] * tr.sphi, tr.sphi / tr.ctheta * rate[1]};  // F1, eq. (4)
   const double lambda1_inv[3] = {1.0, 1.0 / tr.cphi, tr.ctheta / tr.cphi};  // Λ1⁻¹
-  const double norm = Norm(z1);
-  const bool norm_switching = IsSet(k.norm_switching);
+  const Vec3 fb = ErrorFeedback(k, z1, k.rho11, k.rho12, k.att_beta1, k.att_beta2, k.eps1);
   Vec3 z2{};
   for (int j = 0; j < 3; ++j) {
-    double s_mu, s_nu;
-    ReferenceMath::SigPair(z1[j], k.exp_mu, k.exp_nu, s_mu, s_nu);
-    const double region = norm_switching ? norm : std::fabs(z1[j]);
-    const double a_term =
-        SwitchedTerm(z1[j], s_nu, k.rho12[j], k.att_beta1[j], k.att_beta2[j], region < k.eps1);
     // eq. (18): α1 = −ρ11 sig^(2μ−1)(Z1) + A1 − Λ1⁻¹F1 + Λ1⁻¹Θ̇_d, Θ̇_d := ζ2
-    const double alpha1 = -k.rho11[j] * s_mu + a_term - lambda1_inv[j] * f1[j] + lambda1_inv[j] * zeta2[j];
+    const double alpha1 = fb[j] - lambda1_inv[j] * f1[j] + lambda1_inv[j] * zeta2[j];
     z2[j] = rate[j] - alpha1;
   }
   return z2;

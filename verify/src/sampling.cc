@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ftq/random.h"
+#include "text.h"
 
 namespace ftq::verify {
 
@@ -15,12 +16,7 @@ const std::array<const char*, kOffsetDims> kOffsetNames{
 
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
+using internal::Num;
 
 void RequireHalfWidths(const Vec3& v, const std::string& path) {
   for (int i = 0; i < 3; ++i) {

@@ -8,16 +8,12 @@
 
 #include "ftq/json_fields.h"
 #include "ftq/yaml_fields.h"
+#include "text.h"
 
 namespace ftq::verify {
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
+using internal::Num;
 
 void Require(bool ok, const std::string& path, const std::string& value, const std::string& rule) {
   if (!ok) throw FieldError(path, path + " = " + value + " violates " + rule);
