@@ -104,6 +104,7 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
       {"objective_calls", r.objective_calls},
       {"simulated_this_run", r.simulated},
       {"journal_hits_this_run", r.journal_hits},
+      {"resimulated_for_residuals_this_run", r.resimulated_for_residuals},
       {"initial_cost", r.initial.result.cost},
       {"best_cost", r.best.result.cost},
       {"relative_improvement",

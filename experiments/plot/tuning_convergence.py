@@ -27,7 +27,8 @@ def main():
     for r in rows:
         if r["stage"] not in stages:
             stages.append(r["stage"])
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, (ax, zx) = plt.subplots(2, 1, figsize=(8, 7), sharex=True,
+                                 gridspec_kw={"height_ratios": [3, 2]})
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, stage in enumerate(stages):
         pts = [r for r in rows if r["stage"] == stage]
@@ -50,13 +51,27 @@ def main():
     if xs:
         ax.step(xs, ys, where="post", color="black", lw=1.5, label=f"best so far ({ys[-1]:.4g})")
     ax.set_yscale("log")
-    ax.set_xlabel("evaluation")
     ax.set_ylabel("cost")
     ax.set_title(title)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="upper right")
     ax.text(0.01, 0.01, "hollow: diverged or infeasible", transform=ax.transAxes, fontsize=7,
             color="gray")
+    # zoom on the last few per cent: best so far relative to the final best
+    if xs:
+        final = ys[-1]
+        rel = [100.0 * (y / final - 1.0) for y in ys]
+        zx.step(xs, rel, where="post", color="black", lw=1.5)
+        for i, stage in enumerate(stages):
+            pts = [r for r in rows if r["stage"] == stage and r["status"] in ("ok", "diverged")]
+            zx.scatter([int(r["evaluation"]) for r in pts],
+                       [100.0 * (float(r["cost"]) / final - 1.0) for r in pts], s=6,
+                       color=colours[i % len(colours)])
+        top = max(5.0, min(50.0, rel[min(len(rel) - 1, len(rel) // 10)] * 1.2))
+        zx.set_ylim(-0.05 * top, top)
+        zx.set_ylabel("cost above final best [%]")
+        zx.grid(True, alpha=0.3)
+    zx.set_xlabel("evaluation")
     fig.tight_layout()
     fig.savefig(out, dpi=120)
 

@@ -26,6 +26,7 @@ def main():
         path = os.path.join(results, f"tmax_{b}", "report.json")
         if os.path.exists(path):
             runs.append((float(b), json.load(open(path))))
+    runs.sort(key=lambda r: r[0])
     free = json.load(open(os.path.join(results, "paper", "report.json")))
     edge = max([b for b, _ in runs] + [1000.0]) * 3
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4))

@@ -17,6 +17,22 @@ def g(x, digits=4):
     return f"{x:.{digits}g}"
 
 
+def desired_jump(path):
+    """(t, size) of the largest step of the desired position between two recorded samples."""
+    if not os.path.exists(path):
+        return None
+    import csv
+    best, prev = None, None
+    for r in csv.DictReader(open(path)):
+        p = (float(r["xd"]), float(r["yd"]), float(r["zd"]))
+        if prev is not None:
+            d = sum((a - b) ** 2 for a, b in zip(p, prev[1])) ** 0.5
+            if best is None or d > best[1]:
+                best = (float(r["t"]), d)
+        prev = (float(r["t"]), p)
+    return best
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
@@ -86,6 +102,12 @@ def main():
     w(f"| T_max (Lemma 4, η = 0.5): attitude / position [s] | {g(ti['attitude_s'])} / {g(ti['position_s'])} | "
       f"{g(tb['attitude_s'])} / {g(tb['position_s'])} |")
     w("")
+    jump = desired_jump(os.path.join(res, "flight_table1", "trajectory.csv"))
+    if jump:
+        w(f"The max position error hardly moves because the desired position itself jumps (SPEC §3): by "
+          f"{g(jump[1], 3)} m between the recorded samples at t = {g(jump[0] - 0.01, 4)} s and {g(jump[0], 4)} s. "
+          "The tuned gains remove the oscillation after the jump (RMS error, torque effort, tilt), not the jump.")
+        w("")
     w("Gains (one value per gain for all three axes):")
     w("")
     w("| gain | Table 1 | tuned | bounds |")
@@ -117,51 +139,53 @@ def main():
     w(f"- Stop reason: {paper['stop_reason']}; best at evaluation {paper['best']['evaluation']} "
       f"(stage {paper['best']['stage']}).")
     w("")
-    w("![best cost against evaluation](results/convergence.png)")
+    w("![best cost against evaluation](results/paper/convergence.png)")
     w("")
     w("## Trade-off: best cost under T_max ≤ bound")
     w("")
     w("The same tuning with `--tuning-set constraint.t_max=<bound>` (barrier method: a candidate above the "
       "bound is not simulated and costs more than any diverged one). T_max = max(attitude, position), η = 0.5.")
     w("")
-    w("| T_max bound [s] | best cost | T_max of best [s] | RMS / max position error (set mean) [m] | evaluations (simulated) | infeasible | wall time [s] |")
-    w("|---|---|---|---|---|---|---|")
-
-    def row(label, rep):
-        ma = rep["metrics_after"]
-        infeasible = "—"
-        hist = os.path.join(res, label_dir[label], "history.csv")
-        if os.path.exists(hist):
-            lines = open(hist).read().splitlines()[1:]
-            infeasible = str(sum(1 for ln in lines if ",infeasible," in ln))
-        simulated = rep["instance_steps"] / max(1, rep["instances"] * rep["steps_per_instance"])
-        best = g(rep["best_cost"]) + ("" if rep["best_feasible"] else " (none feasible)")
-        w(f"| {label} | {best} | {g(rep['t_max']['best'].get('max_s', float('nan')))} | "
-          f"{g(ma['rms_position_error'])} / {g(ma['max_position_error'])} | {rep['evaluations']} ({simulated:.0f} flights' worth) | "
-          f"{infeasible} | {g(rep['run_s'])} |")
-
+    w("| T_max bound [s] | best cost | vs. unconstrained | T_max of best: attitude / position [s] | μ / ν / β_att / β_pos of best | RMS / max position error, set mean [m] | evaluations (infeasible: not simulated) | wall time [s] |")
+    w("|---|---|---|---|---|---|---|---|")
     label_dir = {"none": "paper"}
-    row("none", paper)
     reps = {"none": paper}
     for b in bounds:
         p = os.path.join(res, f"tmax_{b}", "report.json")
         if os.path.exists(p):
             label_dir[b] = f"tmax_{b}"
             reps[b] = load(p)
-            row(b, reps[b])
+    free_cost = paper["best_cost"]
+    for label, rep in reps.items():
+        ma = rep["metrics_after"]
+        hist = os.path.join(res, label_dir[label], "history.csv")
+        infeasible = "?"
+        if os.path.exists(hist):
+            infeasible = str(sum(1 for ln in open(hist).read().splitlines()[1:] if ",infeasible," in ln))
+        bg = rep["best_gains"]
+        tm = rep["t_max"]["best"]
+        best = g(rep["best_cost"]) + ("" if rep["best_feasible"] else " (none feasible)")
+        change = "—" if label == "none" else f"{100 * (rep['best_cost'] / free_cost - 1):+.1f} %"
+        w(f"| {label} | {best} | {change} | {g(tm['attitude_s'])} / {g(tm['position_s'])} | "
+          f"{g(bg['mu'], 3)} / {g(bg['nu'], 3)} / {g(bg['beta_att'][0], 3)} / {g(bg['beta_pos'][0], 3)} | "
+          f"{g(ma['rms_position_error'])} / {g(ma['max_position_error'])} | {rep['evaluations']} ({infeasible}) | "
+          f"{g(rep['run_s'])} |")
     w("")
     w(f"Table 1's gains have T_max = {g(ti['max_s'])} s, so they are infeasible under every bound above; each "
       "constrained run still starts from them (evaluation 1) and its global stage searches the whole box.")
     free_t = tb["max_s"]
-    binding = [b for b in bounds if b in reps and float(b) < free_t]
-    slack = [b for b in bounds if b in reps and float(b) >= free_t]
+    slack = [b for b in reps if b != "none" and float(b) >= free_t]
+    binding = [b for b in reps if b != "none" and float(b) < free_t]
     if slack:
-        w(f"The unconstrained best already has T_max = {g(free_t)} s, so the bounds {', '.join(slack)} s exclude "
-          "none of its neighbourhood; differences between those rows come from the search path (the barrier "
+        w(f"The unconstrained best has T_max = {g(free_t)} s, inside the bound(s) {', '.join(slack)} s: the constraint "
+          "excludes nothing near it, and any difference in those rows comes from the search path (the barrier "
           "changes which boxes DIRECT divides), not from the constraint.")
     if binding:
-        w(f"The bounds {', '.join(binding)} s lie below it and force the exponents and adaptation gains "
-          "(μ, ν, β) towards a faster Lyapunov decay.")
+        parts = [f"{b} s: {100 * (reps[b]['best_cost'] / free_cost - 1):+.1f} %" for b in binding]
+        w(f"The bounds below it change the best cost by {'; '.join(parts)}. A change of a few tenths of a per cent "
+          "either way is within the reach of the search itself (a constrained run can even end lower than the "
+          "unconstrained one when its different path finds a better basin): 300 evaluations in 14 dimensions find "
+          "a good point, not a certified optimum.")
     w("")
     w("![best cost and T_max against the bound](results/tradeoff.png)")
     w("")
@@ -169,8 +193,10 @@ def main():
     w("")
     w("- `paper.tuning.yaml`: the tuning file of this run (docs/tuning-reference.md).")
     w("- `results/paper/`: `best.yaml` (fly it: `ftquad simulate --scenario experiments/tuning/results/paper/best.yaml`), "
-      "`report.json`, `history.csv` (the journal: `ftquad tune ... --out experiments/tuning/results/paper --resume` "
-      "replays it without simulating), `tuning_setup.json`.")
+      "`report.json`, `history.csv` (the journal: `ftquad tune --tuning experiments/tuning/paper.tuning.yaml --out "
+      "experiments/tuning/results/paper --resume` replays the NLopt stages from it without simulating; the "
+      "refinement's residual store `residuals.bin` is not kept in git for its size, so from a fresh checkout the "
+      "refinement is simulated again), `tuning_setup.json`.")
     w("- `results/tmax_<bound>/`: `best.yaml` and `report.json` of each constrained run.")
     w("- `results/flight_{table1,tuned}/summary.json`: the nominal flights.")
     open(out, "w").write("\n".join(L) + "\n")

@@ -270,10 +270,28 @@ TEST(Tuner, RefinementImprovesTheLeastSquaresCostAndResumesFromItsStore) {
   int refine_rows = 0;
   for (std::string line; std::getline(in, line);) refine_rows += line.find(",refine,") != std::string::npos;
   EXPECT_GE(refine_rows, 4);  // one Jacobian: 2p = 4 new points around the start
+  EXPECT_EQ(r.resimulated_for_residuals, 1);  // its start point: journaled, but without residuals
   const TuneResult again = RunIn(dir, spec, true);
   EXPECT_EQ(again.simulated, 0);
+  EXPECT_EQ(again.resimulated_for_residuals, 0);
+  EXPECT_EQ(again.instance_steps, 0);
   EXPECT_EQ(again.refine.u, r.refine.u);
   EXPECT_EQ(again.refine.ls_cost_after, r.refine.ls_cost_after);
+}
+
+TEST(Tuner, MultistartWithALocalSubAlgorithmRuns) {
+  TuningSpec spec = Parse(kTwoParameters);
+  spec.algorithm.stages.resize(1);
+  spec.algorithm.stages[0].algorithm = "G_MLSL_LDS";
+  spec.algorithm.stages[0].local_algorithm = "LN_BOBYQA";
+  spec.algorithm.stages[0].local_max_evaluations = 8;
+  spec.algorithm.stages[0].max_evaluations = 30;
+  const TuneResult r = RunIn(testing::FreshDir(), spec);
+  ASSERT_EQ(r.stages.size(), 1u);
+  EXPECT_EQ(r.stages[0].algorithm, "G_MLSL_LDS");
+  EXPECT_EQ(r.stages[0].result, "MAXEVAL_REACHED");
+  EXPECT_EQ(r.stages[0].objective_calls, 30);
+  EXPECT_LT(r.best.result.cost, r.initial.result.cost);
 }
 
 TEST(Tuner, ASampleIntervalThatDoesNotFitTheStepIsBadInput) {

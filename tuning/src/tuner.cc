@@ -177,6 +177,7 @@ class Run {
         if (residuals != nullptr) journal_.AppendResiduals(keys[i], scored[s].residuals);
         if (const JournalEntry* known = journal_.Find(keys[i])) {
           out[i] = *known;  // simulated again only for its residuals: keep the journaled row
+          ++result_.resimulated_for_residuals;
           continue;
         }
         JournalEntry e;

@@ -60,6 +60,9 @@ struct TuneResult {
   long long objective_calls = 0;  ///< this run, journal hits included
   long long simulated = 0;        ///< candidates simulated by this run
   long long journal_hits = 0;     ///< candidates answered from the journal by this run
+  /// journaled candidates simulated again by this run because the refinement needed their residual
+  /// vectors and DIR/residuals.bin did not have them (its start point, or a store that was removed)
+  long long resimulated_for_residuals = 0;
   long long instance_steps = 0;   ///< RK4 instance-steps simulated by this run
   double simulation_s = 0;        ///< wall time inside SimulateBatch, this run
   double run_s = 0;               ///< wall time of this run
