@@ -265,6 +265,16 @@ inline D<W> SqrtV(D<W> x) {
 inline constexpr double kRoundShifter = 0x1.8p52;
 inline constexpr std::int64_t kRoundShifterBits = 0x4338000000000000LL;
 
+/// Integers |k| < 2^51 to double: one vcvtqq2pd with AVX-512DQ, else through the shifter's bits
+/// (AVX2 has no 64-bit integer conversion).
+template <int W>
+inline D<W> ToDouble(I<W> k) {
+#if defined(__AVX512DQ__)
+  if constexpr (W == 8) return __builtin_convertvector(k, D<W>);
+#endif
+  return FromBits<W>((U<W>)k + static_cast<std::uint64_t>(kRoundShifterBits)) - kRoundShifter;
+}
+
 /// e^r − 1 − r = r² q(r) on |r| ≤ ln2/2: Chebyshev fit of degree 11 in total, 1.6e-17 relative.
 template <int W>
 inline D<W> ExpPoly(D<W> r) {
@@ -364,6 +374,9 @@ inline D<W> Lookup16(const double (&table)[16], U<W> i) {
     return (D<W>)_mm512_permutex2var_pd(lo, (__m512i)i, hi);
   }
 #endif
+#if defined(__AVX2__)
+  if constexpr (W == 4) return (D<W>)_mm256_i64gather_pd(table, (__m256i)i, 8);
+#endif
   D<W> r;
   for (int l = 0; l < W; ++l) r[l] = table[i[l]];
   return r;
@@ -391,7 +404,7 @@ inline void Log2Finite(D<W> x, D<W>& hi, D<W>& lo) {
   q = q * r - 0.721347520444477;
   q = q * r + 1.4426950408889634;
   // k + log2 c as hi + error (Fast2Sum: |k| ≥ |log2 c| or k = 0), the polynomial into the low part
-  const D<W> kd = __builtin_convertvector(k, D<W>);
+  const D<W> kd = ToDouble<W>(k);
   const D<W> logc = Lookup16<W>(kLog2C, i);
   const D<W> h = kd + logc;
   const D<W> l = ((kd - h) + logc) + r * q;
@@ -444,7 +457,7 @@ inline D<W> Log(D<W> x) {
   // k = exponent of xs relative to √½, so that m = xs / 2^k lies in [√½, √2)
   const I<W> k = (I<W>)(bits - kSqrtHalfBits) >> 52;  // arithmetic shift
   const D<W> m = FromBits<W>(bits - ((U<W>)k << 52));
-  const D<W> kd = __builtin_convertvector(k, D<W>) - (subnormal ? Broadcast<W>(54.0) : D<W>{});
+  const D<W> kd = ToDouble<W>(k) - (subnormal ? Broadcast<W>(54.0) : D<W>{});
   const D<W> f = m - 1.0;
   const D<W> s = f / (2.0 + f);
   const D<W> z = s * s, w = z * z;
