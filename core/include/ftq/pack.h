@@ -102,35 +102,46 @@ struct Mask {
   bool operator[](int i) const { return c[i / kW][i % kW] != 0; }
 };
 
-#define FTQ_PACK_BINOP(op)                                                                   \
+// Elementwise operators: one vector instruction per register. `R` is Pack for arithmetic and
+// Mask for comparisons.
+#define FTQ_PACK_OP(op, R)                                                                   \
   template <int L>                                                                           \
-  inline Pack<L> operator op(const Pack<L>& a, const Pack<L>& b) {                           \
-    Pack<L> r;                                                                               \
+  inline R<L> operator op(const Pack<L>& a, const Pack<L>& b) {                              \
+    R<L> r;                                                                                  \
     for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = a.c[k] op b.c[k];                         \
     return r;                                                                                \
   }                                                                                          \
   template <int L>                                                                           \
-  inline Pack<L> operator op(const Pack<L>& a, double b) {                                   \
-    Pack<L> r;                                                                               \
+  inline R<L> operator op(const Pack<L>& a, double b) {                                      \
+    R<L> r;                                                                                  \
     for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = a.c[k] op b;                              \
     return r;                                                                                \
   }                                                                                          \
   template <int L>                                                                           \
-  inline Pack<L> operator op(double a, const Pack<L>& b) {                                   \
-    Pack<L> r;                                                                               \
+  inline R<L> operator op(double a, const Pack<L>& b) {                                      \
+    R<L> r;                                                                                  \
     for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = a op b.c[k];                              \
     return r;                                                                                \
-  }                                                                                          \
+  }
+#define FTQ_PACK_ARITHMETIC(op)                                                              \
+  FTQ_PACK_OP(op, Pack)                                                                      \
   template <int L>                                                                           \
   inline Pack<L>& operator op##=(Pack<L>& a, const Pack<L>& b) {                             \
     for (int k = 0; k < Pack<L>::kN; ++k) a.c[k] = a.c[k] op b.c[k];                         \
     return a;                                                                                \
   }
-FTQ_PACK_BINOP(+)
-FTQ_PACK_BINOP(-)
-FTQ_PACK_BINOP(*)
-FTQ_PACK_BINOP(/)
-#undef FTQ_PACK_BINOP
+FTQ_PACK_ARITHMETIC(+)
+FTQ_PACK_ARITHMETIC(-)
+FTQ_PACK_ARITHMETIC(*)
+FTQ_PACK_ARITHMETIC(/)
+FTQ_PACK_OP(<, Mask)
+FTQ_PACK_OP(<=, Mask)
+FTQ_PACK_OP(>, Mask)
+FTQ_PACK_OP(>=, Mask)
+FTQ_PACK_OP(==, Mask)
+FTQ_PACK_OP(!=, Mask)
+#undef FTQ_PACK_ARITHMETIC
+#undef FTQ_PACK_OP
 
 template <int L>
 inline Pack<L> operator-(const Pack<L>& a) {
@@ -138,27 +149,6 @@ inline Pack<L> operator-(const Pack<L>& a) {
   for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = -a.c[k];
   return r;
 }
-
-#define FTQ_PACK_CMP(op)                                                                     \
-  template <int L>                                                                           \
-  inline Mask<L> operator op(const Pack<L>& a, const Pack<L>& b) {                           \
-    Mask<L> r;                                                                               \
-    for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = a.c[k] op b.c[k];                         \
-    return r;                                                                                \
-  }                                                                                          \
-  template <int L>                                                                           \
-  inline Mask<L> operator op(const Pack<L>& a, double b) {                                   \
-    Mask<L> r;                                                                               \
-    for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = a.c[k] op b;                              \
-    return r;                                                                                \
-  }
-FTQ_PACK_CMP(<)
-FTQ_PACK_CMP(<=)
-FTQ_PACK_CMP(>)
-FTQ_PACK_CMP(>=)
-FTQ_PACK_CMP(==)
-FTQ_PACK_CMP(!=)
-#undef FTQ_PACK_CMP
 
 #define FTQ_MASK_BINOP(op, bitop)                                                            \
   template <int L>                                                                           \
