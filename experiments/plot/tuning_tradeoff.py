@@ -17,6 +17,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def style(ax, xs, labels, ylabel, title):
+    ax.set_xscale("log")
+    ax.set_xticks(xs)
+    ax.set_xticklabels(labels)
+    ax.set_xlabel("bound on T_max [s]")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
@@ -40,28 +51,15 @@ def main():
                     xytext=(4, 6), fontsize=8)
     ax.axhline(free["initial_cost"], color="tab:red", ls="--", lw=1,
                label=f"Table 1 gains: {free['initial_cost']:.3g}")
-    ax.set_xscale("log")
-    ax.set_xticks(xs)
-    ax.set_xticklabels([f"{b:g}" for b, _ in runs] + ["none"])
-    ax.set_xlabel("bound on T_max [s]")
-    ax.set_ylabel("best cost")
-    ax.set_title("best cost under T_max <= bound")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    labels = [f"{b:g}" for b, _ in runs] + ["none"]
+    style(ax, xs, labels, "best cost", "best cost under T_max <= bound")
     tmax = [r["t_max"]["best"].get("max_s", float("nan")) for r in reps]
     bx.plot(xs, tmax, "s-", color="tab:green", label="T_max of the best gains")
     bx.plot([b for b, _ in runs], [b for b, _ in runs], "k:", lw=1, label="T_max = bound")
     bx.axhline(free["t_max"]["initial"]["max_s"], color="tab:red", ls="--", lw=1,
                label=f"Table 1: {free['t_max']['initial']['max_s']:.4g} s")
-    bx.set_xscale("log")
     bx.set_yscale("log")
-    bx.set_xticks(xs)
-    bx.set_xticklabels([f"{b:g}" for b, _ in runs] + ["none"])
-    bx.set_xlabel("bound on T_max [s]")
-    bx.set_ylabel("T_max [s] (Lemma 4, eta = 0.5)")
-    bx.set_title("fixed-time bound of the best gains")
-    bx.grid(True, which="both", alpha=0.3)
-    bx.legend(fontsize=8)
+    style(bx, xs, labels, "T_max [s] (Lemma 4, eta = 0.5)", "fixed-time bound of the best gains")
     fig.tight_layout()
     fig.savefig(out, dpi=120)
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -483,10 +482,10 @@ int AlgorithmFromName(const std::string& name) {
   return static_cast<int>(nlopt_algorithm_from_string(up.c_str()));
 }
 
-TuningSpec ParseTuning(const std::string& text, const std::string& file,
-                       const std::vector<std::string>& overrides) {
+namespace {
+
+TuningSpec ParseRoot(YAML::Node root, const std::string& file, const std::vector<std::string>& overrides) {
   YamlSource src{file, {}};
-  YAML::Node root = LoadYamlText(text, file);
   RequireMap(root, "", src);
   for (const auto& o : overrides) ApplyOverride(root, o, src);
   CheckKeys(root, "", {"parameters", "ties", "cost", "scenario_set", "constraint", "algorithm", "refine"},
@@ -507,12 +506,15 @@ TuningSpec ParseTuning(const std::string& text, const std::string& file,
   return spec;
 }
 
+}  // namespace
+
+TuningSpec ParseTuning(const std::string& text, const std::string& file,
+                       const std::vector<std::string>& overrides) {
+  return ParseRoot(LoadYamlText(text, file), file, overrides);
+}
+
 TuningSpec LoadTuning(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path, "", "cannot open tuning file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParseTuning(ss.str(), path, overrides);
+  return ParseRoot(LoadYamlFile(path), path, overrides);
 }
 
 nlohmann::json TuningToJson(const TuningSpec& spec) {
