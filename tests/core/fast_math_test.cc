@@ -152,7 +152,7 @@ TEST(FastMathKernels, SigPowPairWithinTwoUlpOfPow) {
   EXPECT_EQ(sb[4], -kInf);
   EXPECT_TRUE(std::isnan(sa[5]) && std::isnan(sb[5]));
   EXPECT_TRUE(std::isfinite(sa[6]) && sa[6] > 1e307);         // (1e306)^1.5 saturates below inf
-  EXPECT_TRUE(sa[7] < 0.0 && sa[7] >= -0x1p-1021);            // (1e-305)^1.5 saturates at 2^-1022
+  EXPECT_TRUE(sa[7] < 0.0 && sa[7] >= -0x1p-1020);            // (1e-305)^1.5 saturates at 2^-1021
 }
 
 /// Metric pairs of two results, for relative comparison.

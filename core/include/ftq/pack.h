@@ -33,8 +33,9 @@
 // Accuracy against glibc (tests/core/fast_math_test.cc measures it):
 //   Exp, ExpFinite, Log, Sin, Cos, Atan ≤ 1 ulp; Asin ≤ 2 ulp; Sin/Cos ≤ 2 ulp for |x| up to 1e5;
 //   SigPowPair ≤ 1 ulp against pow (with FMA; without it ≤ (2 + 0.7·|a·log2|x||) ulp);
-//   it saturates outside the normal range: |x|^a below 2^-1022 returns 2^-1022 (|x| ≥ 2^-1022) or
-//   0 (|x| < 2^-1022), above 2^1023 returns ≤ 2^1024·(1 − 2^-53) instead of inf; ±inf and NaN pass.
+//   it saturates near the ends of the normal range: |x|^a below 2^-1021 returns about 2^-1021
+//   (or 0 for |x| < 2^-1022), above 2^1022 about 2^1022 instead of inf; ±inf and NaN pass;
+//   exponents a, b < 21.
 // The scalar overloads (T = double: the reference path; ceres::Jet) keep calling std::.
 #pragma once
 
@@ -320,14 +321,14 @@ inline D<W> Exp(D<W> x) {
   return ExpPoly<W>(r) * s1 * s2;
 }
 
-/// 2^(y + y_lo) for y in [−1022, 1023] and |y_lo| ≤ 2^-40 (the low part of a double-double
+/// 2^(y + y_lo) for y + y_lo in [−1022, 1023] and |y_lo| < 1 (the low part of a double-double
 /// exponent); ≤ 1 ulp. No special values (the caller clamps).
 template <int W>
 inline D<W> Exp2Finite(D<W> y, D<W> y_lo = D<W>{}) {
-  const D<W> t = y + kRoundShifter;
-  const D<W> nd = t - kRoundShifter;  // round(y)
+  const D<W> t = (y + y_lo) + kRoundShifter;
+  const D<W> nd = t - kRoundShifter;  // round(y + y_lo)
   const I<W> n = (I<W>)t - kRoundShifterBits;
-  const D<W> f = (y - nd) + y_lo;  // y − nd is exact, |f| ≤ 1/2 + |y_lo|
+  const D<W> f = (y - nd) + y_lo;  // y − nd is exact (Sterbenz), |f| ≤ 1/2 + 2^-52
   // 2^f = 1 + f q(f): Chebyshev fit of degree 11, 2.0e-17 relative
   D<W> q = f * 4.4549605981865186e-10 + 7.0725859492692230e-09;
   q = q * f + 1.0178062445845774e-07;
@@ -372,9 +373,9 @@ inline D<W> Lookup16(const double (&table)[16], U<W> i) {
   return r;
 }
 
-/// log2(x) = hi + lo for a normal positive finite x, |lo| ≤ ulp(hi)/2: the double-double
-/// the exponent y = a·log2 x of SigPowPair is formed from. Absolute error of hi + lo ≤ 2^-54.
-/// Not a general log2 (no special values).
+/// log2(x) = hi + lo for a normal positive finite x, hi = k + log2 c and |lo| ≤ 0.0461 (the
+/// polynomial part): the double-double the exponent y = a·log2 x of SigPowPair is formed from.
+/// Absolute error of hi + lo ≤ 2^-54. Not a general log2 (no special values).
 template <int W>
 inline void Log2Finite(D<W> x, D<W>& hi, D<W>& lo) {
   constexpr std::uint64_t kOffset = 0x3fe6000000000000ULL;  // z = x / 2^k lands in [0.6875, 1.375)
@@ -396,12 +397,9 @@ inline void Log2Finite(D<W> x, D<W>& hi, D<W>& lo) {
   // k + log2 c as hi + error (Fast2Sum: |k| ≥ |log2 c| or k = 0), the polynomial into the low part
   const D<W> kd = ToDouble<W>(k);
   const D<W> logc = Lookup16<W>(kLog2C, i);
-  const D<W> h = kd + logc;
-  const D<W> l = ((kd - h) + logc) + r * q;
-  // renormalised (Fast2Sum again: hi and lo share a binade at worst, |x| just below 1), so that
-  // |lo| ≤ ulp(hi)/2 and the exponent's low part stays tiny
-  hi = h + l;
-  lo = (h - hi) + l;
+  // hi does not wait for the polynomial, so the exp2 reductions that follow start early
+  hi = kd + logc;
+  lo = ((kd - hi) + logc) + r * q;
 }
 
 /// sign(x)|x|^a and sign(x)|x|^b (a, b > 0) from one log2 and two exp2. See the header comment
@@ -412,7 +410,9 @@ inline void SigPowPair(D<W> x, D<W> a, D<W> b, D<W>& sig_a, D<W>& sig_b) {
   const D<W> ax = AbsV<W>(x);
   D<W> l_hi, l_lo;
   Log2Finite<W>(MaxV<W>(ax, Broadcast<W>(kTiny)), l_hi, l_lo);  // NaN → kTiny, fixed below
-  const D<W> lo = Broadcast<W>(-1022.0), hi = Broadcast<W>(1023.0);
+  // |a·l_lo| < 1 for a < 21 (|l_lo| ≤ 0.0461), so clamping the high part to [−1021, 1022] keeps
+  // y_hi + y_lo inside Exp2Finite's range
+  const D<W> lo = Broadcast<W>(-1021.0), hi = Broadcast<W>(1022.0);
   // y = a·(l_hi + l_lo) as y_hi + y_lo: the product's rounding error exactly by FMA
   const D<W> ya = a * l_hi, yb = b * l_hi;
   const D<W> ya_lo = FmaV<W>(a, l_hi, -ya) + a * l_lo;
