@@ -121,9 +121,11 @@ struct BatchResult {
   std::vector<Recording> recordings;  ///< in the order of BatchProblem::record
 };
 
-/// The batched path: instances are grouped in blocks of kLanes; each block is one task that flies
-/// its lanes over the whole horizon (state and parameters stay in L1). Blocks never interact, so
-/// the result is bit-identical for any thread count.
+/// The batched path: instances are grouped in blocks of kLanes (of one vector register's worth
+/// when that spreads a small batch better over the threads); each block is one task that flies its
+/// lanes over the whole horizon (state and parameters stay in L1). Blocks never interact and every
+/// lane computes the same bits at either block width, so the result is bit-identical for any
+/// thread count. docs/performance.md: speed, accuracy against SimulateReference, memory.
 BatchResult SimulateBatch(const BatchProblem& problem, const BatchOptions& options = {});
 
 /// Memory of the batched path per instance [bytes]: one block of kLanes instances (state, RK4
