@@ -99,10 +99,11 @@ int RunReplay(const VerifyProblem& p, long long index, const std::filesystem::pa
   const verify::OffsetVector d =
       verify::SampleOffsets(p.options.sampling, static_cast<std::uint64_t>(p.options.seed),
                             static_cast<std::uint64_t>(index));
-  BatchProblem pb = verify::MakeBatch(p, {d});
+  const auto stream = static_cast<std::uint64_t>(index);
+  BatchProblem pb = verify::MakeBatch(p, {d}, {stream});
   pb.record = {0};
   const BatchResult res = SimulateBatch(pb, BatchOptions{p.options.threads});
-  const SampleOutcome o = verify::Classify(p, res.instances[0], d, index);
+  const SampleOutcome o = verify::Classify(p, res.instances[0], d, index, stream);
   EnsureDir(out);
   nlohmann::json j = verify::OutcomeToJson(p, o);
   j["T_max"] = {{"position", p.bounds.position.T_max}, {"attitude", p.bounds.attitude.T_max}};

@@ -286,9 +286,11 @@ def main(out, quick):
         if not t:
             continue
         rep, _, wall = t
-        lines.append(f"- {what}: `{wall['command']}` took {g(wall['wall_s'], 3)} s wall on {wall['nproc']} cores "
-                     f"(load average {wall.get('load_before', '?')} before, {wall.get('load_after', '?')} after; the "
-                     f"machine is shared), of which the Monte Carlo {g(rep['timing']['monte_carlo_s'], 3)} s: "
+        cpu = wall.get("user_s", 0) + wall.get("sys_s", 0)
+        lines.append(f"- {what}: `{wall['command']}` took {g(wall['wall_s'], 3)} s wall on {wall['nproc']} cores, "
+                     f"{g(cpu, 3)} CPU seconds ({g(100 * cpu / wall['wall_s'], 3)} % of one core; load average "
+                     f"{wall.get('load_before', '?')} before, {wall.get('load_after', '?')} after: the machine is "
+                     f"shared, so the CPU seconds are the stable figure); the Monte Carlo {g(rep['timing']['monte_carlo_s'], 3)} s wall: "
                      f"{g(rep['samples'] * rep['horizon'] / rep['timing']['monte_carlo_s'], 4)} simulated seconds "
                      f"per wall second, {g(rep['samples'] * rep['horizon'] / rep['scenario']['simulation']['dt'] * 4 / rep['timing']['monte_carlo_s'] / 1e6, 3)} "
                      f"million right-hand sides per second.")

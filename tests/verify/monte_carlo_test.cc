@@ -134,7 +134,7 @@ TEST(MonteCarlo, SampleReplaysAlone) {
   const SampleOutcome& target = all[7];
   const OffsetVector again = SampleOffsets(o.sampling, 5, 7);
   EXPECT_EQ(again, target.offsets);
-  const SampleOutcome alone = EvaluateOffsets(p, {again}, 1)[0];
+  const SampleOutcome alone = EvaluateOffsets(p, {again}, {7}, 1)[0];
   EXPECT_EQ(alone.score, target.score);
   EXPECT_EQ(alone.status, target.status);
   const Scenario replay = ReplayScenario(p, target.offsets);
@@ -194,6 +194,27 @@ TEST(VerifyProblem, RejectsSamplesBeyondTheDivergenceAngle) {
   } catch (const FieldError& e) {
     EXPECT_EQ(e.path(), "sampling.attitude");
   }
+}
+
+}  // namespace
+}  // namespace ftq::verify
+
+namespace ftq::verify {
+namespace {
+
+// With random disturbances in the scenario every sample has its own realisation (its stream is its
+// index) and replays it: identical offsets, different streams, different runs.
+TEST(MonteCarlo, EachSampleHasItsOwnDisturbanceStream) {
+  Scenario s = Regulation(2.0);
+  s.disturbances.gust_sigma = {0.5, 0.5, 0.5};
+  VerifyOptions o = SmallOptions(3);
+  o.sampling.position = o.sampling.velocity = o.sampling.attitude = o.sampling.body_rates = {0, 0, 0};
+  const VerifyProblem p = VerifyProblem::Make(s, o);
+  const std::vector<SampleOutcome> mc = RunMonteCarlo(p);
+  EXPECT_EQ(mc[0].offsets, mc[1].offsets);  // the same initial state...
+  EXPECT_NE(mc[0].score, mc[1].score);      // ...flown through different gusts
+  EXPECT_EQ(mc[1].stream, 1u);
+  EXPECT_EQ(EvaluateOffsets(p, {mc[1].offsets}, {1}, 1)[0].score, mc[1].score);
 }
 
 }  // namespace

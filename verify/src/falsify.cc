@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 namespace ftq::verify {
 namespace {
@@ -73,16 +74,25 @@ BoxSearchRun SearchOne(const BoxObjective& objective, const std::vector<double>&
 
 }  // namespace
 
-std::vector<BoxSearchRun> MaximizeFromStarts(const BoxObjective& objective,
+std::vector<BoxSearchRun> MaximizeFromStarts(const std::vector<BoxObjective>& objectives,
                                              const std::vector<std::vector<double>>& starts,
                                              const FalsificationOptions& options, int threads) {
+  if (objectives.size() != starts.size()) {
+    throw std::invalid_argument("MaximizeFromStarts: one objective per start");
+  }
   std::vector<BoxSearchRun> runs(starts.size());
   const int n = static_cast<int>(starts.size());
   tbb::task_arena arena(threads > 0 ? threads : tbb::this_task_arena::max_concurrency());
   arena.execute([&] {
-    tbb::parallel_for(0, n, [&](int i) { runs[i] = SearchOne(objective, starts[i], options); });
+    tbb::parallel_for(0, n, [&](int i) { runs[i] = SearchOne(objectives[i], starts[i], options); });
   });
   return runs;
+}
+
+std::vector<BoxSearchRun> MaximizeFromStarts(const BoxObjective& objective,
+                                             const std::vector<std::vector<double>>& starts,
+                                             const FalsificationOptions& options, int threads) {
+  return MaximizeFromStarts(std::vector<BoxObjective>(starts.size(), objective), starts, options, threads);
 }
 
 FalsificationResult FalsifySettling(const VerifyProblem& p, const std::vector<SampleOutcome>& mc) {
@@ -111,15 +121,22 @@ FalsificationResult FalsifySettling(const VerifyProblem& p, const std::vector<Sa
     for (int dim : result.dims) u.push_back(mc[idx].offsets[dim] / h[dim]);
     starts.push_back(std::move(u));
   }
-  const BoxObjective objective = [&](const std::vector<double>& u) {
-    // One instance, one thread: the parallelism is across starts.
-    return EvaluateOffsets(p, {to_offsets(u)}, /*threads=*/1)[0].score;
-  };
-  const std::vector<BoxSearchRun> runs = MaximizeFromStarts(objective, starts, fo, p.options.threads);
+  // Each search keeps the disturbance stream of the sample it starts from: it varies the initial
+  // condition, not the noise realisation.
+  std::vector<std::uint64_t> streams;
+  for (size_t idx : order) streams.push_back(mc[idx].stream);
+  std::vector<BoxObjective> objectives;
+  for (std::uint64_t stream : streams) {
+    objectives.push_back([&, stream](const std::vector<double>& u) {
+      // One instance, one thread: the parallelism is across starts.
+      return EvaluateOffsets(p, {to_offsets(u)}, {stream}, /*threads=*/1)[0].score;
+    });
+  }
+  const std::vector<BoxSearchRun> runs = MaximizeFromStarts(objectives, starts, fo, p.options.threads);
 
   std::vector<OffsetVector> best_offsets;
   for (const BoxSearchRun& r : runs) best_offsets.push_back(to_offsets(r.best));
-  const std::vector<SampleOutcome> confirmed = EvaluateOffsets(p, best_offsets, p.options.threads);
+  const std::vector<SampleOutcome> confirmed = EvaluateOffsets(p, best_offsets, streams, p.options.threads);
   double best = -1e300;
   for (size_t i = 0; i < runs.size(); ++i) {
     FalsificationRun fr;

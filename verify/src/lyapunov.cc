@@ -42,13 +42,13 @@ DesiredT<double> DesiredAt(const TrajectorySpec& spec, double t) {
   return out;
 }
 
-/// One closed-loop right-hand side, as simulate.cc's Rhs with continuous control.
+/// One closed-loop right-hand side as the simulator evaluates it, continuous control, no noise.
 void ClosedLoopRhs(const KernelParams<double>& k, const double* x, const DesiredT<double>& d, double* dx,
                    ControlOutput<double>& out) {
-  const AttitudeTrig<double> tr(x + kAtt);
-  EvaluateController<ReferenceMath>(k, x, tr, d, dx, out);
   double applied[4];
-  EvaluatePlant(k, x, tr, out.u, dx, applied);
+  const double* held = nullptr;               // continuous control: nothing held
+  const Exogenous<double>* exo = nullptr;     // no noise (RunLyapunovCheck refuses it)
+  EvaluateClosedLoop<ReferenceMath>(k, x, d, /*live_control=*/true, held, exo, dx, out, applied);
 }
 
 /// ‖S(X)‖² W-residual: r = S(X)·W − f, ∂r/∂W = S(X).
@@ -394,6 +394,14 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<Sample
     rep.skipped = "zero-order-hold control (controller.control_rate > 0) is not supported";
     return rep;
   }
+  const DisturbanceParams& dist = p.scenario.disturbances;
+  for (const Vec3* noise : {&dist.noise_position, &dist.noise_velocity, &dist.noise_attitude, &dist.noise_body_rates}) {
+    if ((*noise)[0] != 0.0 || (*noise)[1] != 0.0 || (*noise)[2] != 0.0) {
+      rep.skipped = "measurement noise (disturbances.noise_*) is not supported: the controller acted on "
+                    "states the recording does not hold";
+      return rep;
+    }
+  }
   // Runs spread over the initial position error: the quantiles (i + 1/2)/runs of the outcomes.
   std::vector<size_t> order(mc.size());
   std::iota(order.begin(), order.end(), 0);
@@ -407,8 +415,12 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<Sample
     if (chosen.empty() || chosen.back() != order[pos]) chosen.push_back(order[pos]);
   }
   std::vector<OffsetVector> offsets;
-  for (size_t c : chosen) offsets.push_back(mc[c].offsets);
-  BatchProblem batch = MakeBatch(p, offsets);
+  std::vector<std::uint64_t> streams;
+  for (size_t c : chosen) {
+    offsets.push_back(mc[c].offsets);
+    streams.push_back(mc[c].stream);
+  }
+  BatchProblem batch = MakeBatch(p, offsets, streams);
   batch.simulation.record_interval = batch.simulation.dt;
   batch.record.resize(offsets.size());
   std::iota(batch.record.begin(), batch.record.end(), 0);

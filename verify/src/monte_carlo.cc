@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "ftq/trajectory.h"
 
@@ -67,30 +68,37 @@ VerifyProblem VerifyProblem::Make(const Scenario& scenario, const VerifyOptions&
   return p;
 }
 
-Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets) {
+Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets, std::uint64_t stream) {
   Instance in = InstanceFromScenario(p.scenario);
   in.initial = ApplyOffsets(p.scenario.initial, offsets);
+  in.noise_stream = stream;
   return in;
 }
 
-BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets) {
+BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
+                       const std::vector<std::uint64_t>& streams) {
+  if (streams.size() != offsets.size()) {
+    throw std::invalid_argument("MakeBatch: " + std::to_string(offsets.size()) + " offsets but " +
+                                std::to_string(streams.size()) + " streams");
+  }
   BatchProblem b = ProblemFromScenario(p.scenario, /*record=*/false);
   b.settling.position = p.options.settling.position;
   b.settling.attitude = p.options.settling.attitude;
   b.instances.clear();
   b.instances.reserve(offsets.size());
-  for (const OffsetVector& o : offsets) b.instances.push_back(MakeInstance(p, o));
+  for (size_t i = 0; i < offsets.size(); ++i) b.instances.push_back(MakeInstance(p, offsets[i], streams[i]));
   return b;
 }
 
 SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const OffsetVector& offsets,
-                       long long index) {
+                       long long index, std::uint64_t stream) {
   const SimOptions& sim = p.scenario.simulation;
   const StatisticsOptions& st = p.options.statistics;
   SampleOutcome o;
   o.index = index;
   o.shell = index >= 0 ? ShellOf(p.options.sampling, static_cast<std::uint64_t>(index)) : -1;
   o.offsets = offsets;
+  o.stream = stream;
   const Desired d0 = EvaluateTrajectory(p.scenario.trajectory, sim.t_start);
   double e2 = 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -132,12 +140,12 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
 }
 
 std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
-                                           int threads) {
-  const BatchResult res = SimulateBatch(MakeBatch(p, offsets), BatchOptions{threads});
+                                           const std::vector<std::uint64_t>& streams, int threads) {
+  const BatchResult res = SimulateBatch(MakeBatch(p, offsets, streams), BatchOptions{threads});
   std::vector<SampleOutcome> out;
   out.reserve(offsets.size());
   for (size_t i = 0; i < offsets.size(); ++i) {
-    out.push_back(Classify(p, res.instances[i], offsets[i], -1 - static_cast<long long>(i)));
+    out.push_back(Classify(p, res.instances[i], offsets[i], -1 - static_cast<long long>(i), streams[i]));
   }
   return out;
 }
@@ -151,13 +159,15 @@ std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressF
   for (long long first = 0; first < o.samples; first += o.chunk) {
     const long long last = std::min(o.samples, first + o.chunk);
     std::vector<OffsetVector> offsets;
+    std::vector<std::uint64_t> streams;
     offsets.reserve(static_cast<size_t>(last - first));
     for (long long i = first; i < last; ++i) {
       offsets.push_back(SampleOffsets(o.sampling, seed, static_cast<std::uint64_t>(i)));
+      streams.push_back(static_cast<std::uint64_t>(i));
     }
-    const BatchResult res = SimulateBatch(MakeBatch(p, offsets), BatchOptions{o.threads});
+    const BatchResult res = SimulateBatch(MakeBatch(p, offsets, streams), BatchOptions{o.threads});
     for (long long i = first; i < last; ++i) {
-      out.push_back(Classify(p, res.instances[i - first], offsets[i - first], i));
+      out.push_back(Classify(p, res.instances[i - first], offsets[i - first], i, streams[i - first]));
     }
     if (progress) progress(last, o.samples);
   }

@@ -60,6 +60,7 @@ nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
       {"cause", o.status == SampleStatus::kDiverged ? nlohmann::json(CauseName(o.cause)) : nlohmann::json(nullptr)},
       {"cause_value", o.status == SampleStatus::kDiverged ? nlohmann::json(o.cause_value) : nlohmann::json(nullptr)},
       {"replay_set", ReplayOverrides(p, o.offsets)},
+      {"noise_stream", o.stream},
   };
   if (o.index >= 0) {
     j["replay_sample"] = {{"seed", p.options.seed},

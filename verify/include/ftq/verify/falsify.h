@@ -37,6 +37,10 @@ using BoxObjective = std::function<double(const std::vector<double>& unit_point)
 std::vector<BoxSearchRun> MaximizeFromStarts(const BoxObjective& objective,
                                              const std::vector<std::vector<double>>& starts,
                                              const FalsificationOptions& options, int threads = 0);
+/// The same with one objective per start (objectives[i] for starts[i]).
+std::vector<BoxSearchRun> MaximizeFromStarts(const std::vector<BoxObjective>& objectives,
+                                             const std::vector<std::vector<double>>& starts,
+                                             const FalsificationOptions& options, int threads = 0);
 
 struct FalsificationRun {
   long long start_sample = -1;  ///< Monte-Carlo index the search started from

@@ -47,6 +47,7 @@ struct SampleOutcome {
   long long index = 0;
   int shell = -1;                      ///< shell of the sample, −1 in box mode
   OffsetVector offsets{};              ///< Δ = (Δp, Δv, ΔΘ, ΔΩ) added to the scenario's initial state
+  std::uint64_t stream = 0;            ///< Instance::noise_stream of the run (the sample index)
   double initial_position_error = 0;  ///< ‖ξ1(t_start)‖ = ‖p(0) − p_d(t_start)‖ [m]
   SampleStatus status = SampleStatus::kSettled;
   double diverged_at = 0.0;            ///< [s] absolute, when diverged
@@ -73,16 +74,20 @@ struct VerifyProblem {
   static VerifyProblem Make(const Scenario& scenario, const VerifyOptions& options);
 };
 
-/// The scenario's instance with the initial state offset by Δ.
-Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets);
-/// One batch of instances (no recording) with the settling tolerances of the options.
-BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets);
+/// The scenario's instance with the initial state offset by Δ; `stream` is the instance's stream of
+/// random disturbances (Instance::noise_stream): the sample index, so that with the scenario's
+/// `disturbances` every sample has its own realisation, replayable from (seed, index).
+Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets, std::uint64_t stream);
+/// One batch of instances (no recording) with the settling tolerances of the options;
+/// streams[i] belongs to offsets[i].
+BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
+                       const std::vector<std::uint64_t>& streams);
 /// Status, settling times, verdicts and score of one simulated run.
 SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const OffsetVector& offsets,
-                       long long index);
+                       long long index, std::uint64_t stream = 0);
 /// Simulates offsets on the batched path and classifies them (indices are −1 − position).
 std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
-                                           int threads);
+                                           const std::vector<std::uint64_t>& streams, int threads);
 
 using ProgressFn = std::function<void(long long done, long long total)>;
 /// Samples 0..N−1, in chunks of options.chunk; identical for any thread count.
