@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "ftq/json_fields.h"
+#include "ftq/metric_table.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq {
@@ -51,23 +52,12 @@ nlohmann::json ScenarioToJson(const Scenario& s) {
 }
 
 nlohmann::json MetricsToJson(const Metrics& m) {
-  return {
-      {"ise_position", m.ise_position},
-      {"iae_position", m.iae_position},
-      {"itae_position", m.itae_position},
-      {"rms_position_error", m.rms_position},
-      {"max_position_error", m.max_position},
-      {"ise_attitude", m.ise_attitude},
-      {"iae_attitude", m.iae_attitude},
-      {"itae_attitude", m.itae_attitude},
-      {"rms_attitude_error", m.rms_attitude},
-      {"max_attitude_error", m.max_attitude},
-      {"control_effort_thrust", m.control_effort_thrust},
-      {"control_effort_torque", m.control_effort_torque},
-      {"max_thrust", m.max_thrust},
-      {"max_tilt", m.max_tilt},
-      {"duration", m.duration},
-  };
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricDef& d : MetricTable()) j[d.name] = m.*d.value;
+  j["duration"] = m.duration;
+  j["position_settled"] = m.position_settled;
+  j["attitude_settled"] = m.attitude_settled;
+  return j;
 }
 
 }  // namespace ftq

@@ -46,7 +46,7 @@ TEST(Journal, AppendsFlushesAndAnswersAResume) {
     std::string header, line;
     std::getline(in, header);
     EXPECT_EQ(header.rfind("evaluation,stage,elapsed_s,cost,status,diverged,first_divergence_s,t_max_s,"
-                           "rho11,lambda12[2],mean_ise_position,",
+                           "rho11,lambda12[2],mean_rms_position_error,",
                            0),
               0u)
         << header;

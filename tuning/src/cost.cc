@@ -1,5 +1,7 @@
 #include "ftq/tuning/cost.h"
 
+#include "ftq/closed_loop.h"
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -11,41 +13,7 @@ namespace {
 /// every diverged cost (≤ 2P), so the optimiser moves away, and finite.
 constexpr double kErrorPenaltyFactor = 4.0;
 
-double WrapAngle(double a) {
-  // (−π, π], the convention of Z1's yaw error (SPEC §4)
-  a = std::remainder(a, 2.0 * M_PI);
-  return a <= -M_PI ? a + 2.0 * M_PI : a;
-}
-
 }  // namespace
-
-const std::array<MetricInfo, kMetricCount>& MetricTable() {
-  static const std::array<MetricInfo, kMetricCount> table{{
-      {"ise_position", &Metrics::ise_position},
-      {"iae_position", &Metrics::iae_position},
-      {"itae_position", &Metrics::itae_position},
-      {"rms_position_error", &Metrics::rms_position},
-      {"max_position_error", &Metrics::max_position},
-      {"ise_attitude", &Metrics::ise_attitude},
-      {"iae_attitude", &Metrics::iae_attitude},
-      {"itae_attitude", &Metrics::itae_attitude},
-      {"rms_attitude_error", &Metrics::rms_attitude},
-      {"max_attitude_error", &Metrics::max_attitude},
-      {"control_effort_thrust", &Metrics::control_effort_thrust},
-      {"control_effort_torque", &Metrics::control_effort_torque},
-      {"max_thrust", &Metrics::max_thrust},
-      {"max_tilt", &Metrics::max_tilt},
-  }};
-  return table;
-}
-
-int MetricIndex(const std::string& name) {
-  const auto& t = MetricTable();
-  for (int i = 0; i < kMetricCount; ++i) {
-    if (name == t[i].name) return i;
-  }
-  return -1;
-}
 
 double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s) {
   switch (s) {
@@ -97,14 +65,14 @@ CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const R
   double sum = 0;
   for (int i = 0; i < n; ++i) {
     const InstanceResult& r = results[i];
-    for (int k = 0; k < kMetricCount; ++k) c.mean_metrics[k] += r.metrics.*MetricTable()[k].field / n;
+    for (int k = 0; k < kMetricCount; ++k) c.mean_metrics[k] += r.metrics.*MetricTable()[k].value / n;
     if (r.diverged()) {
       if (c.diverged == 0 || r.diverged_at < c.first_divergence_s) c.first_divergence_s = r.diverged_at;
       ++c.diverged;
       sum += DivergenceCost(cost_.divergence_penalty, r.diverged_at, sim.t_start, sim.t_end);
     } else {
       double j = 0;
-      for (const auto& [k, w] : weights_) j += w * (r.metrics.*MetricTable()[k].field);
+      for (const auto& [k, w] : weights_) j += w * (r.metrics.*MetricTable()[k].value);
       sum += j;
     }
   }

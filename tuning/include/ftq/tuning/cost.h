@@ -13,21 +13,18 @@
 #include <vector>
 
 #include "ftq/fixed_time_bound.h"
+#include "ftq/metric_table.h"
 #include "ftq/simulate.h"
 #include "ftq/tuning/scenario_set.h"
 #include "ftq/tuning/tuning_spec.h"
 
 namespace ftq::tuning {
 
-/// A metric of ftq::Metrics under its report name (the keys of ftq::MetricsToJson).
-struct MetricInfo {
-  const char* name;
-  double Metrics::*field;
-};
-inline constexpr int kMetricCount = 14;
-const std::array<MetricInfo, kMetricCount>& MetricTable();
-/// Index into MetricTable, or −1.
-int MetricIndex(const std::string& name);
+/// The metrics of ftq::Metrics under their report names: core's one table (metric_table.h).
+using MetricInfo = ftq::MetricDef;
+using ftq::kMetricCount;
+using ftq::MetricIndex;
+using ftq::MetricTable;
 using MetricValues = std::array<double, kMetricCount>;
 
 enum class CandidateStatus {
