@@ -197,6 +197,9 @@ def judge(out, key, box, sh):
         elif b["violations"] == 0 and b["inconclusive"] == 0:
             res.append(f"- Box: no violation in {n} samples; at confidence {b['confidence']}, P(violation) ≤ "
                        f"{g(b['violation_upper_bound'])} (uniform samples, the bound's i.i.d. premise holds).")
+        elif b["inconclusive"] == n:
+            res.append(f"- Box: all {n} samples are inconclusive (none settled in both subsystems, none "
+                       f"diverged), so the study cannot bound P(violation) below 1.")
         elif b["inconclusive"]:
             res.append(f"- Box: {b['inconclusive']} inconclusive samples; the bounds conditioned on the "
                        f"{n - b['inconclusive']} conclusive ones are biased by that selection, the conservative "
@@ -245,12 +248,97 @@ def judge(out, key, box, sh):
             res.append(f"- Shells: every run's position settled up to ‖ξ1(0)‖ = {g(r_last, 3)} m; the per-shell maximum "
                        f"settling time grows from {g(all_settle[0][1], 3)} s to {g(max(w[1] for w in all_settle), 3)} s "
                        f"over that range — it depends on the initial error, which a bound uniform in the initial "
-                       f"error allows (T_max is far above) but which is not the behaviour the word 'fixed-time' suggests.")
+                       f"error allows (T_max = {g(min(s_rep['position']['T_max'], s_rep['attitude']['T_max']), 4)} s) "
+                       f"but which is not the behaviour the word 'fixed-time' suggests.")
         divs = sum(w[2] for w in worst_max)
         if divs:
             first = min(w[0] for w in worst_max if w[2])
+            t_div = sorted(float(r["diverged_at"]) for r in rows if r["status"] == "diverged")
             res.append(f"- Shells: {divs} runs diverged, the smallest initial error among them {g(first, 3)} m "
-                       f"(causes {s_rep['divergence_causes']}): boundedness, part of the claim, fails there.")
+                       f"(causes {s_rep['divergence_causes']}; median divergence time {g(t_div[len(t_div) // 2], 3)} s, "
+                       f"earliest {g(t_div[0], 3)} s): boundedness, part of the claim, fails there. Thrust is unlimited "
+                       f"in these scenarios (actuator_limits off, as in the paper): a diverging run is the control law's "
+                       f"own doing (with the thrust-direction safeguard of SPEC §4), not actuator saturation.")
+    return res
+
+
+def timing_lines(out):
+    lines = ["## Timing", ""]
+    for name, what in [("table1-timing", "Monte Carlo only"), ("table1-box", "with falsification, Lyapunov check and figures")]:
+        t = load(out, name)
+        if not t:
+            continue
+        rep, _, wall = t
+        cpu = wall.get("user_s", 0) + wall.get("sys_s", 0)
+        lines.append(f"- {what}: `{wall['command']}` took {g(wall['wall_s'], 3)} s wall on {wall['nproc']} cores, "
+                     f"{g(cpu, 3)} CPU seconds ({g(100 * cpu / wall['wall_s'], 3)} % of one core; load average "
+                     f"{wall.get('load_before', '?')} before, {wall.get('load_after', '?')} after: the machine is "
+                     f"shared, so the CPU seconds are the stable figure); the Monte Carlo {g(rep['timing']['monte_carlo_s'], 3)} s wall: "
+                     f"{g(rep['samples'] * rep['horizon'] / rep['timing']['monte_carlo_s'], 4)} simulated seconds "
+                     f"per wall second, {g(rep['samples'] * rep['horizon'] / rep['scenario']['simulation']['dt'] * 4 / rep['timing']['monte_carlo_s'] / 1e6, 3)} "
+                     f"million right-hand sides per second.")
+    lines.append("")
+    return lines
+
+
+def reading(out):
+    """Interpretation, each sentence conditional on the measurements it rests on."""
+    res = []
+    t1 = load(out, "table1-box")
+    sep = load(out, "separated-box")
+    r1 = replay_stats(os.path.join(out, "table1-shells", "replay-0"))
+    if t1 and r1 and r1["tilt"] > 0.1 and r1["pos"] < t1[0]["tolerances"]["position"]:
+        res.append(
+            f"- **Table 1 gains do not make the hover attracting in this model.** A 1 cm position offset, nothing "
+            f"else, grows into a sustained oscillation: the tilt swings to {g(r1['tilt'], 3)} rad while ‖ξ1‖ stays "
+            f"below {g(r1['pos'], 2)} m, inside the 5 cm tolerance, so the position 'settles' and the attitude never "
+            f"does. The position and attitude loops have the same gains (21, 3, 21, 3): the attitude loop that must "
+            f"track the commanded Θ_d is no faster than the position loop that commands it."
+            + (f" With position gains an order lower (the control set) and the same attitude gains, all "
+               f"{sep[0]['settled']} of {sep[0]['samples']} box samples settle within {g(sep[0]['settling_time']['max'], 3)} s."
+               if sep and sep[0]["settled"] == sep[0]["samples"] else ""))
+    m = load(out, "mu53-box")
+    if m:
+        rep = m[0]
+        n = rep["samples"]
+        if rep["attitude"]["settled"] < 0.1 * n and rep["position"]["settled"] > 0.5 * n:
+            res.append(
+                f"- **μ = 5/3, ν = 3/5: the position settles, the attitude chatters.** {pct(rep['position']['settled'], n)} "
+                f"of the box samples bring ‖ξ1‖ within 5 cm, {pct(rep['attitude']['settled'], n)} bring ‖Z1‖ within "
+                f"0.02 rad. With 2ν − 1 = 0.2 the terms λ22 sig^0.2(ξ2) of eq. (44) and ρ22 sig^0.2(z2) of eq. (31) "
+                f"are nearly sign functions of the error: Ũ, hence Θ_d, switches rapidly near ξ2 = 0, and Z1 = Θ − Θ_d "
+                f"(unfiltered Θ_d, SPEC §4) cannot stay small. With T_max = {g(rep['attitude']['T_max'], 4)} s below the "
+                f"60 s horizon this is a conclusive violation of the claim in {pct(rep['violations'], n)} of the samples.")
+    att_delta, shrink, vacuous = [], [], True
+    for key in ["table1", "mu53", "separated"]:
+        d = load(out, key + "-box")
+        if d and d[0].get("lyapunov") and d[0]["lyapunov"]["ran"]:
+            a = d[0]["lyapunov"]["attitude"]
+            att_delta.append(a["delta_bar"])
+            vacuous = vacuous and a["tracking"]["vacuous"]
+            tried = a["fit"]["ridge_tried"]
+            largest = max(tried, key=lambda x: x["ridge"])
+            shrink.append(a["C"] / largest["C"])
+    if att_delta and min(att_delta) > 100 and vacuous:
+        res.append(
+            f"- **The networks of eq. (26) cannot make the residual set small.** For every gain set the fitted "
+            f"attitude networks leave δ̄ between {g(min(att_delta), 3)} and {g(max(att_delta), 3)}: the unknown "
+            f"function S1F2 + Bτ − α̇1 contains α̇1, and α1 contains the command filter's ζ2 whose derivative "
+            f"−2sζ2 − 2s²(ζ1 − Θ_d) (s = 60) is not a function of the network's input (z1_j, z2_j). C is then "
+            f"dominated by ½ a δ̄², the residual set of Lemma 4 contains every sampled state, and (41) is vacuous for "
+            f"the attitude."
+            + (f" The best C over the ridge weights tried is {g(100 * min(shrink), 3)}–{g(100 * max(shrink), 3)} % of "
+               f"the C with the weights shrunk to nearly zero (the largest ridge, `fit.ridge_tried` in report.json): "
+               f"the networks hardly reduce C." if shrink and min(shrink) > 0.9 else ""))
+    res.append(
+        "- **T_max is not informative at these gains.** With μ, ν near 1 the bound is dominated by "
+        "1/(η ρ_l (1 − ν)) with ρ_l = a_ν = c0 2^ν β^ν and c0 ≈ 0.0034: thousands of seconds, against settling "
+        "times of seconds when the loop does settle. Only μ = 5/3, ν = 3/5 brings T_max below a minute, and there "
+        "the claim is violated by chattering.")
+    res.append(
+        "- **Statistics.** A Clopper–Pearson bound needs conclusive samples: with a 20 s horizon and T_max ≈ 4400 s "
+        "only divergence or settling is conclusive. The uniform box samples are i.i.d., so the bound holds as "
+        "stated for them; for Sobol shells it is a heuristic.")
     return res
 
 
@@ -264,6 +352,7 @@ def main(out, quick):
              "‖Z1‖ ≤ 0.02 rad. Box: uniform offsets Δp ∈ ±1 m, Δv ∈ ±0.5 m/s, ΔΘ ∈ ±0.3 rad, ΔΩ ∈ ±0.5 rad/s. "
              "Shells: Sobol directions, ‖Δp‖ on 21 sizes from 1 cm to 100 m, nothing else offset.", "",
              "## T_max and every constant (SPEC §5, η = 0.5)", "", bound_table(out), ""]
+    header_end = len(lines)
     findings = []
     for key, label, _ in CASES:
         box = load(out, key + "-box")
@@ -279,22 +368,9 @@ def main(out, quick):
         if sh:
             lines += shell_section(label, key + "-shells", sh)
         findings += [f"### {label}", ""] + judge(out, key, box, sh) + [""]
-    lines += ["## What holds and what does not", ""] + findings
-    lines += ["## Timing", ""]
-    for name, what in [("table1-timing", "Monte Carlo only"), ("table1-box", "with falsification, Lyapunov check and figures")]:
-        t = load(out, name)
-        if not t:
-            continue
-        rep, _, wall = t
-        cpu = wall.get("user_s", 0) + wall.get("sys_s", 0)
-        lines.append(f"- {what}: `{wall['command']}` took {g(wall['wall_s'], 3)} s wall on {wall['nproc']} cores, "
-                     f"{g(cpu, 3)} CPU seconds ({g(100 * cpu / wall['wall_s'], 3)} % of one core; load average "
-                     f"{wall.get('load_before', '?')} before, {wall.get('load_after', '?')} after: the machine is "
-                     f"shared, so the CPU seconds are the stable figure); the Monte Carlo {g(rep['timing']['monte_carlo_s'], 3)} s wall: "
-                     f"{g(rep['samples'] * rep['horizon'] / rep['timing']['monte_carlo_s'], 4)} simulated seconds "
-                     f"per wall second, {g(rep['samples'] * rep['horizon'] / rep['scenario']['simulation']['dt'] * 4 / rep['timing']['monte_carlo_s'] / 1e6, 3)} "
-                     f"million right-hand sides per second.")
-    lines.append("")
+    details = lines[header_end:]
+    lines = lines[:header_end] + ["## Reading", ""] + reading(out) + [""] + timing_lines(out) + \
+        ["## What holds and what does not, per gain set", ""] + findings + ["## Details", ""] + details
     print("\n".join(lines))
 
 
