@@ -4,8 +4,8 @@
 runs.txt lists "study gains scenario dir" per line (written by experiments/robustness/run). Left:
 success rate with its 95 % Wilson interval per run; middle and right: the empirical cumulative
 distribution of RMS and maximum position error over all samples of each run, a diverged sample
-counting as an infinite error (so a curve levels off at the fraction that completed); the x range
-spans the 1st to 99th percentiles of the runs with at least 20 completed samples. Usage: robustness_compare.py OUT
+counting as an infinite error (so a curve levels off at the fraction that completed); the x axis is
+logarithmic and spans the 1st to 99th percentiles of the runs with at least 20 completed samples. Usage: robustness_compare.py OUT
 """
 import csv
 import json
@@ -56,9 +56,10 @@ def main(out_dir):
         ax.set_ylim(0, 1.02)
         if key in limits:
             lo, hi = min(l for l, _ in limits[key]), max(h for _, h in limits[key])
-            ax.set_xlim(lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo))
+            ax.set_xscale("log")  # runs differ by orders of magnitude in their tails
+            ax.set_xlim(lo / 1.05, hi * 1.05)
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(fontsize=8, loc="upper left")
+            ax.legend(fontsize=8, loc="lower right")
     fig.suptitle("Paper flight under uncertainty: success and tracking error per study and gains")
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "compare.png"), dpi=110)

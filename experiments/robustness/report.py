@@ -128,8 +128,10 @@ def main(out, published):
         def top(k):
             t = s["top"].get(k, [])
             return ", ".join(f"{e['parameter']} {e['rho']:+.2f}" for e in t) or "–"
-        p(f"| {r['study']} | {r['gains']} | {3 * s['null_sd_completed']:.3f} / "
-          f"{3 * s['null_sd_all']:.3f} | {top('failure')} | {top('rms_position_error')} | "
+        def noise(sd):
+            return f"{3 * sd:.3f}" if sd > 0 else "–"
+        p(f"| {r['study']} | {r['gains']} | {noise(s['null_sd_completed'])} / "
+          f"{noise(s['null_sd_all'])} | {top('failure')} | {top('rms_position_error')} | "
           f"{top('max_position_error')} | {top('max_tilt')} |")
     p()
 
@@ -141,7 +143,7 @@ def main(out, published):
         p(f"**{r['study']} / {r['gains']}** (worst by {j['study']['worst_metric']}, diverged first):")
         p()
         for w in j["worst"][:3]:
-            what = w["cause_text"] if w["status"] == "diverged" else (
+            what = w["cause_text"].replace("|", "\\|") if w["status"] == "diverged" else (
                 f"rms {fmt(w['metrics']['rms_position_error'])} m, "
                 f"max {fmt(w['metrics']['max_position_error'])} m")
             at = f" at {fmt(w['diverged_at'])} s" if w["status"] == "diverged" else ""
@@ -172,25 +174,37 @@ def main(out, published):
     if os.path.isdir(sc):
         p("## Scaling: 1 vs 2 ranks × 1 thread")
         p()
-        p("| configuration | samples | wall [s] (simulation) | samples/s | speed-up | outputs vs 1 × 1 |")
-        p("|---|---|---|---|---|---|")
+        p("Each configuration ran several times, interleaved; the table gives the fastest and the "
+          "slowest simulation wall time (sampling, simulation and gather; MPI start-up is the "
+          "difference to the total in run.json). Speed-ups use the fastest runs: the ones least "
+          "disturbed by other work on the 2 shared cores.")
+        p()
+        p("| configuration | samples | runs | fastest [s] | slowest [s] | rank-0 CPU [s] | speed-up "
+          "| outputs vs 1 × 1 |")
+        p("|---|---|---|---|---|---|---|---|")
         base = None
+        cpu = {}
         for name, label in (("r1t1", "1 rank × 1 thread"), ("r2t1", "2 ranks × 1 thread (mpirun)"),
                             ("r1t2", "1 rank × 2 threads (TBB)")):
-            path = os.path.join(sc, name, "run.json")
-            if not os.path.exists(path):
+            dirs = sorted(d for d in os.listdir(sc) if d.startswith(name + "-"))
+            if not dirs:
                 continue
-            t = load(path)
-            if base is None:
-                base = t["simulation_wall_time_s"]
-            ident = os.path.join(sc, name, "identical.txt")
-            same = open(ident).read().strip() if os.path.exists(ident) else "(reference)"
-            p(f"| {label} | {t['samples']} | {t['simulation_wall_time_s']:.2f} | "
-              f"{t['samples_per_second']:.1f} | {base / t['simulation_wall_time_s']:.2f} | "
-              f"report.json, samples.csv {same} |")
+            times = [load(os.path.join(sc, d, "run.json")) for d in dirs]
+            walls = [t["simulation_wall_time_s"] for t in times]
+            fastest = min(walls)
+            base = base if base is not None else fastest
+            cpu[name] = min(t["rank0_cpu_time_s"] for t in times)
+            same = {open(os.path.join(sc, d, "identical.txt")).read().strip() for d in dirs
+                    if os.path.exists(os.path.join(sc, d, "identical.txt"))}
+            p(f"| {label} | {times[0]['samples']} | {len(dirs)} | {fastest:.2f} | {max(walls):.2f} "
+              f"| {min(t['rank0_cpu_time_s'] for t in times):.2f} | {base / fastest:.2f} "
+              f"| report.json, samples.csv {', '.join(sorted(same)) or '?'} |")
         p()
-        p("The machine's 2 cores are shared with other work, so speed-ups below 2 include "
-          "contention (see the load averages above).")
+        if "r1t1" in cpu and "r2t1" in cpu:
+            p(f"With 2 ranks, rank 0 flies half the samples and spends {cpu['r2t1'] / cpu['r1t1']:.2f} "
+              f"of the 1-rank CPU time (ideal 0.5; CPU time itself grows when the cores are "
+              f"contended). Wall-time speed-ups below 2 are other work competing for the 2 cores "
+              f"(load averages above).")
         p()
 
     # ---- motor saturation on the nominal flight ----
@@ -212,7 +226,7 @@ def main(out, published):
                 continue
             sm = load(path)
             status = sm["status"] if sm["status"] == "ok" else \
-                f"diverged at {fmt(sm['diverged_at'])} s: {sm['cause']}"
+                f"diverged at {fmt(sm['diverged_at'])} s: {sm['cause']}".replace("|", "\\|")
             p(f"| {label} | {status} | {fmt(sm['metrics']['rms_position_error'])} | "
               f"{fmt(sm['metrics']['max_position_error'])} |")
         p()

@@ -20,18 +20,22 @@ nlohmann::json OptionalJson(const std::optional<double>& x) {
   return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
 }
 
-nlohmann::json PlantJson(const PlantParams& p) {
+/// A parameter struct as JSON through its core field list (VisitPlant, VisitDisturbances, ...).
+template <class T>
+nlohmann::json FieldsJson(const T& value, void (*visit)(JsonWriter&, const T&)) {
   nlohmann::json j = nlohmann::json::object();
   JsonWriter w(j);
-  VisitPlant(w, p);
+  visit(w, value);
   return j;
 }
 
+nlohmann::json PlantJson(const PlantParams& p) {
+  return FieldsJson<PlantParams>(p, [](JsonWriter& w, const PlantParams& x) { VisitPlant(w, x); });
+}
+
 nlohmann::json DisturbancesJson(const DisturbanceParams& d) {
-  nlohmann::json j = nlohmann::json::object();
-  JsonWriter w(j);
-  VisitDisturbances(w, d);
-  return j;
+  return FieldsJson<DisturbanceParams>(
+      d, [](JsonWriter& w, const DisturbanceParams& x) { VisitDisturbances(w, x); });
 }
 
 /// Up to `k` (column, ρ) of one sensitivity row, largest |ρ| first, ties by column.
