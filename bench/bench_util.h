@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <ctime>
 
 #include "ftq/random.h"
 #include "ftq/simulate.h"
@@ -32,6 +33,15 @@ inline BatchProblem PaperProblem(int n, double t_end_s, std::uint64_t seed = 7) 
 /// Instance-steps of a problem: the unit of every benchmark's items_per_second.
 inline double InstanceSteps(const BatchProblem& pb) {
   return static_cast<double>(pb.instances.size()) * static_cast<double>(pb.simulation.steps());
+}
+
+/// CPU time of the whole process (every thread) [s]. With it a benchmark also reports
+/// instance-steps per CPU-second, which other processes on a shared machine do not dilute
+/// (bench/run prints it beside the wall-clock rates).
+inline double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 }  // namespace ftq::bench

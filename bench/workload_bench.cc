@@ -21,11 +21,14 @@ namespace {
 
 void Fly(benchmark::State& state, const BatchProblem& pb) {
   const int threads = static_cast<int>(state.range(0));
+  const double cpu0 = ProcessCpuSeconds();
   for (auto _ : state) {
     BatchResult r = SimulateBatch(pb, {.threads = threads});
     benchmark::DoNotOptimize(r.instances.data());
   }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * InstanceSteps(pb)));
+  const double items = static_cast<double>(state.iterations()) * InstanceSteps(pb);
+  state.SetItemsProcessed(static_cast<int64_t>(items));
+  state.counters["items_per_cpu_second"] = items / (ProcessCpuSeconds() - cpu0);
   state.counters["instances"] = static_cast<double>(pb.instances.size());
   state.counters["threads"] = threads;
 }
