@@ -11,7 +11,7 @@ std::string YamlSource::Where(const YAML::Node& node, const std::string& path) c
     // the override itself, anything below it, or a section it created
     if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0 ||
         o.rfind(path + ".", 0) == 0) {
-      return "--set " + o;
+      return override_flag + " " + o;
     }
   }
   if (node && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
@@ -228,6 +228,20 @@ void YamlReader::Field(const char* key, std::string& v) {
   keys_.push_back(key);
   if (const auto n = Child(key)) v = ReadString(*n, Path(key), src_);
 }
+void YamlReader::Field(const char* key, long long& v) {
+  keys_.push_back(key);
+  if (const auto n = Child(key)) v = ReadInteger(*n, Path(key), src_);
+}
+void YamlReader::Field(const char* key, int& v) {
+  keys_.push_back(key);
+  if (const auto n = Child(key)) {
+    const long long x = ReadInteger(*n, Path(key), src_);
+    if (x < -2147483647LL || x > 2147483647LL) {
+      src_.Fail(*n, Path(key), Path(key) + " = " + Describe(*n) + ": out of range");
+    }
+    v = static_cast<int>(x);
+  }
+}
 void YamlReader::Finish() const { CheckKeys(map_, prefix_, keys_, src_); }
 
 void YamlWriter::Field(const char* key, double v) {
@@ -236,6 +250,12 @@ void YamlWriter::Field(const char* key, double v) {
 void YamlWriter::Field(const char* key, const Vec3& v) {
   out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2]
        << YAML::EndSeq;
+}
+void YamlWriter::Field(const char* key, long long v) {
+  out_ << YAML::Key << key << YAML::Value << v;
+}
+void YamlWriter::Field(const char* key, int v) {
+  out_ << YAML::Key << key << YAML::Value << v;
 }
 void YamlWriter::Field(const char* key, bool v) {
   out_ << YAML::Key << key << YAML::Value << v;

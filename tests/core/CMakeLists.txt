@@ -5,6 +5,7 @@ add_executable(core_tests
   integrator_test.cc
   batch_test.cc
   scenario_test.cc
+  fixed_time_bound_test.cc
   fast_math_test.cc
 )
 target_link_libraries(core_tests PRIVATE ftq::core GTest::gtest_main)

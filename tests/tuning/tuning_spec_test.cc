@@ -181,7 +181,7 @@ TEST(TuningSpec, OverridesApplyAndArePointedAt) {
       ParseTuning(std::string(kMinimal) + "constraint: {t_max: 100}\n", "f.yaml", {"constraint.t_max=none"});
   EXPECT_FALSE(s.constraint.bound_s.has_value());
   const std::string msg = ErrorOf(kMinimal, {"algorithm.seed=-1"});
-  EXPECT_NE(msg.find("--set algorithm.seed"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--tuning-set algorithm.seed"), std::string::npos) << msg;
 }
 
 }  // namespace

@@ -485,7 +485,7 @@ int AlgorithmFromName(const std::string& name) {
 namespace {
 
 TuningSpec ParseRoot(YAML::Node root, const std::string& file, const std::vector<std::string>& overrides) {
-  YamlSource src{file, {}};
+  YamlSource src{file, {}, "--tuning-set"};
   RequireMap(root, "", src);
   for (const auto& o : overrides) ApplyOverride(root, o, src);
   CheckKeys(root, "", {"parameters", "ties", "cost", "scenario_set", "constraint", "algorithm", "refine"},

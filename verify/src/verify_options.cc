@@ -22,59 +22,6 @@ void Require(bool ok, const std::string& path, double value, const std::string& 
   Require(ok && !std::isnan(value), path, Num(value), rule);
 }
 
-/// The verify file's reader: the scenario's YamlReader plus whole-number fields.
-class OptionsReader {
- public:
-  OptionsReader(const YAML::Node& map, std::string prefix, const YamlSource& src)
-      : map_(map), prefix_(std::move(prefix)), src_(src) {}
-  void Field(const char* key, double& v) { Read(key, [&](auto& n) { v = ReadDouble(n, Path(key), src_); }); }
-  void Field(const char* key, Vec3& v) { Read(key, [&](auto& n) { v = ReadVec3(n, Path(key), src_); }); }
-  void Field(const char* key, bool& v) { Read(key, [&](auto& n) { v = ReadBool(n, Path(key), src_); }); }
-  void Field(const char* key, std::string& v) {
-    Read(key, [&](auto& n) { v = ReadString(n, Path(key), src_); });
-  }
-  void Field(const char* key, long long& v) {
-    Read(key, [&](auto& n) { v = ReadInteger(n, Path(key), src_); });
-  }
-  void Field(const char* key, int& v) {
-    Read(key, [&](auto& n) {
-      const long long x = ReadInteger(n, Path(key), src_);
-      if (x < -2147483647LL || x > 2147483647LL) {
-        src_.Fail(n, Path(key), Path(key) + " = " + Describe(n) + ": out of range");
-      }
-      v = static_cast<int>(x);
-    });
-  }
-  template <class E, size_t N>
-  void Enum(const char* key, E& v, const std::array<const char*, N>& names) {
-    Read(key, [&](auto& n) { v = ReadEnum<E>(n, Path(key), src_, names); });
-  }
-  template <class F>
-  void Section(const char* key, F&& visit) {
-    keys_.push_back(key);
-    const auto n = Child(key);
-    if (!n) return;
-    RequireMap(*n, Path(key), src_);
-    OptionsReader child(*n, Path(key), src_);
-    visit(child);
-    child.Finish();
-  }
-  void Finish() const { CheckKeys(map_, prefix_, keys_, src_); }
-
- private:
-  template <class F>
-  void Read(const char* key, F&& read) {
-    keys_.push_back(key);
-    if (const auto n = Child(key)) read(*n);
-  }
-  std::optional<YAML::Node> Child(const char* key) const { return ChildOf(map_, key, Path(key), src_); }
-  std::string Path(const char* key) const { return JoinKey(prefix_, key); }
-  YAML::Node map_;
-  std::string prefix_;
-  const YamlSource& src_;
-  std::vector<std::string> keys_;
-};
-
 }  // namespace
 
 void VerifyOptions::Validate() const {
@@ -118,22 +65,14 @@ void VerifyOptions::Validate() const {
 
 namespace {
 
-/// The core's reader names command-line values "--set key"; verify options come from --option.
-[[noreturn]] void RethrowAsOption(const ConfigError& e) {
-  const std::string kSet = "--set ";
-  if (e.where().rfind(kSet, 0) != 0) throw e;
-  const std::string where = "--option " + e.where().substr(kSet.size());
-  throw ConfigError(where, e.key(), std::string(e.what()).substr(e.where().size() + 2));
-}
-
 VerifyOptions ParseVerifyOptionsOrThrow(const std::string& text, const std::string& file,
                                         const std::vector<std::string>& overrides) {
-  YamlSource src{file, {}};
+  YamlSource src{file, {}, "--option"};
   YAML::Node root = LoadYamlText(text, file);
   RequireMap(root, "", src);
   for (const auto& o : overrides) ApplyOverride(root, o, src);
   VerifyOptions opts;
-  OptionsReader reader(root, "", src);
+  YamlReader reader(root, "", src);
   VisitVerifyOptions(reader, opts);
   reader.Finish();
   try {
@@ -148,11 +87,7 @@ VerifyOptions ParseVerifyOptionsOrThrow(const std::string& text, const std::stri
 
 VerifyOptions ParseVerifyOptions(const std::string& text, const std::string& file,
                                  const std::vector<std::string>& overrides) {
-  try {
-    return ParseVerifyOptionsOrThrow(text, file, overrides);
-  } catch (const ConfigError& e) {
-    RethrowAsOption(e);
-  }
+  return ParseVerifyOptionsOrThrow(text, file, overrides);
 }
 
 VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::string>& overrides) {

@@ -34,14 +34,15 @@ struct FixedTimeBounds {
   SubsystemBound position;  ///< gains λ11..λ22, β_pos
 };
 
-/// Throws std::invalid_argument (naming the field) for μ ≤ 1, ν ∉ (0.5, 1), a gain ≤ 0, or
-/// η ∉ (0, 1).
+/// Throws std::invalid_argument ("k12[1] = 0 violates gain > 0") for μ ≤ 1, ν ∉ (0.5, 1), a gain
+/// or β ≤ 0, η ∉ (0, 1) or n < 1. ComputeFixedTimeBounds validates the Gains first, so its messages
+/// name the scenario keys (gains.rho12).
 SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec3& k21,
                                      const Vec3& k22, const Vec3& beta, double mu, double nu,
                                      double eta = 0.5, int n = 3);
 FixedTimeBounds ComputeFixedTimeBounds(const Gains& gains, double eta = 0.5);
 
-/// C of eq. (37) for estimated θ_j = ‖W*_j‖² (j = 1..3), δ̄ and a (or ã).
+/// C of eq. (37) for estimated θ_j (≥ 0) = ‖W*_j‖² (j = 1..3), δ̄ and a (or ã).
 double ResidualConstant(const SubsystemBound& b, const Vec3& theta, double delta_bar, double a,
                         double mu, double nu);
 /// The residual set radius in V: min{(C/((1−η)ρ̃_h))^(1/μ), (C/((1−η)ρ_l))^(1/ν)}.

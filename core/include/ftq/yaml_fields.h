@@ -31,6 +31,7 @@ class ConfigError : public std::runtime_error {
 struct YamlSource {
   std::string file;
   std::set<std::string> overridden;  ///< dotted paths set on the command line
+  std::string override_flag = "--set";  ///< how messages name a command-line override
   /// "file:line" of a node, or "--set path" when the value came from the command line.
   std::string Where(const YAML::Node& node, const std::string& path) const;
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
@@ -96,6 +97,8 @@ class YamlReader {
   void Field(const char* key, Vec3& v);
   void Field(const char* key, bool& v);
   void Field(const char* key, std::string& v);
+  void Field(const char* key, long long& v);
+  void Field(const char* key, int& v);  ///< a whole number within int's range
   template <class E, size_t N>
   void Enum(const char* key, E& v, const std::array<const char*, N>& names) {
     keys_.push_back(key);
@@ -132,6 +135,8 @@ class YamlWriter {
   void Field(const char* key, const Vec3& v);
   void Field(const char* key, bool v);
   void Field(const char* key, const std::string& v);
+  void Field(const char* key, long long v);
+  void Field(const char* key, int v);
   template <class E, size_t N>
   void Enum(const char* key, E v, const std::array<const char*, N>& names) {
     out_ << YAML::Key << key << YAML::Value << names[static_cast<size_t>(v)];
