@@ -66,7 +66,7 @@ Sampler SamplerFor(const std::string& text, const Scenario& scenario, std::uint6
   return Sampler(scenario, st);
 }
 
-TEST(MonteCarlo, ZeroPerturbationReproducesTheNominalRunBitForBit) {
+TEST(StudyRun, ZeroPerturbationReproducesTheNominalRunBitForBit) {
   const Scenario nominal = ShortPaperFlight();
   const Sampler s = SamplerFor(kZeroStudy, nominal);
   const std::vector<InstanceResult> samples = RunSamples(s, 0, 6);
@@ -80,7 +80,7 @@ TEST(MonteCarlo, ZeroPerturbationReproducesTheNominalRunBitForBit) {
   }
 }
 
-TEST(MonteCarlo, PerturbationsAndDisturbancesReachTheSimulation) {
+TEST(StudyRun, PerturbationsAndDisturbancesReachTheSimulation) {
   // the guard on the test above: the same machinery with non-zero spreads changes the run
   const Scenario nominal = ShortPaperFlight();
   const InstanceResult zero = RunSamples(SamplerFor(kZeroStudy, nominal), 0, 1)[0];
@@ -98,7 +98,7 @@ TEST(MonteCarlo, PerturbationsAndDisturbancesReachTheSimulation) {
   EXPECT_NE(known.metrics.ise_position, mass_only.metrics.ise_position);
 }
 
-TEST(MonteCarlo, SampleReplaysFromSeedAndIndexAlone) {
+TEST(StudyRun, SampleReplaysFromSeedAndIndexAlone) {
   const Scenario nominal = ShortPaperFlight();
   const std::vector<InstanceResult> all = RunSamples(SamplerFor(kRichStudy, nominal), 0, 12);
   for (long long i : {0LL, 7LL, 11LL}) {
@@ -109,7 +109,7 @@ TEST(MonteCarlo, SampleReplaysFromSeedAndIndexAlone) {
   EXPECT_NE(all[3].metrics.ise_position, all[4].metrics.ise_position);
 }
 
-TEST(MonteCarlo, ShardsChunksAndThreadsDoNotChangeAnyResult) {
+TEST(StudyRun, ShardsChunksAndThreadsDoNotChangeAnyResult) {
   const Scenario nominal = ShortPaperFlight(2.0);
   Study st = ParseStudy(kRichStudy, "t.yaml", nominal);
   st.seed = 11;
@@ -130,7 +130,7 @@ TEST(MonteCarlo, ShardsChunksAndThreadsDoNotChangeAnyResult) {
   for (size_t i = 0; i < ref.size(); ++i) ExpectIdentical(sharded[i], ref[i], "sample " + std::to_string(i));
 }
 
-TEST(MonteCarlo, ProgressReportsEveryChunk) {
+TEST(StudyRun, ProgressReportsEveryChunk) {
   const Sampler s = SamplerFor("chunk_size: 2\nuncertain:\n  mass: {relative: 0.1}\n",
                                ShortPaperFlight(0.5));
   std::vector<long long> seen;
@@ -157,7 +157,7 @@ InstanceResult Diverged(double at, DivergenceCause cause) {
   return r;
 }
 
-TEST(MonteCarloReport, CountsOrdersAndRanks) {
+TEST(StudyReport, CountsOrdersAndRanks) {
   const Scenario nominal = ShortPaperFlight();
   const Sampler s = SamplerFor(
       "success:\n  max_position_error: 1.0\nworst: {count: 4}\n"
@@ -224,7 +224,7 @@ TEST(MonteCarloReport, CountsOrdersAndRanks) {
   EXPECT_EQ(j.dump().find("NaN"), std::string::npos);
 }
 
-TEST(MonteCarloReport, SuccessCriteriaRequireSettlingWhenAsked) {
+TEST(StudyReport, SuccessCriteriaRequireSettlingWhenAsked) {
   SuccessCriteria c;
   InstanceResult r = Completed(0.5, 0.1);
   r.metrics.position_settled = false;
@@ -238,7 +238,7 @@ TEST(MonteCarloReport, SuccessCriteriaRequireSettlingWhenAsked) {
   EXPECT_FALSE(Succeeded(Diverged(1.0, DivergenceCause::kNonFinite), SuccessCriteria{}));
 }
 
-TEST(MonteCarloReport, CsvRowsFollowTheHeader) {
+TEST(StudyReport, CsvRowsFollowTheHeader) {
   const Sampler s = SamplerFor("uncertain:\n  inertia: {relative: 0.1}\n", ShortPaperFlight());
   const std::vector<std::string> h = SamplesCsvHeader(s);
   const std::vector<double> row = SamplesCsvNumbers(s, 3, Completed(0.7, 0.2));

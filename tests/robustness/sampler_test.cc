@@ -49,7 +49,7 @@ double TruncatedNormalSd(double c) {
   return std::sqrt(1.0 - 2.0 * c * phi / mass);
 }
 
-TEST(Sampler, UniformRelativeMassHasTheSpecifiedMeanAndSpread) {
+TEST(StudySampler, UniformRelativeMassHasTheSpecifiedMeanAndSpread) {
   const Sampler s = SamplerFor("uncertain:\n  mass: {distribution: uniform, relative: 0.2}\n");
   const double m0 = DefaultScenario().plant.mass;
   std::vector<double> mass;
@@ -64,7 +64,7 @@ TEST(Sampler, UniformRelativeMassHasTheSpecifiedMeanAndSpread) {
   EXPECT_GT(m.max, 1.19 * m0);
 }
 
-TEST(Sampler, TruncatedNormalInertiaPerAxisHasTheSpecifiedSpreads) {
+TEST(StudySampler, TruncatedNormalInertiaPerAxisHasTheSpecifiedSpreads) {
   const Sampler s = SamplerFor(
       "uncertain:\n  inertia: {distribution: normal, relative: [0.1, 0.05, 0.0], truncate: 2}\n");
   const Vec3 j0 = DefaultScenario().plant.inertia;
@@ -88,7 +88,7 @@ TEST(Sampler, TruncatedNormalInertiaPerAxisHasTheSpecifiedSpreads) {
   EXPECT_LT(std::fabs(*SpearmanCorrelation(jx, jy)), 0.04);
 }
 
-TEST(Sampler, AbsoluteWindIsAnOffsetAroundTheNominal) {
+TEST(StudySampler, AbsoluteWindIsAnOffsetAroundTheNominal) {
   const Sampler s = SamplerFor(
       "plant:\n  wind_force: [0.5, 0, 0]\n"
       "uncertain:\n  wind_force: {distribution: normal, absolute: [0.3, 0.1, 0]}\n");
@@ -107,7 +107,7 @@ TEST(Sampler, AbsoluteWindIsAnOffsetAroundTheNominal) {
   EXPECT_NEAR(my.sd, 0.1 * c, kSdRelTol * 0.1 * c);
 }
 
-TEST(Sampler, CommonDrawScalesEveryAxisAlike) {
+TEST(StudySampler, CommonDrawScalesEveryAxisAlike) {
   const Sampler s = SamplerFor("uncertain:\n  inertia: {relative: 0.3, per_axis: false}\n");
   ASSERT_EQ(s.columns().size(), 1u);
   const Vec3 j0 = DefaultScenario().plant.inertia;
@@ -118,7 +118,7 @@ TEST(Sampler, CommonDrawScalesEveryAxisAlike) {
   }
 }
 
-TEST(Sampler, SampleIsAPureFunctionOfSeedAndIndex) {
+TEST(StudySampler, SampleIsAPureFunctionOfSeedAndIndex) {
   const std::string text =
       "uncertain:\n  mass: {relative: 0.2}\n  drag_coefficient: {distribution: normal, relative: 0.3}\n";
   const Sampler a = SamplerFor(text, 42), b = SamplerFor(text, 42), other = SamplerFor(text, 43);
@@ -128,7 +128,7 @@ TEST(Sampler, SampleIsAPureFunctionOfSeedAndIndex) {
   EXPECT_NE(a.Draw(5), other.Draw(5));
 }
 
-TEST(Sampler, InstanceCarriesTheNominalControllerModelAndItsNoiseStream) {
+TEST(StudySampler, InstanceCarriesTheNominalControllerModelAndItsNoiseStream) {
   Study st = ParseStudy("uncertain:\n  mass: {relative: 0.2}\ndisturbances:\n  gust_sigma: 0.1\n",
                         "t.yaml", DefaultScenario());
   st.seed = 9;
@@ -147,7 +147,7 @@ TEST(Sampler, InstanceCarriesTheNominalControllerModelAndItsNoiseStream) {
   EXPECT_EQ(truth.plant.mass, in.plant.mass);
 }
 
-TEST(Sampler, ProblemCoversTheRangeWithTheStudySettling) {
+TEST(StudySampler, ProblemCoversTheRangeWithTheStudySettling) {
   Study st = ParseStudy("settling: {position: 0.2}\nuncertain:\n  mass: {relative: 0.2}\n", "t.yaml",
                         DefaultScenario());
   const Sampler s(DefaultScenario(), st);

@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kExact = 1e-12;  ///< closed forms evaluated in double: rounding only
 
-TEST(Statistics, QuantilesInterpolateBetweenOrderStatistics) {
+TEST(StudyStatistics, QuantilesInterpolateBetweenOrderStatistics) {
   const std::vector<double> x{1, 2, 3, 4, 5};
   EXPECT_DOUBLE_EQ(QuantileSorted(x, 0.5), 3.0);
   EXPECT_NEAR(QuantileSorted(x, 0.95), 4.8, kExact);  // h = 3.8
@@ -29,13 +29,13 @@ TEST(Statistics, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_EQ(QuantilesOf({}).max, 0.0);  // no NaN for an empty set
 }
 
-TEST(Statistics, FractionalRanksAverageTies) {
+TEST(StudyStatistics, FractionalRanksAverageTies) {
   EXPECT_EQ(FractionalRanks({10, 20, 20, 30}), (std::vector<double>{1, 2.5, 2.5, 4}));
   EXPECT_EQ(FractionalRanks({3, 1, 2}), (std::vector<double>{3, 1, 2}));
   EXPECT_EQ(FractionalRanks({5, 5, 5}), (std::vector<double>{2, 2, 2}));
 }
 
-TEST(Statistics, SpearmanMatchesHandComputedValues) {
+TEST(StudyStatistics, SpearmanMatchesHandComputedValues) {
   // no ties: ρ = 1 − 6 Σd² / (n(n² − 1)) = 1 − 6·4/120 = 0.8
   EXPECT_NEAR(*SpearmanCorrelation({1, 2, 3, 4, 5}, {2, 1, 4, 3, 5}), 0.8, kExact);
   // ties: ranks x = (1, 2.5, 2.5, 4), y = (1, 3, 2, 4) → 4.5 / sqrt(4.5 · 5)
@@ -52,13 +52,13 @@ TEST(Statistics, SpearmanMatchesHandComputedValues) {
   EXPECT_NEAR(*SpearmanCorrelation(x, neg_exp), -1.0, kExact);
 }
 
-TEST(Statistics, SpearmanIsUndefinedForConstantsAndTinySets) {
+TEST(StudyStatistics, SpearmanIsUndefinedForConstantsAndTinySets) {
   EXPECT_FALSE(SpearmanCorrelation({1, 2, 3}, {4, 4, 4}).has_value());
   EXPECT_FALSE(SpearmanCorrelation({1, 2}, {2, 1}).has_value());
   EXPECT_FALSE(SpearmanCorrelation({1, 2, 3}, {1, 2}).has_value());
 }
 
-TEST(Statistics, SpearmanOfIndependentVariablesIsNearZero) {
+TEST(StudyStatistics, SpearmanOfIndependentVariablesIsNearZero) {
   Rng rng(5, 0);
   std::vector<double> a, b;
   for (int i = 0; i < 4000; ++i) {
@@ -73,7 +73,7 @@ TEST(Statistics, SpearmanOfIndependentVariablesIsNearZero) {
   EXPECT_GT(*SpearmanCorrelation(a, fail), 0.5);
 }
 
-TEST(Statistics, WilsonIntervalMatchesTheClosedForm) {
+TEST(StudyStatistics, WilsonIntervalMatchesTheClosedForm) {
   const auto [lo, hi] = WilsonInterval(50, 100);
   EXPECT_NEAR(lo, 0.40383, 1e-5);  // textbook value for 50/100 at 95 %
   EXPECT_NEAR(hi, 0.59617, 1e-5);
