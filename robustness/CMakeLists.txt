@@ -1,7 +1,6 @@
 # ftq::robustness — Monte-Carlo robustness studies: study files, sampling, statistics, reports.
 # Depends on ftq::core only; the MPI engine lives with the command (experiments/ftquad/mpi_shard.h).
 add_library(ftq_robustness
-  src/metric_table.cc
   src/study.cc
   src/sampler.cc
   src/statistics.cc

@@ -22,7 +22,6 @@
 namespace ftq::cli {
 namespace {
 
-using robustness::MetricTable;
 using robustness::Sampler;
 
 struct MontecarloArgs {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "ftq/random.h"
-#include "ftq/robustness/metric_table.h"
+#include "ftq/metric_table.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::robustness {

@@ -2,7 +2,7 @@
 // value and reason.
 #include <gtest/gtest.h>
 
-#include "ftq/robustness/metric_table.h"
+#include "ftq/metric_table.h"
 #include "ftq/robustness/sampler.h"
 #include "ftq/robustness/study.h"
 #include "ftq/scenario_io.h"

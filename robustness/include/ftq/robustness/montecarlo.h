@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ftq/robustness/metric_table.h"
+#include "ftq/metric_table.h"
 #include "ftq/robustness/sampler.h"
 #include "ftq/robustness/statistics.h"
 #include "ftq/simulate.h"
