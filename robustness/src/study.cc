@@ -94,7 +94,7 @@ UncertainParameter ReadUncertain(const YAML::Node& node, const FieldInfo& info,
       if (nominal[a] == 0.0 && u.spread[a] > 0.0) {
         src.Fail(spread_node, spread_path,
                  spread_path + " = " + Num(u.spread[a]) + at + ": the nominal value is 0, so a " +
-                     "relative spread perturbs nothing; use absolute: (in " + info.unit + ")");
+                     "relative spread perturbs nothing; use absolute (in " + info.unit + ")");
       }
       const bool ok = info.sign == FieldInfo::kPositive    ? worst < 1.0
                       : info.sign == FieldInfo::kNonNegative ? worst <= 1.0
