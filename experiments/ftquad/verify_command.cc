@@ -19,6 +19,7 @@
 #include "ftq/verify/monte_carlo.h"
 #include "ftq/verify/report.h"
 #include "ftq/yaml_fields.h"
+#include "mpi_shard.h"
 #include "output.h"
 
 namespace ftq::cli {
@@ -150,6 +151,17 @@ void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double
 }
 
 int RunVerify(const VerifyArgs& a) {
+  // Under mpirun every rank parses the same inputs and runs its shard of the samples; rank 0
+  // gathers the outcomes and does the rest (statistics, falsification, Lyapunov check, outputs),
+  // which are therefore the same bytes as a single-process run's.
+  std::unique_ptr<MpiWorld> world;
+  try {
+    world = std::make_unique<MpiWorld>();
+  } catch (const std::exception& e) {
+    std::cerr << "ftquad verify: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  const bool root = world->root();
   VerifyProblem p;
   try {
     const Scenario s = a.scenario.empty()
@@ -158,30 +170,56 @@ int RunVerify(const VerifyArgs& a) {
     const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, FlagOverrides(a));
     p = VerifyProblem::Make(s, o);
   } catch (const ConfigError& e) {
-    std::cerr << "ftquad verify: " << e.what() << '\n';
+    if (root) std::cerr << "ftquad verify: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {  // FieldError of a rule across scenario and options
-    std::cerr << "ftquad verify: " << e.what() << '\n';
+    if (root) std::cerr << "ftquad verify: " << e.what() << '\n';
     return kExitBadInput;
   }
   try {
     const std::filesystem::path out(a.out);
     if (a.replay) {
+      if (!root) return kExitOk;  // a replay is one simulation: rank 0 alone
       if (*a.replay < 0) {
         std::cerr << "ftquad verify: --replay " << *a.replay << " is not a sample index\n";
         return kExitBadInput;
       }
       return RunReplay(p, *a.replay, out);
     }
-    EnsureDir(out);
+    int ready = kExitOk;
+    if (root) {
+      try {
+        EnsureDir(out);
+      } catch (const std::exception& e) {
+        std::cerr << "ftquad verify: " << e.what() << '\n';
+        ready = kExitFailure;
+      }
+    }
+    if (world->BroadcastFromRoot(ready) != kExitOk) return kExitFailure;
+    // threads per rank for the Monte Carlo (the options, which go into report.json, stay as given)
+    VerifyProblem shard = p;
+    if (world->size() > 1 && shard.options.threads == 0) shard.options.threads = world->DefaultThreads();
     verify::Timing timing;
-    timing.threads = p.options.threads;
+    timing.threads = shard.options.threads;
+    timing.ranks = world->size();
 
     auto t0 = std::chrono::steady_clock::now();
-    Progress progress("verify: samples", p.options.samples);
-    const std::vector<SampleOutcome> outcomes =
-        verify::RunMonteCarlo(p, [&](long long done, long long) { progress.Update(done); });
-    progress.Finish();
+    const long long n = p.options.samples;
+    std::optional<Progress> progress;
+    if (root) {
+      progress.emplace(world->size() > 1 ? "verify: samples (rank 0 of " + std::to_string(world->size()) + ")"
+                                         : std::string("verify: samples"),
+                       world->Shard(n).size());
+    }
+    const auto gathered = ShardAndGather<SampleOutcome>(*world, n, "verify", [&](IndexRange r) {
+      return verify::RunMonteCarloRange(shard, r.begin, r.end, [&](long long done, long long) {
+        if (progress) progress->Update(done);
+      });
+    });
+    if (progress) progress->Finish();
+    if (!gathered) return kExitFailure;
+    if (!root) return kExitOk;
+    const std::vector<SampleOutcome>& outcomes = *gathered;
     timing.monte_carlo_s = Seconds(t0);
     const verify::VerifySummary summary = verify::Summarize(p, outcomes);
 
@@ -200,8 +238,9 @@ int RunVerify(const VerifyArgs& a) {
     const verify::LyapunovReport lyap = verify::RunLyapunovCheck(p, outcomes);
     timing.lyapunov_s = Seconds(t0);
 
-    nlohmann::json report = verify::ReportToJson(p, outcomes, summary, &fals, &lyap, timing);
+    nlohmann::json report = verify::ReportToJson(p, outcomes, summary, &fals, &lyap);
     WriteJson(out / "report.json", report);
+    WriteJson(out / "run.json", verify::TimingToJson(timing));
     WriteSamplesCsv(out / "samples.csv", outcomes);
     // The worst case found (falsification if it beat the Monte Carlo) as a plain scenario.
     const bool fals_wins = fals.best_run >= 0 && summary.worst >= 0 &&

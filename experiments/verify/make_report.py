@@ -22,6 +22,10 @@ def load(out, name):
     if not os.path.exists(os.path.join(d, "report.json")):
         return None
     rep = json.load(open(os.path.join(d, "report.json")))
+    # wall times live in run.json (report.json is identical for any thread or rank count)
+    run_json = os.path.join(d, "run.json")
+    if os.path.exists(run_json):
+        rep["timing"] = json.load(open(run_json))
     rows = list(csv.DictReader(open(os.path.join(d, "samples.csv"))))
     wall = json.load(open(os.path.join(out, name + ".wall.json")))
     return rep, rows, wall

@@ -2,3 +2,14 @@
 add_test(NAME cli.simulate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_cli_test.sh $<TARGET_FILE:ftquad>
                  ${PROJECT_SOURCE_DIR}/experiments/scenarios ${CMAKE_CURRENT_BINARY_DIR}/simulate_cli)
+
+# `mpirun -n 2 ftquad verify` writes the bytes of one process (samples sharded, outcomes gathered).
+if(FTQ_WITH_MPI AND TARGET ftq::verify)
+  add_test(NAME cli.verify.MpirunTwoRanksWriteTheBytesOfOneProcess
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_bytes.sh $<TARGET_FILE:ftquad>
+                   ${CMAKE_CURRENT_BINARY_DIR}/verify_mpi "report.json samples.csv"
+                   verify --samples 40 --seed 5 --falsify 0 --threads 1 --no-plots
+                   --set simulation.t_end=3)
+  set_tests_properties(cli.verify.MpirunTwoRanksWriteTheBytesOfOneProcess PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
+endif()

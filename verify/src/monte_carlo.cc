@@ -151,13 +151,18 @@ std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::ve
 }
 
 std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressFn& progress) {
+  return RunMonteCarloRange(p, 0, p.options.samples, progress);
+}
+
+std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long begin, long long end,
+                                              const ProgressFn& progress) {
   const VerifyOptions& o = p.options;
   const auto seed = static_cast<std::uint64_t>(o.seed);
   std::vector<SampleOutcome> out;
-  out.reserve(static_cast<size_t>(o.samples));
-  if (progress) progress(0, o.samples);
-  for (long long first = 0; first < o.samples; first += o.chunk) {
-    const long long last = std::min(o.samples, first + o.chunk);
+  out.reserve(static_cast<size_t>(std::max(0LL, end - begin)));
+  if (progress) progress(0, end - begin);
+  for (long long first = begin; first < end; first += o.chunk) {
+    const long long last = std::min(end, first + o.chunk);
     std::vector<OffsetVector> offsets;
     std::vector<std::uint64_t> streams;
     offsets.reserve(static_cast<size_t>(last - first));
@@ -169,7 +174,7 @@ std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressF
     for (long long i = first; i < last; ++i) {
       out.push_back(Classify(p, res.instances[i - first], offsets[i - first], i, streams[i - first]));
     }
-    if (progress) progress(last, o.samples);
+    if (progress) progress(last - begin, end - begin);
   }
   return out;
 }

@@ -96,9 +96,17 @@ nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationRe
           {"runs", runs}};
 }
 
+nlohmann::json TimingToJson(const Timing& t) {
+  return {{"monte_carlo_s", t.monte_carlo_s},
+          {"falsification_s", t.falsification_s},
+          {"lyapunov_s", t.lyapunov_s},
+          {"threads", t.threads},
+          {"ranks", t.ranks}};
+}
+
 nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
                             const VerifySummary& s, const FalsificationResult* falsification,
-                            const LyapunovReport* lyapunov, const Timing& timing) {
+                            const LyapunovReport* lyapunov) {
   nlohmann::json causes = nlohmann::json::object();
   for (const auto& [name, count] : s.divergence_causes) causes[name] = count;
   nlohmann::json j = {
@@ -127,11 +135,6 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
       {"worst", s.worst >= 0 ? OutcomeToJson(p, outcomes[s.worst]) : nlohmann::json(nullptr)},
       {"falsification", falsification ? FalsificationToJson(p, *falsification) : nlohmann::json(nullptr)},
       {"lyapunov", lyapunov ? LyapunovReportToJson(*lyapunov) : nlohmann::json(nullptr)},
-      {"timing",
-       {{"monte_carlo_s", timing.monte_carlo_s},
-        {"falsification_s", timing.falsification_s},
-        {"lyapunov_s", timing.lyapunov_s},
-        {"threads", timing.threads}}},
       {"options", VerifyOptionsToJson(p.options)},
       {"scenario", ScenarioToJson(p.scenario)},
   };

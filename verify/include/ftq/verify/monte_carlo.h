@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <type_traits>
 #include <map>
 #include <string>
 #include <vector>
@@ -92,6 +93,12 @@ std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::ve
 using ProgressFn = std::function<void(long long done, long long total)>;
 /// Samples 0..N−1, in chunks of options.chunk; identical for any thread count.
 std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressFn& progress = {});
+/// Samples [begin, end) only (an MPI rank's shard): the same outcomes as the corresponding slice of
+/// RunMonteCarlo, since every sample is a function of (seed, index) and SimulateBatch's results do
+/// not depend on how instances are grouped. `progress` gets counts within the range.
+std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long begin, long long end,
+                                              const ProgressFn& progress = {});
+static_assert(std::is_trivially_copyable_v<SampleOutcome>, "outcomes are gathered across ranks as bytes");
 
 struct SubsystemSummary {
   double T_max = 0.0;

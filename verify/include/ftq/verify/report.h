@@ -26,11 +26,14 @@ nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationRe
 struct Timing {
   double monte_carlo_s = 0, falsification_s = 0, lyapunov_s = 0;
   int threads = 0;
+  int ranks = 1;
 };
 
-/// The whole report; `falsification` and `lyapunov` may be null (not run).
+/// The whole report; `falsification` and `lyapunov` may be null (not run). It holds no wall time,
+/// so it is byte-identical for any thread or MPI rank count (timings: TimingToJson, run.json).
 nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
                             const VerifySummary& s, const FalsificationResult* falsification,
-                            const LyapunovReport* lyapunov, const Timing& timing);
+                            const LyapunovReport* lyapunov);
+nlohmann::json TimingToJson(const Timing& timing);
 
 }  // namespace ftq::verify
