@@ -8,6 +8,7 @@ add_library(ftq_core
   src/yaml_fields.cc
   src/fixed_time_bound.cc
   src/metric_table.cc
+  src/format.cc
 )
 add_library(ftq::core ALIAS ftq_core)
 target_include_directories(ftq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,5 +1,7 @@
 #include "ftq/fixed_time_bound.h"
 
+#include "ftq/format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -9,15 +11,9 @@
 namespace ftq {
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 [[noreturn]] void Invalid(const std::string& what, double value, const std::string& rule) {
-  throw std::invalid_argument(what + " = " + Num(value) + " violates " + rule);
+  throw std::invalid_argument(what + " = " + FormatNumber(value) + " violates " + rule);
 }
 
 }  // namespace

@@ -1,17 +1,14 @@
 #include "ftq/params.h"
 
+#include "ftq/format.h"
+
 #include <cmath>
 #include <sstream>
 
 namespace ftq {
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
+std::string Num(double x) { return FormatNumber(x); }
 
 /// Throws FieldError "path = value violates rule" unless ok (a NaN never passes).
 void Require(bool ok, const std::string& path, double value, const std::string& rule) {

@@ -1,5 +1,7 @@
 #include "output.h"
 
+#include "ftq/format.h"
+
 #include <unistd.h>
 
 #include <charconv>
@@ -31,12 +33,7 @@ void WriteJson(const std::filesystem::path& path, const nlohmann::json& j) {
   WriteText(path, j.dump(2) + "\n");
 }
 
-std::string FormatDouble(double x) {
-  if (x == 0.0) return "0";  // no "-0" in outputs
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), x);
-  return std::string(buf, r.ptr);
-}
+std::string FormatDouble(double x) { return FormatRoundTrip(x); }
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, const std::string& header)
     : out_(path), path_(path) {

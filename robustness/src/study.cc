@@ -5,18 +5,14 @@
 #include <stdexcept>
 
 #include "ftq/random.h"
+#include "ftq/format.h"
 #include "ftq/metric_table.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::robustness {
 namespace {
 
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
+std::string Num(double x) { return FormatNumber(x); }
 
 const char* const kTopKeys[] = {"name",         "samples",  "seed",    "controller_model",
                                 "uncertain",    "plant",    "disturbances", "success",

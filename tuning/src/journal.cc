@@ -1,5 +1,7 @@
 #include "ftq/tuning/journal.h"
 
+#include "ftq/format.h"
+
 #include <charconv>
 #include <cstring>
 #include <sstream>
@@ -32,12 +34,7 @@ bool ParseNumber(const std::string& s, double& out) {
 
 }  // namespace
 
-std::string RoundTrip(double x) {
-  if (x == 0.0) return "0";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), x);
-  return std::string(buf, r.ptr);
-}
+std::string RoundTrip(double x) { return FormatRoundTrip(x); }
 
 std::string Journal::Key(const std::vector<double>& values) {
   std::string key;

@@ -1,16 +1,12 @@
-// Number formatting for the messages of this library (12 significant digits, as core's messages).
+// Number formatting for the messages of this library: core's (12 significant digits).
 #pragma once
 
-#include <sstream>
 #include <string>
+
+#include "ftq/format.h"
 
 namespace ftq::verify::internal {
 
-inline std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
+inline std::string Num(double x) { return FormatNumber(x); }
 
 }  // namespace ftq::verify::internal
