@@ -35,9 +35,16 @@ KernelParams<double> MakeKernelParams(const PlantParams& pl, const Gains& g,
   k.coriolis[1] = (J[2] - J[0]) / J[1];
   k.coriolis[2] = (J[0] - J[1]) / J[2];
   k.rotor_inertia = pl.rotor_inertia;
-  k.inv_4ct = 1.0 / (4.0 * pl.thrust_coefficient);
-  k.inv_2lct = 1.0 / (2.0 * pl.arm_length * pl.thrust_coefficient);
-  k.inv_4cq = 1.0 / (4.0 * pl.torque_coefficient);
+  // The flight controller mixes U into rotor speeds with the coefficients it believes in; the truth
+  // rotors turn those speeds into forces with theirs. Equal coefficients: the identity, exactly.
+  k.inv_4ct = 1.0 / (4.0 * model.thrust_coefficient);
+  k.inv_2lct = 1.0 / (2.0 * model.arm_length * model.thrust_coefficient);
+  k.inv_4cq = 1.0 / (4.0 * model.torque_coefficient);
+  k.mixer_mismatch = (model.thrust_coefficient != pl.thrust_coefficient ||
+                      model.torque_coefficient != pl.torque_coefficient ||
+                      model.arm_length != pl.arm_length)
+                         ? 1.0
+                         : 0.0;
   k.thrust_coefficient = pl.thrust_coefficient;
   k.arm_ct = pl.arm_length * pl.thrust_coefficient;
   k.torque_coefficient = pl.torque_coefficient;

@@ -171,3 +171,26 @@ TEST(Plant, GyroscopicTorqueUsesSignedRotorSumByDefault) {
 
 }  // namespace
 }  // namespace ftq
+
+namespace ftq {
+namespace {
+
+TEST(Plant, RotorCoefficientMismatchReachesThePlantThroughTheMixer) {
+  // The controller mixes with its model's C_T; truth rotors 10 % stronger give 10 % more thrust.
+  PlantParams truth, model;
+  truth.thrust_coefficient = 1.1 * model.thrust_coefficient;
+  const auto k = MakeKernelParams(truth, Gains{}, ControllerOptions{}, model);
+  test::State x{};
+  const double u[4] = {4.9, 0.0, 0.0, 0.0};
+  test::State dx{};
+  double applied[4];
+  EvaluatePlant(k, x.data(), AttitudeTrig<double>(x.data() + kAtt), u, dx.data(), applied);
+  EXPECT_NEAR(applied[0], 1.1 * u[0], 1e-12);
+  // equal coefficients apply the commanded controls bit for bit
+  const auto same = MakeKernelParams(model, Gains{}, ControllerOptions{}, model);
+  EvaluatePlant(same, x.data(), AttitudeTrig<double>(x.data() + kAtt), u, dx.data(), applied);
+  EXPECT_EQ(applied[0], u[0]);
+}
+
+}  // namespace
+}  // namespace ftq

@@ -37,7 +37,10 @@ struct KernelParams {
   P mass, inv_mass, gravity;
   P inertia[3], inv_inertia[3];
   P coriolis[3];  ///< ((Jy − Jz)/Jx, (Jz − Jx)/Jy, (Jx − Jy)/Jz), eq. (4)
-  P rotor_inertia, inv_4ct, inv_2lct, inv_4cq, thrust_coefficient, arm_ct, torque_coefficient;
+  P rotor_inertia;
+  P inv_4ct, inv_2lct, inv_4cq;  ///< the mixer, eq. (46), with the controller model's C_T, l, C_Q
+  P thrust_coefficient, arm_ct, torque_coefficient;  ///< the truth rotors' C_T, l C_T, C_Q
+  P mixer_mismatch;  ///< flag: the model's C_T, C_Q or l differ from the truth's
   P drag_over_mass;
   P gyro_paper;       ///< flag: Ω_r = Σϖi instead of ϖ1 − ϖ2 + ϖ3 − ϖ4
   P actuator_limits;  ///< flag
@@ -293,7 +296,9 @@ inline void Allocation(const KernelParams<P>& k, const T* w_sq, T* u) {
 }
 
 /// Plant of SPEC §2: writes the derivatives of (p, v, Θ, Ω) into dx[0..12) for the commanded
-/// u = (U1..U4); `applied` receives the controls after actuator limits.
+/// u = (U1..U4) commanded; the controller's mixer (eq. 46 with its model's coefficients) turns them
+/// into rotor speeds, clamped by the actuator limits, and the truth rotors' allocation turns those
+/// into the `applied` controls.
 template <class T, class P>
 inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
                           const T* u, T* dx, T* applied, const Exogenous<T>* exo = nullptr) {
@@ -301,10 +306,12 @@ inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTr
   RotorSpeedsSquared(k, u, w_sq);
   const auto limited = IsSet(k.actuator_limits);
   for (T& w : w_sq) w = Select(limited, Min(Max(w, T(0.0)), T(k.max_rotor_speed_sq)), w);
-  // the controls the clamped speeds produce; the commanded ones when nothing is limited
+  // the controls the truth rotors produce at those speeds; exactly the commanded ones when nothing
+  // is limited and the controller's mixer matches the rotors
   T allocated[4];
   Allocation(k, w_sq, allocated);
-  for (int i = 0; i < 4; ++i) applied[i] = Select(limited, allocated[i], u[i]);
+  const auto reallocated = limited || IsSet(k.mixer_mismatch);
+  for (int i = 0; i < 4; ++i) applied[i] = Select(reallocated, allocated[i], u[i]);
   T w[4];
   for (int i = 0; i < 4; ++i) w[i] = Sqrt(Max(w_sq[i], T(0.0)));
   const T omega_r = Select(IsSet(k.gyro_paper), w[0] + w[1] + w[2] + w[3], w[0] - w[1] + w[2] - w[3]);
