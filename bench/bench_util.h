@@ -2,6 +2,8 @@
 // N instances whose initial states differ, as the "workload that counts" prescribes.
 #pragma once
 
+#include <benchmark/benchmark.h>
+
 #include <cstdint>
 #include <ctime>
 
@@ -42,6 +44,21 @@ inline double ProcessCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Times SimulateBatch(pb) on `threads` threads: items = instance-steps, and instance-steps per
+/// process CPU-second as a counter.
+inline void FlyBatch(benchmark::State& state, const BatchProblem& pb, int threads) {
+  const double cpu0 = ProcessCpuSeconds();
+  for (auto _ : state) {
+    BatchResult r = SimulateBatch(pb, {.threads = threads});
+    benchmark::DoNotOptimize(r.instances.data());
+  }
+  const double items = static_cast<double>(state.iterations()) * InstanceSteps(pb);
+  state.SetItemsProcessed(static_cast<int64_t>(items));
+  state.counters["items_per_cpu_second"] = items / (ProcessCpuSeconds() - cpu0);
+  state.counters["instances"] = static_cast<double>(pb.instances.size());
+  state.counters["threads"] = threads;
 }
 
 }  // namespace ftq::bench

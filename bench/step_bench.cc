@@ -25,17 +25,7 @@ constexpr double kHorizonS = 0.5;  // 500 steps of 1 ms
 void BM_RK4StepBatched(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  const BatchProblem pb = PaperProblem(n, kHorizonS);
-  const double cpu0 = ProcessCpuSeconds();
-  for (auto _ : state) {
-    BatchResult r = SimulateBatch(pb, {.threads = threads});
-    benchmark::DoNotOptimize(r.instances.data());
-  }
-  const double items = static_cast<double>(state.iterations()) * InstanceSteps(pb);
-  state.SetItemsProcessed(static_cast<int64_t>(items));
-  state.counters["items_per_cpu_second"] = items / (ProcessCpuSeconds() - cpu0);
-  state.counters["instances"] = n;
-  state.counters["threads"] = threads;
+  FlyBatch(state, PaperProblem(n, kHorizonS), threads);
 }
 BENCHMARK(BM_RK4StepBatched)
     ->ArgNames({"instances", "threads"})

@@ -20,17 +20,7 @@ namespace ftq::bench {
 namespace {
 
 void Fly(benchmark::State& state, const BatchProblem& pb) {
-  const int threads = static_cast<int>(state.range(0));
-  const double cpu0 = ProcessCpuSeconds();
-  for (auto _ : state) {
-    BatchResult r = SimulateBatch(pb, {.threads = threads});
-    benchmark::DoNotOptimize(r.instances.data());
-  }
-  const double items = static_cast<double>(state.iterations()) * InstanceSteps(pb);
-  state.SetItemsProcessed(static_cast<int64_t>(items));
-  state.counters["items_per_cpu_second"] = items / (ProcessCpuSeconds() - cpu0);
-  state.counters["instances"] = static_cast<double>(pb.instances.size());
-  state.counters["threads"] = threads;
+  FlyBatch(state, pb, static_cast<int>(state.range(0)));
 }
 
 void BM_PaperFlight(benchmark::State& state) { Fly(state, PaperProblem(4096, 5.0)); }

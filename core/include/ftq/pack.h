@@ -40,6 +40,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -266,19 +267,23 @@ inline D<W> ToDouble(I<W> k) {
   return FromBits<W>((U<W>)k + static_cast<std::uint64_t>(kRoundShifterBits)) - kRoundShifter;
 }
 
+/// c[0] + x (c[1] + x (c[2] + ...)) by Horner's rule (fused multiply-adds with -ffp-contract).
+template <int W, std::size_t N>
+inline D<W> Horner(D<W> x, const double (&c)[N]) {
+  D<W> p = x * c[N - 1] + c[N - 2];
+  for (std::size_t i = N - 2; i-- > 0;) p = p * x + c[i];
+  return p;
+}
+
 /// e^r − 1 − r = r² q(r) on |r| ≤ ln2/2: Chebyshev fit of degree 11 in total, 1.6e-17 relative.
 template <int W>
 inline D<W> ExpPoly(D<W> r) {
-  D<W> q = r * 2.5100375832561234e-08 + 2.7620075879983367e-07;
-  q = q * r + 2.7557268480310024e-06;
-  q = q * r + 2.4801521322368692e-05;
-  q = q * r + 1.9841269863040545e-04;
-  q = q * r + 1.3888888917196719e-03;
-  q = q * r + 8.3333333333300650e-03;
-  q = q * r + 4.1666666666624164e-02;
-  q = q * r + 1.6666666666666669e-01;
-  q = q * r + 5.0000000000000011e-01;
-  return (r * r) * q + r + 1.0;
+  static constexpr double kQ[] = {5.0000000000000011e-01, 1.6666666666666669e-01,
+                                  4.1666666666624164e-02, 8.3333333333300650e-03,
+                                  1.3888888917196719e-03, 1.9841269863040545e-04,
+                                  2.4801521322368692e-05, 2.7557268480310024e-06,
+                                  2.7620075879983367e-07, 2.5100375832561234e-08};
+  return (r * r) * Horner<W>(r, kQ) + r + 1.0;
 }
 
 /// Cody–Waite reduction x = n ln2 + r: n (as integer and double) and r, |r| ≤ ln2/2 + 2^-40.
@@ -330,17 +335,13 @@ inline D<W> Exp2Finite(D<W> y, D<W> y_lo = D<W>{}) {
   const I<W> n = (I<W>)t - kRoundShifterBits;
   const D<W> f = (y - nd) + y_lo;  // y − nd is exact (Sterbenz), |f| ≤ 1/2 + 2^-52
   // 2^f = 1 + f q(f): Chebyshev fit of degree 11, 2.0e-17 relative
-  D<W> q = f * 4.4549605981865186e-10 + 7.0725859492692230e-09;
-  q = q * f + 1.0178062445845774e-07;
-  q = q * f + 1.3215442587921690e-06;
-  q = q * f + 1.5252733829836120e-05;
-  q = q * f + 1.5403530441736050e-04;
-  q = q * f + 1.3333558146416936e-03;
-  q = q * f + 9.6181291076068880e-03;
-  q = q * f + 5.5504108664821600e-02;
-  q = q * f + 2.4022650695910097e-01;
-  q = q * f + 6.9314718055994530e-01;
-  return FromBits<W>(Bits<W>(f * q + 1.0) + ((U<W>)n << 52));
+  static constexpr double kQ[] = {6.9314718055994530e-01, 2.4022650695910097e-01,
+                                  5.5504108664821600e-02, 9.6181291076068880e-03,
+                                  1.3333558146416936e-03, 1.5403530441736050e-04,
+                                  1.5252733829836120e-05, 1.3215442587921690e-06,
+                                  1.0178062445845774e-07, 7.0725859492692230e-09,
+                                  4.4549605981865186e-10};
+  return FromBits<W>(Bits<W>(f * Horner<W>(f, kQ) + 1.0) + ((U<W>)n << 52));
 }
 
 /// The table of Log2Finite: for the 16 subintervals of [0.6875, 1.375) (width 1/32 below 1,
@@ -386,14 +387,10 @@ inline void Log2Finite(D<W> x, D<W>& hi, D<W>& lo) {
   const D<W> z = FromBits<W>(ix - (tmp & (0xfffULL << 52)));
   const D<W> r = FmaV<W>(z, Lookup16<W>(kLog2InvC, i), Broadcast<W>(-1.0));  // |r| ≤ 0.0313
   // log2(1 + r) = r q(r): Chebyshev fit of degree 9, 2.6e-17 relative
-  D<W> q = r * 0.1605889121587659 - 0.1806552835968596;
-  q = q * r + 0.20609907878414982;
-  q = q * r - 0.24044893943873596;
-  q = q * r + 0.2885390082357052;
-  q = q * r - 0.3606737602859429;
-  q = q * r + 0.48089834696298356;
-  q = q * r - 0.721347520444477;
-  q = q * r + 1.4426950408889634;
+  static constexpr double kQ[] = {1.4426950408889634,  -0.721347520444477,  0.48089834696298356,
+                                  -0.3606737602859429, 0.2885390082357052,  -0.24044893943873596,
+                                  0.20609907878414982, -0.1806552835968596, 0.1605889121587659};
+  const D<W> q = Horner<W>(r, kQ);
   // k + log2 c as hi + error (Fast2Sum: |k| ≥ |log2 c| or k = 0), the polynomial into the low part
   const D<W> kd = ToDouble<W>(k);
   const D<W> logc = Lookup16<W>(kLog2C, i);
