@@ -57,14 +57,7 @@ BatchProblem MixedProblem(int n, double t_end) {
 }
 
 void ExpectClose(const Metrics& a, const Metrics& b, double tol, int i) {
-  const std::pair<double, double> pairs[] = {
-      {a.ise_position, b.ise_position},   {a.iae_position, b.iae_position},
-      {a.itae_position, b.itae_position}, {a.max_position, b.max_position},
-      {a.ise_attitude, b.ise_attitude},   {a.max_attitude, b.max_attitude},
-      {a.control_effort_thrust, b.control_effort_thrust},
-      {a.control_effort_torque, b.control_effort_torque},
-      {a.max_thrust, b.max_thrust},       {a.max_tilt, b.max_tilt}};
-  for (const auto& [x, y] : pairs) EXPECT_LE(test::RelDiff(x, y, 1e-9), tol) << "instance " << i;
+  EXPECT_LE(test::WorstMetricDiff(a, b), tol) << "instance " << i;
 }
 
 TEST(Batch, AgreesWithReferenceOnEveryInstance) {

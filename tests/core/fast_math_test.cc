@@ -155,24 +155,7 @@ TEST(FastMathKernels, SigPowPairWithinTwoUlpOfPow) {
   EXPECT_TRUE(sa[7] < 0.0 && sa[7] >= -0x1p-1020);            // (1e-305)^1.5 saturates at 2^-1021
 }
 
-/// Metric pairs of two results, for relative comparison.
-std::vector<std::pair<double, double>> MetricPairs(const Metrics& a, const Metrics& b) {
-  return {{a.ise_position, b.ise_position},   {a.iae_position, b.iae_position},
-          {a.itae_position, b.itae_position}, {a.rms_position, b.rms_position},
-          {a.max_position, b.max_position},   {a.ise_attitude, b.ise_attitude},
-          {a.iae_attitude, b.iae_attitude},   {a.itae_attitude, b.itae_attitude},
-          {a.rms_attitude, b.rms_attitude},   {a.max_attitude, b.max_attitude},
-          {a.control_effort_thrust, b.control_effort_thrust},
-          {a.control_effort_torque, b.control_effort_torque},
-          {a.max_thrust, b.max_thrust},       {a.max_tilt, b.max_tilt}};
-}
-
-/// Largest relative metric difference of two results (floor 1e-9 for metrics near zero).
-double WorstMetricDiff(const Metrics& a, const Metrics& b) {
-  double worst = 0;
-  for (const auto& [x, y] : MetricPairs(a, b)) worst = std::max(worst, test::RelDiff(x, y, 1e-9));
-  return worst;
-}
+using test::WorstMetricDiff;
 
 Instance PerturbedInstance(std::uint64_t seed, int trajectory) {
   Rng rng(21, seed);
@@ -271,9 +254,7 @@ TEST(BatchedAgainstReference, DivergenceIsReportedAtTheSameStepWithTheSameCause)
     ASSERT_TRUE(b.diverged()) << i;
     EXPECT_EQ(ref.cause, b.cause) << i;
     EXPECT_NEAR(ref.diverged_at, b.diverged_at, pb.simulation.dt + 1e-12) << i;
-    for (const auto& [x, y] : MetricPairs(ref.metrics, b.metrics)) {
-      EXPECT_LE(test::RelDiff(x, y, 1e-9), kBatchMetricsRel) << "instance " << i;
-    }
+    EXPECT_LE(WorstMetricDiff(ref.metrics, b.metrics), kBatchMetricsRel) << "instance " << i;
   }
 }
 
@@ -294,9 +275,7 @@ TEST(BatchedPath, BlockWidthChangesNoResultBit) {
   const BatchResult narrow = SimulateBatch(pb, {.threads = 2});
   for (size_t i = 0; i < pb.instances.size(); ++i) {
     EXPECT_EQ(wide.instances[i].final_state, narrow.instances[i].final_state) << i;
-    for (const auto& [x, y] : MetricPairs(wide.instances[i].metrics, narrow.instances[i].metrics)) {
-      EXPECT_EQ(x, y) << i;
-    }
+    EXPECT_EQ(WorstMetricDiff(wide.instances[i].metrics, narrow.instances[i].metrics), 0.0) << i;
   }
   for (size_t r = 0; r < pb.record.size(); ++r) {
     ASSERT_EQ(wide.recordings[r].rows.size(), narrow.recordings[r].rows.size());

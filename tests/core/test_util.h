@@ -2,9 +2,12 @@
 #pragma once
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "ftq/closed_loop.h"
+#include "ftq/metric_table.h"
 #include "ftq/simulate.h"
 
 namespace ftq::test {
@@ -43,6 +46,18 @@ inline State IntegratePlant(const KernelParams<double>& k, State x, const double
 /// Relative difference with a floor `scale` for values near zero.
 inline double RelDiff(double a, double b, double scale = 1.0) {
   return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), scale});
+}
+
+/// Largest relative difference over the accumulated metrics of core's MetricTable (floor 1e-9 for
+/// metrics near zero). Settling times are left out: they are step-quantised, and a one-step shift
+/// is not a numerical difference of the kind these comparisons bound.
+inline double WorstMetricDiff(const Metrics& a, const Metrics& b) {
+  double worst = 0;
+  for (const MetricDef& m : MetricTable()) {
+    if (std::string(m.name).rfind("settling_", 0) == 0) continue;
+    worst = std::max(worst, RelDiff(a.*m.value, b.*m.value, 1e-9));
+  }
+  return worst;
 }
 
 }  // namespace ftq::test
