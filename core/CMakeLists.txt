@@ -11,5 +11,6 @@ add_library(ftq_core
   src/format.cc
 )
 add_library(ftq::core ALIAS ftq_core)
-target_include_directories(ftq_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ftq_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:include>)
 target_link_libraries(ftq_core PUBLIC TBB::tbb yaml-cpp nlohmann_json::nlohmann_json)

@@ -7,5 +7,6 @@ add_library(ftq_robustness
   src/montecarlo.cc
 )
 add_library(ftq::robustness ALIAS ftq_robustness)
-target_include_directories(ftq_robustness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ftq_robustness PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:include>)
 target_link_libraries(ftq_robustness PUBLIC ftq::core)

@@ -5,3 +5,7 @@ foreach(dir core tuning verify robustness experiments)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The installed package, used by a project of its own.
+if(TARGET ftq::tuning AND TARGET ftq::verify)
+  add_subdirectory(install)
+endif()

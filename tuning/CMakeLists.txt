@@ -13,5 +13,6 @@ add_library(ftq_tuning
   src/tuner.cc
 )
 add_library(ftq::tuning ALIAS ftq_tuning)
-target_include_directories(ftq_tuning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ftq_tuning PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:include>)
 target_link_libraries(ftq_tuning PUBLIC ftq::core PRIVATE NLopt::nlopt Ceres::ceres)

@@ -17,5 +17,6 @@ add_library(ftq_verify
   src/report.cc
 )
 add_library(ftq::verify ALIAS ftq_verify)
-target_include_directories(ftq_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ftq_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:include>)
 target_link_libraries(ftq_verify PUBLIC ftq::core PRIVATE NLopt::nlopt Ceres::ceres Boost::headers)
