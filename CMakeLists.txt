@@ -34,7 +34,7 @@ set(FTQ_WITH_MPI ${MPI_CXX_FOUND})
 # tests; a developer working on one library need not build the others.
 set(FTQ_SKIP_DIRS "" CACHE STRING "Library folders to leave out of the build")
 add_subdirectory(core)
-foreach(dir tuning verify robustness)
+foreach(dir tuning verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST FTQ_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()

@@ -9,7 +9,7 @@ include(CMakePackageConfigHelpers)
 
 set(FTQ_INSTALLED_LIBRARIES)
 set(FTQ_PACKAGE_EXTRA_DEPENDENCIES)
-foreach(lib core tuning verify robustness)
+foreach(lib core tuning verify)
   if(TARGET ftq_${lib})
     set_target_properties(ftq_${lib} PROPERTIES EXPORT_NAME ${lib})
     list(APPEND FTQ_INSTALLED_LIBRARIES ftq_${lib})

@@ -1,6 +1,6 @@
 include(GoogleTest)
 # One test program per library folder (tests/<library>/), each registered with ctest.
-foreach(dir core tuning verify robustness experiments)
+foreach(dir core tuning verify experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST FTQ_SKIP_DIRS)
     add_subdirectory(${dir})
   endif()

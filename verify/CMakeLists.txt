@@ -1,5 +1,8 @@
 # ftq::verify — T_max of Lemma 4 as a report, Monte-Carlo settling times, statistics with a
-# Clopper–Pearson bound, NLopt falsification and the Lyapunov check with a Ceres RBF fit.
+# Clopper–Pearson bound, NLopt falsification and the Lyapunov check with a Ceres RBF fit; and the
+# Monte-Carlo robustness studies (study files, sampler, report) behind `ftquad montecarlo`, one more
+# verification front end (they were the robustness/ library; the MPI engine lives with the command,
+# experiments/ftquad/mpi_shard.h).
 # Depends on ftq::core only (plus NLopt, Ceres and Boost headers); knows nothing of the command line.
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
@@ -15,6 +18,10 @@ add_library(ftq_verify
   src/falsify.cc
   src/lyapunov.cc
   src/report.cc
+  src/study.cc
+  src/sampler.cc
+  src/robustness_statistics.cc
+  src/montecarlo.cc
 )
 add_library(ftq::verify ALIAS ftq_verify)
 target_include_directories(ftq_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

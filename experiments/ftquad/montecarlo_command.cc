@@ -12,8 +12,8 @@
 #include <optional>
 
 #include "commands.h"
-#include "ftq/robustness/montecarlo.h"
-#include "ftq/robustness/study.h"
+#include "ftq/verify/montecarlo.h"
+#include "ftq/verify/study.h"
 #include "ftq/scenario_io.h"
 #include "ftq/yaml_fields.h"
 #include "mpi_shard.h"

@@ -7,6 +7,21 @@ add_executable(verify_tests
   monte_carlo_test.cc
   falsify_test.cc
   lyapunov_test.cc
+  study_test.cc
+  sampler_test.cc
+  robustness_statistics_test.cc
+  montecarlo_test.cc
 )
 target_link_libraries(verify_tests PRIVATE ftq::verify GTest::gtest_main)
 gtest_discover_tests(verify_tests DISCOVERY_TIMEOUT 60)
+
+# The MPI engine end to end: `mpirun -n 2 ftquad montecarlo` must write the bytes of one process.
+# Skipped (exit 77) when mpirun is not installed; not registered when ftquad is built without MPI.
+if(FTQ_WITH_MPI AND TARGET ftquad)
+  add_test(NAME montecarlo.MpirunTwoRanksWriteTheBytesOfOneProcess
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_two_ranks.sh $<TARGET_FILE:ftquad>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_study.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_two_ranks)
+  set_tests_properties(montecarlo.MpirunTwoRanksWriteTheBytesOfOneProcess PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
+endif()

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "ftq/robustness/sampler.h"
-#include "ftq/robustness/statistics.h"
+#include "ftq/verify/sampler.h"
+#include "ftq/verify/robustness_statistics.h"
 #include "ftq/scenario_io.h"
 
 namespace ftq::robustness {

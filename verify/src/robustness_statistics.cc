@@ -1,4 +1,4 @@
-#include "ftq/robustness/statistics.h"
+#include "ftq/verify/robustness_statistics.h"
 
 #include <algorithm>
 #include <cmath>

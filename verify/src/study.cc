@@ -1,4 +1,4 @@
-#include "ftq/robustness/study.h"
+#include "ftq/verify/study.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "ftq/robustness/montecarlo.h"
+#include "ftq/verify/montecarlo.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "ftq/robustness/montecarlo.h"
+#include "ftq/verify/montecarlo.h"
 #include "ftq/scenario_io.h"
 
 namespace ftq::robustness {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "ftq/random.h"
-#include "ftq/robustness/statistics.h"
+#include "ftq/verify/robustness_statistics.h"
 
 namespace ftq::robustness {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "ftq/params.h"
-#include "ftq/robustness/study.h"
+#include "ftq/verify/study.h"
 #include "ftq/simulate.h"
 
 namespace ftq::robustness {

@@ -16,8 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "ftq/metric_table.h"
-#include "ftq/robustness/sampler.h"
-#include "ftq/robustness/statistics.h"
+#include "ftq/verify/sampler.h"
+#include "ftq/verify/robustness_statistics.h"
 #include "ftq/simulate.h"
 
 namespace ftq::robustness {

@@ -1,4 +1,4 @@
-#include "ftq/robustness/sampler.h"
+#include "ftq/verify/sampler.h"
 
 #include <cmath>
 

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "ftq/metric_table.h"
-#include "ftq/robustness/sampler.h"
-#include "ftq/robustness/study.h"
+#include "ftq/verify/sampler.h"
+#include "ftq/verify/study.h"
 #include "ftq/scenario_io.h"
 #include "ftq/yaml_fields.h"
 
