@@ -10,15 +10,27 @@ namespace {
 
 std::string Num(double x) { return FormatNumber(x); }
 
-/// Throws FieldError "path = value violates rule" unless ok (a NaN never passes).
-void Require(bool ok, const std::string& path, double value, const std::string& rule) {
-  if (!ok || std::isnan(value)) throw FieldError(path, path + " = " + Num(value) + " violates " + rule);
+/// The text of a broken rule, joined only when it is reported: "rho11" + " > 0".
+struct Rule {
+  const char* head;
+  const char* tail = "";
+};
+
+/// Throws FieldError "prefix.field = value violates rule" unless ok (a NaN never passes). The
+/// strings are built only on failure: a batch of thousands of instances validates without
+/// allocating.
+void Require(bool ok, const std::string& prefix, const char* field, double value, Rule rule,
+             int component = -1) {
+  if (ok && !std::isnan(value)) return;
+  const std::string path = prefix + "." + field;
+  std::string message = path + " = " + Num(value) + " violates " + rule.head + rule.tail;
+  if (component >= 0) message += " (component " + std::to_string(component) + ")";
+  throw FieldError(path, message);
 }
 
-void RequireAll(const Vec3& v, const std::string& path, bool (*ok)(double), const std::string& rule) {
-  for (int i = 0; i < 3; ++i) {
-    Require(ok(v[i]), path, v[i], rule + " (component " + std::to_string(i) + ")");
-  }
+void RequireAll(const Vec3& v, const std::string& prefix, const char* field, bool (*ok)(double),
+                Rule rule) {
+  for (int i = 0; i < 3; ++i) Require(ok(v[i]), prefix, field, v[i], rule, i);
 }
 
 bool Positive(double x) { return x > 0.0 && std::isfinite(x); }
@@ -35,20 +47,21 @@ bool WholeMultiple(double span, double step) {
 }  // namespace
 
 void PlantParams::Validate(const std::string& p) const {
-  Require(Positive(mass), p + ".mass", mass, "mass > 0");
-  Require(Positive(gravity), p + ".gravity", gravity, "gravity > 0");
-  RequireAll(inertia, p + ".inertia", Positive, "inertia > 0");
-  Require(NonNegative(rotor_inertia), p + ".rotor_inertia", rotor_inertia, "rotor_inertia >= 0");
-  Require(Positive(thrust_coefficient), p + ".thrust_coefficient", thrust_coefficient,
-          "thrust_coefficient > 0");
-  Require(Positive(torque_coefficient), p + ".torque_coefficient", torque_coefficient,
-          "torque_coefficient > 0");
-  Require(Positive(arm_length), p + ".arm_length", arm_length, "arm_length > 0");
-  Require(NonNegative(drag_coefficient), p + ".drag_coefficient", drag_coefficient,
-          "drag_coefficient >= 0");
-  Require(Positive(max_rotor_speed), p + ".max_rotor_speed", max_rotor_speed, "max_rotor_speed > 0");
-  RequireAll(wind_force, p + ".wind_force", Finite, "a finite value");
-  RequireAll(body_torque, p + ".body_torque", Finite, "a finite value");
+  Require(Positive(mass), p, "mass", mass, {"mass > 0"});
+  Require(Positive(gravity), p, "gravity", gravity, {"gravity > 0"});
+  RequireAll(inertia, p, "inertia", Positive, {"inertia > 0"});
+  Require(NonNegative(rotor_inertia), p, "rotor_inertia", rotor_inertia, {"rotor_inertia >= 0"});
+  Require(Positive(thrust_coefficient), p, "thrust_coefficient", thrust_coefficient,
+          {"thrust_coefficient > 0"});
+  Require(Positive(torque_coefficient), p, "torque_coefficient", torque_coefficient,
+          {"torque_coefficient > 0"});
+  Require(Positive(arm_length), p, "arm_length", arm_length, {"arm_length > 0"});
+  Require(NonNegative(drag_coefficient), p, "drag_coefficient", drag_coefficient,
+          {"drag_coefficient >= 0"});
+  Require(Positive(max_rotor_speed), p, "max_rotor_speed", max_rotor_speed,
+          {"max_rotor_speed > 0"});
+  RequireAll(wind_force, p, "wind_force", Finite, {"a finite value"});
+  RequireAll(body_torque, p, "body_torque", Finite, {"a finite value"});
 }
 
 void Gains::Validate(const std::string& p) const {
@@ -58,57 +71,57 @@ void Gains::Validate(const std::string& p) const {
       {"lambda21", &lambda21}, {"lambda22", &lambda22}, {"beta_att", &beta_att},
       {"beta_pos", &beta_pos}};
   for (const auto& [name, v] : vectors) {
-    RequireAll(*v, p + "." + name, Positive, std::string(name) + " > 0");
+    RequireAll(*v, p, name, Positive, {name, " > 0"});
   }
-  Require(mu > 1.0 && std::isfinite(mu), p + ".mu", mu, "mu > 1");
-  Require(nu > 0.0 && nu < 1.0, p + ".nu", nu, "0 < nu < 1");
+  Require(mu > 1.0 && std::isfinite(mu), p, "mu", mu, {"mu > 1"});
+  Require(nu > 0.0 && nu < 1.0, p, "nu", nu, {"0 < nu < 1"});
   // sig^(2ν−1) needs 2ν − 1 > 0 to vanish at 0 (otherwise the law is singular at the origin).
-  Require(nu > 0.5, p + ".nu", nu, "nu > 0.5 (the exponent 2nu-1 must be positive)");
-  Require(Positive(eps1), p + ".eps1", eps1, "eps1 > 0");
-  Require(Positive(eps2), p + ".eps2", eps2, "eps2 > 0");
-  Require(Positive(a), p + ".a", a, "a > 0");
-  Require(Positive(a_tilde), p + ".a_tilde", a_tilde, "a_tilde > 0");
+  Require(nu > 0.5, p, "nu", nu, {"nu > 0.5 (the exponent 2nu-1 must be positive)"});
+  Require(Positive(eps1), p, "eps1", eps1, {"eps1 > 0"});
+  Require(Positive(eps2), p, "eps2", eps2, {"eps2 > 0"});
+  Require(Positive(a), p, "a", a, {"a > 0"});
+  Require(Positive(a_tilde), p, "a_tilde", a_tilde, {"a_tilde > 0"});
 }
 
 void ControllerOptions::Validate(const std::string& p) const {
-  Require(kappa > 0.0 && kappa <= 1.0, p + ".kappa", kappa, "0 < kappa <= 1");
-  Require(tilt_max > 0.0 && tilt_max < M_PI / 2, p + ".tilt_max", tilt_max, "0 < tilt_max < pi/2");
-  Require(Positive(filter_bandwidth), p + ".filter_bandwidth", filter_bandwidth,
-          "filter_bandwidth > 0");
-  Require(NonNegative(control_rate), p + ".control_rate", control_rate,
-          "control_rate >= 0 (0 = continuous)");
+  Require(kappa > 0.0 && kappa <= 1.0, p, "kappa", kappa, {"0 < kappa <= 1"});
+  Require(tilt_max > 0.0 && tilt_max < M_PI / 2, p, "tilt_max", tilt_max, {"0 < tilt_max < pi/2"});
+  Require(Positive(filter_bandwidth), p, "filter_bandwidth", filter_bandwidth,
+          {"filter_bandwidth > 0"});
+  Require(NonNegative(control_rate), p, "control_rate", control_rate,
+          {"control_rate >= 0 (0 = continuous)"});
 }
 
 void TrajectorySpec::Validate(const std::string& p) const {
-  RequireAll(position, p + ".position", Finite, "a finite value");
-  Require(Finite(yaw), p + ".yaw", yaw, "a finite value");
-  Require(Positive(radius), p + ".radius", radius, "radius > 0");
-  Require(Finite(angular_rate) && angular_rate != 0.0, p + ".angular_rate", angular_rate,
-          "angular_rate != 0");
-  Require(Finite(climb_rate), p + ".climb_rate", climb_rate, "a finite value");
+  RequireAll(position, p, "position", Finite, {"a finite value"});
+  Require(Finite(yaw), p, "yaw", yaw, {"a finite value"});
+  Require(Positive(radius), p, "radius", radius, {"radius > 0"});
+  Require(Finite(angular_rate) && angular_rate != 0.0, p, "angular_rate", angular_rate,
+          {"angular_rate != 0"});
+  Require(Finite(climb_rate), p, "climb_rate", climb_rate, {"a finite value"});
 }
 
 void InitialState::Validate(const std::string& p) const {
-  RequireAll(position, p + ".position", Finite, "a finite value");
-  RequireAll(velocity, p + ".velocity", Finite, "a finite value");
-  RequireAll(attitude, p + ".attitude", Finite, "a finite value");
-  RequireAll(body_rates, p + ".body_rates", Finite, "a finite value");
-  RequireAll(vartheta_hat, p + ".vartheta_hat", NonNegative, "vartheta_hat >= 0");
-  RequireAll(theta_hat, p + ".theta_hat", NonNegative, "theta_hat >= 0");
+  RequireAll(position, p, "position", Finite, {"a finite value"});
+  RequireAll(velocity, p, "velocity", Finite, {"a finite value"});
+  RequireAll(attitude, p, "attitude", Finite, {"a finite value"});
+  RequireAll(body_rates, p, "body_rates", Finite, {"a finite value"});
+  RequireAll(vartheta_hat, p, "vartheta_hat", NonNegative, {"vartheta_hat >= 0"});
+  RequireAll(theta_hat, p, "theta_hat", NonNegative, {"theta_hat >= 0"});
 }
 
 void SimOptions::Validate(const std::string& p) const {
-  Require(Finite(t_start), p + ".t_start", t_start, "a finite value");
-  Require(Finite(t_end) && t_end > t_start, p + ".t_end", t_end, "t_end > t_start");
-  Require(Positive(dt), p + ".dt", dt, "dt > 0");
-  Require(WholeMultiple(t_end - t_start, dt), p + ".dt", dt,
-          "(t_end - t_start)/dt is a whole number");
-  Require(WholeMultiple(record_interval, dt), p + ".record_interval", record_interval,
-          "record_interval is a whole multiple of dt");
-  Require(Positive(max_position_error), p + ".max_position_error", max_position_error,
-          "max_position_error > 0");
-  Require(divergence_angle_deg > 0.0 && divergence_angle_deg < 90.0, p + ".divergence_angle_deg",
-          divergence_angle_deg, "0 < divergence_angle_deg < 90");
+  Require(Finite(t_start), p, "t_start", t_start, {"a finite value"});
+  Require(Finite(t_end) && t_end > t_start, p, "t_end", t_end, {"t_end > t_start"});
+  Require(Positive(dt), p, "dt", dt, {"dt > 0"});
+  Require(WholeMultiple(t_end - t_start, dt), p, "dt", dt,
+          {"(t_end - t_start)/dt is a whole number"});
+  Require(WholeMultiple(record_interval, dt), p, "record_interval", record_interval,
+          {"record_interval is a whole multiple of dt"});
+  Require(Positive(max_position_error), p, "max_position_error", max_position_error,
+          {"max_position_error > 0"});
+  Require(divergence_angle_deg > 0.0 && divergence_angle_deg < 90.0, p, "divergence_angle_deg",
+          divergence_angle_deg, {"0 < divergence_angle_deg < 90"});
 }
 
 long long SimOptions::steps() const { return std::llround((t_end - t_start) / dt); }
@@ -130,18 +143,18 @@ bool DisturbanceParams::any() const {
 }
 
 void DisturbanceParams::Validate(const std::string& p) const {
-  Require(seed >= 0 && seed == std::floor(seed) && seed < 9.007199254740992e15, p + ".seed", seed,
-          "a whole number >= 0");
-  RequireAll(gust_sigma, p + ".gust_sigma", NonNegative, "gust_sigma >= 0");
-  Require(Positive(gust_time_constant), p + ".gust_time_constant", gust_time_constant,
-          "gust_time_constant > 0");
-  RequireAll(torque_sigma, p + ".torque_sigma", NonNegative, "torque_sigma >= 0");
-  Require(Positive(torque_time_constant), p + ".torque_time_constant", torque_time_constant,
-          "torque_time_constant > 0");
-  RequireAll(noise_position, p + ".noise_position", NonNegative, "noise_position >= 0");
-  RequireAll(noise_velocity, p + ".noise_velocity", NonNegative, "noise_velocity >= 0");
-  RequireAll(noise_attitude, p + ".noise_attitude", NonNegative, "noise_attitude >= 0");
-  RequireAll(noise_body_rates, p + ".noise_body_rates", NonNegative, "noise_body_rates >= 0");
+  Require(seed >= 0 && seed == std::floor(seed) && seed < 9.007199254740992e15, p, "seed", seed,
+          {"a whole number >= 0"});
+  RequireAll(gust_sigma, p, "gust_sigma", NonNegative, {"gust_sigma >= 0"});
+  Require(Positive(gust_time_constant), p, "gust_time_constant", gust_time_constant,
+          {"gust_time_constant > 0"});
+  RequireAll(torque_sigma, p, "torque_sigma", NonNegative, {"torque_sigma >= 0"});
+  Require(Positive(torque_time_constant), p, "torque_time_constant", torque_time_constant,
+          {"torque_time_constant > 0"});
+  RequireAll(noise_position, p, "noise_position", NonNegative, {"noise_position >= 0"});
+  RequireAll(noise_velocity, p, "noise_velocity", NonNegative, {"noise_velocity >= 0"});
+  RequireAll(noise_attitude, p, "noise_attitude", NonNegative, {"noise_attitude >= 0"});
+  RequireAll(noise_body_rates, p, "noise_body_rates", NonNegative, {"noise_body_rates >= 0"});
 }
 
 void Scenario::Validate() const {
@@ -154,12 +167,13 @@ void Scenario::Validate() const {
   simulation.Validate();
   const double limit = simulation.divergence_angle_deg * M_PI / 180.0;
   for (int i = 0; i < 2; ++i) {
-    Require(std::fabs(initial.attitude[i]) < limit, "initial.attitude", initial.attitude[i],
-            "|roll|, |pitch| < simulation.divergence_angle_deg");
+    Require(std::fabs(initial.attitude[i]) < limit, "initial", "attitude", initial.attitude[i],
+            {"|roll|, |pitch| < simulation.divergence_angle_deg"});
   }
   if (controller.control_rate > 0.0) {
-    Require(WholeMultiple(1.0 / controller.control_rate, simulation.dt), "controller.control_rate",
-            controller.control_rate, "1/control_rate is a whole multiple of simulation.dt");
+    Require(WholeMultiple(1.0 / controller.control_rate, simulation.dt), "controller",
+            "control_rate", controller.control_rate,
+            {"1/control_rate is a whole multiple of simulation.dt"});
   }
 }
 

@@ -558,26 +558,52 @@ void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recor
 
 }  // namespace
 
+namespace {
+
+/// Runs `validate(prefix)` for a part of instances[i] (or trajectories[i]) under an empty prefix;
+/// only when that fails is the full "instances[i].field" built and the part validated again under
+/// it, so that the error names the instance. A valid part builds no string (issue 13: validation
+/// made ~4000 allocations per SimulateBatch call).
+template <class F>
+void ValidatePart(const char* array, std::size_t i, const char* field, F&& validate) {
+  try {
+    validate(std::string());
+  } catch (const FieldError&) {
+    validate(std::string(array) + "[" + std::to_string(i) + "]" + (*field ? "." : "") + field);
+    throw;  // not reached: the same part fails the same way under its full name
+  }
+}
+
+}  // namespace
+
 void BatchProblem::Validate() const {
   simulation.Validate();
   if (trajectories.empty()) throw FieldError("trajectories", "trajectories is empty");
   for (size_t t = 0; t < trajectories.size(); ++t) {
-    trajectories[t].Validate("trajectories[" + std::to_string(t) + "]");
+    ValidatePart("trajectories", t, "", [&](const std::string& p) { trajectories[t].Validate(p); });
   }
+  const long long control_every =
+      instances.empty() ? 1 : ControlEvery(instances[0].controller, simulation);
   for (size_t i = 0; i < instances.size(); ++i) {
-    const std::string p = "instances[" + std::to_string(i) + "]";
     const Instance& in = instances[i];
-    in.plant.Validate(p + ".plant");
-    if (in.controller_model) in.controller_model->Validate(p + ".controller_model");
-    in.gains.Validate(p + ".gains");
-    in.controller.Validate(p + ".controller");
-    in.initial.Validate(p + ".initial");
-    in.disturbances.Validate(p + ".disturbances");
-    if (in.trajectory < 0 || in.trajectory >= static_cast<int>(trajectories.size())) {
+    ValidatePart("instances", i, "plant", [&](const std::string& p) { in.plant.Validate(p); });
+    if (in.controller_model) {
+      ValidatePart("instances", i, "controller_model",
+                   [&](const std::string& p) { in.controller_model->Validate(p); });
+    }
+    ValidatePart("instances", i, "gains", [&](const std::string& p) { in.gains.Validate(p); });
+    ValidatePart("instances", i, "controller",
+                 [&](const std::string& p) { in.controller.Validate(p); });
+    ValidatePart("instances", i, "initial", [&](const std::string& p) { in.initial.Validate(p); });
+    ValidatePart("instances", i, "disturbances",
+                 [&](const std::string& p) { in.disturbances.Validate(p); });
+    if (in.trajectory < 0 || in.trajectory >= static_cast<int>(trajectories.size())) [[unlikely]] {
+      const std::string p = "instances[" + std::to_string(i) + "]";
       throw FieldError(p + ".trajectory", p + ".trajectory = " + std::to_string(in.trajectory) +
                                               " is not an index into trajectories");
     }
-    if (ControlEvery(in.controller, simulation) != ControlEvery(instances[0].controller, simulation)) {
+    if (ControlEvery(in.controller, simulation) != control_every) [[unlikely]] {
+      const std::string p = "instances[" + std::to_string(i) + "]";
       throw FieldError(p + ".controller.control_rate",
                        p + ".controller.control_rate differs from instances[0]: one batch shares "
                            "one controller rate");

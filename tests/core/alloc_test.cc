@@ -123,5 +123,26 @@ TEST(NoAllocationInsideSteps, ReferencePathAllocatesTheSameForTenTimesTheSteps) 
   }
 }
 
+TEST(NoAllocationInValidation, AValidBatchBuildsNoString) {
+  // messages are built only for the field that fails (issue 13)
+  BatchProblem pb = EveryPathProblem(0.1);
+  for (int i = 0; i < 200; ++i) {
+    Instance in = pb.instances[i % 20];
+    in.controller_model = in.plant;
+    in.disturbances.noise_velocity = {1e-3, 0, 0};
+    pb.instances.push_back(in);
+  }
+  EXPECT_EQ(CountAllocations([&] { pb.Validate(); }), 0);
+  pb.instances[150].controller_model->mass = -1.0;
+  try {
+    pb.Validate();
+    FAIL() << "an invalid mass passed";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.path(), "instances[150].controller_model.mass");
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("instances[150].controller_model.mass = -1 violates", 0), 0u) << message;
+  }
+}
+
 }  // namespace
 }  // namespace ftq

@@ -53,7 +53,8 @@ void ExpectLanesMatchScalar() {
     NormalPair(keys, p, z0, z1);
     for (int l = 0; l < L; ++l) {
       ASSERT_EQ(BitsOf(z0[l]), BitsOf(Normal(keys.Get(l), 2 * p))) << "lane " << l << " pair " << p;
-      ASSERT_EQ(BitsOf(z1[l]), BitsOf(Normal(keys.Get(l), 2 * p + 1))) << "lane " << l << " pair " << p;
+      ASSERT_EQ(BitsOf(z1[l]), BitsOf(Normal(keys.Get(l), 2 * p + 1)))
+          << "lane " << l << " pair " << p;
     }
   }
 }
@@ -68,8 +69,11 @@ TEST(CounterRng, BoxMullerAgreesWithLibm) {
   // within a few ulp of Box–Muller evaluated with libm on the same uniforms
   const std::uint64_t key = StreamKey(11, 4);
   for (std::uint64_t p = 0; p < 50000; ++p) {
-    const auto open = [](std::uint64_t b) { return (static_cast<double>(b >> 12) + 0.5) * 0x1p-52; };
-    const double u1 = open(crng::UniformBits(key, 2 * p)), u2 = open(crng::UniformBits(key, 2 * p + 1));
+    const auto open = [](std::uint64_t b) {
+      return (static_cast<double>(b >> 12) + 0.5) * 0x1p-52;
+    };
+    const double u1 = open(crng::UniformBits(key, 2 * p));
+    const double u2 = open(crng::UniformBits(key, 2 * p + 1));
     const double r = std::sqrt(-2.0 * std::log(u1));
     const double z0 = r * std::cos(2 * M_PI * (u2 - 0.5)), z1 = r * std::sin(2 * M_PI * (u2 - 0.5));
     constexpr double kTol = 1e-14;  // absolute; |z| ≤ 8.6

@@ -101,7 +101,9 @@ inline void NormalPair(const LaneKeys<double>& keys, std::uint64_t p, double& z0
 }
 template <int L>
 inline void NormalPair(const LaneKeys<Pack<L>>& keys, std::uint64_t p, Pack<L>& z0, Pack<L>& z1) {
-  for (int k = 0; k < Pack<L>::kN; ++k) detail::NormalPairV<Pack<L>::kW>(keys.c[k], p, z0.c[k], z1.c[k]);
+  for (int k = 0; k < Pack<L>::kN; ++k) {
+    detail::NormalPairV<Pack<L>::kW>(keys.c[k], p, z0.c[k], z1.c[k]);
+  }
 }
 
 /// Normal deviate j of the stream with key `key` (j even: the cosine of pair j/2, odd: the sine).
