@@ -105,6 +105,8 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
       {"simulated_this_run", r.simulated},
       {"journal_hits_this_run", r.journal_hits},
       {"resimulated_for_residuals_this_run", r.resimulated_for_residuals},
+      {"speculative_unused_this_run", r.speculative_unused},
+      {"simulate_batch_calls_this_run", r.batch_calls},
       {"initial_cost", r.initial.result.cost},
       {"best_cost", r.best.result.cost},
       {"relative_improvement",

@@ -128,6 +128,43 @@ TEST(Tuner, AFixedSeedReproducesTheRunWhateverTheThreads) {
   EXPECT_NE(HistoryWithoutTime(a), HistoryWithoutTime(c)) << "the seed had no effect";
 }
 
+TEST(Tuner, DirectSimulatedAheadJournalsWhatOnePointAtATimeJournals) {
+  // a DIRECT stage replays NLopt's path and simulates the unknown points ahead of it in batches:
+  // the journal, the best and the calls are those of one point per SimulateBatch call
+  TuningSpec spec = Parse(kTwoParameters);
+  spec.algorithm.stages = {spec.algorithm.stages[0]};
+  spec.algorithm.stages[0].max_evaluations = 40;
+  const auto one = testing::FreshDir("_one"), eight = testing::FreshDir("_eight"),
+             three = testing::FreshDir("_three");
+  TuneOptions o;
+  o.out_dir = one;
+  o.speculative_batch = 1;
+  const TuneResult r1 = Tune(testing::ShortScenario(), spec, o);
+  o.out_dir = eight;
+  o.speculative_batch = 8;
+  const TuneResult r8 = Tune(testing::ShortScenario(), spec, o);
+  o.out_dir = three;
+  o.speculative_batch = 3;
+  o.threads = 1;
+  const TuneResult r3 = Tune(testing::ShortScenario(), spec, o);
+  ASSERT_GT(r1.evaluations, 30);
+  EXPECT_EQ(r1.speculative_unused, 0);
+  for (const TuneResult* r : {&r8, &r3}) {
+    EXPECT_EQ(r->best.values, r1.best.values);
+    EXPECT_EQ(r->best.result.cost, r1.best.result.cost);
+    EXPECT_EQ(r->objective_calls, r1.objective_calls);
+    EXPECT_EQ(r->simulated, r1.simulated);
+    EXPECT_EQ(r->stages[0].result, r1.stages[0].result);
+  }
+  EXPECT_EQ(HistoryWithoutTime(eight), HistoryWithoutTime(one));
+  EXPECT_EQ(HistoryWithoutTime(three), HistoryWithoutTime(one));
+  // several candidates per SimulateBatch call (that is the point); in 2 dimensions DIRECT's
+  // iterations are short, so a batch often runs past one and simulates points the path never
+  // reaches (14 of 54 here; about 1 % in the shipped 14-parameter run)
+  EXPECT_LT(r8.batch_calls, r1.batch_calls / 3);
+  EXPECT_LT(r8.speculative_unused, r8.simulated);
+}
+
 TEST(Tuner, ResumeReachesTheSameBestWithoutSimulatingAgain) {
   const TuningSpec spec = Parse(kTwoParameters);
   const auto whole = testing::FreshDir("_whole"), split = testing::FreshDir("_split");

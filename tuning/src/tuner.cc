@@ -9,6 +9,7 @@
 #include <memory>
 #include <type_traits>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "ftq/scenario_io.h"
 #include "ftq/tuning/cost.h"
@@ -24,6 +25,14 @@ constexpr const char* kSetupFile = "tuning_setup.json";
 /// Sub-algorithm tolerance when the tuning file sets no budget for MLSL/AUGLAG's local searches
 /// (NLopt would otherwise run each of them to machine precision).
 constexpr double kDefaultLocalXtolRel = 1e-4;
+
+/// DIRECT and DIRECT-L choose every point of an iteration (the trisection points of the
+/// potentially optimal rectangles) before they see any of its values, so the points after the
+/// first unknown one are mostly right without their values; the local and sequential algorithms'
+/// next point depends on the last value.
+bool Speculates(const std::string& algorithm) {
+  return algorithm.rfind("GN_DIRECT", 0) == 0 || algorithm.rfind("GN_ORIG_DIRECT", 0) == 0;
+}
 
 /// Ranking of candidates for "best": feasible ones first, then infeasible, then failed ones.
 int Rank(const CandidateResult& r) {
@@ -111,6 +120,7 @@ class Run {
     result_.best_gains = space_.ToGains(best_.values);
     result_.evaluations = static_cast<long long>(journal_.entries().size());
     result_.instance_steps = evaluator_.instance_steps();
+    result_.batch_calls = evaluator_.batch_calls();
     result_.simulation_s = evaluator_.simulation_seconds();
     result_.run_s = Seconds();
     result_.elapsed_s = journal_.elapsed_offset() + result_.run_s;
@@ -336,7 +346,9 @@ class Run {
     nlopt_srand(static_cast<unsigned long>(spec_.algorithm.seed + index));
     std::vector<double> x = best_u_.empty() ? space_.initial_unit() : best_u_;
     double f = 0;
-    const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &f);
+    const nlopt_result r = Speculates(stage.algorithm) && options_.speculative_batch > 1
+                               ? RunSpeculativeStage(opt.get(), stage, index, x)
+                               : nlopt_optimize(opt.get(), x.data(), &f);
     current_summary_ = nullptr;
     if (fatal_) std::rethrow_exception(fatal_);
     if (r == NLOPT_INVALID_ARGS && summary.objective_calls == 0) {
@@ -344,6 +356,116 @@ class Run {
     }
     summary.result = nlopt_result_to_string(r);
     summary.best_cost = best_.result.cost;
+  }
+
+  // ---- DIRECT stages: NLopt's path replayed, the unknown points ahead of it simulated together ----
+  //
+  // NLopt asks for one point at a time. A pass runs the whole stage afresh (same seed, same start):
+  // points already known are answered exactly; at the first unknown point the pass goes on with a
+  // placeholder value and collects up to TuneOptions::speculative_batch unknown points, which are then simulated
+  // in one SimulateBatch call; the next pass starts over. The pass that meets no unknown point is
+  // NLopt's path with true values only, the same as sequential calls: same points, same order, same
+  // result. Only points on that path are journaled (when a pass reaches them with every earlier
+  // value known), so history.csv, resume and the best point are what sequential evaluation gives;
+  // points simulated ahead that the path never reaches are dropped (TuneResult::speculative_unused).
+  // NLopt's own work per pass is microseconds per point.
+
+  double SpeculativeObjective(const double* u, nlopt_opt opt) noexcept {
+    try {
+      const long long call = pass_calls_++;
+      Point p{std::vector<double>(u, u + space_.size()), space_.ToValues(u)};
+      const std::string key = Journal::Key(p.values);
+      const JournalEntry* hit = journal_.Find(key);
+      if (call < path_done_) return hit->result.cost;  // on the path, handled by an earlier pass
+      if (on_path_) {
+        const JournalEntry* entry = hit;
+        if (hit != nullptr) {
+          ++result_.journal_hits;
+        } else if (auto it = ahead_.find(key); it != ahead_.end()) {
+          JournalEntry e;
+          e.stage = current_stage_;
+          e.elapsed_s = journal_.elapsed_offset() + Seconds();
+          e.values = p.values;
+          e.result = std::move(it->second);
+          ahead_.erase(it);
+          entry = &journal_.Append(std::move(e));
+          ++result_.simulated;
+          ++current_summary_->simulated;
+        }
+        if (entry != nullptr) {
+          ++path_done_;
+          ++result_.objective_calls;
+          ++current_summary_->objective_calls;
+          Consider(*entry, p.u);
+          return entry->result.cost;
+        }
+        on_path_ = false;  // the first unknown point: the values from here on are placeholders
+        if (!speculate_) {
+          nlopt_force_stop(opt);  // stopping: the path ends where sequential evaluation would
+          return last_cost_;
+        }
+      } else {
+        if (hit != nullptr) return hit->result.cost;
+        if (auto it = ahead_.find(key); it != ahead_.end()) return it->second.cost;
+      }
+      if (pending_keys_.insert(key).second) pending_.push_back(std::move(p));
+      if (static_cast<int>(pending_.size()) >= options_.speculative_batch) nlopt_force_stop(opt);
+    } catch (...) {
+      fatal_ = std::current_exception();
+      stop_ = true;
+      stop_reason_ = "error";
+      nlopt_force_stop(opt);
+    }
+    return last_cost_;  // placeholder: the last true value on the path
+  }
+
+  static double SpeculativeThunk(unsigned, const double* u, double*, void* data) {
+    auto* c = static_cast<Context*>(data);
+    return c->run->SpeculativeObjective(u, c->opt);
+  }
+
+  nlopt_result RunSpeculativeStage(nlopt_opt opt, const StageSpec& stage, size_t index,
+                                   const std::vector<double>& start) {
+    Context ctx{this, opt};
+    nlopt_set_min_objective(opt, &Run::SpeculativeThunk, &ctx);
+    nlopt_set_maxtime(opt, 0.0);  // a pass is short; the stage's time budget is kept below
+    const auto stage_start = Clock::now();
+    bool timed_out = false;
+    path_done_ = 0;
+    ahead_.clear();
+    speculate_ = true;
+    for (;;) {
+      pass_calls_ = 0;
+      on_path_ = true;
+      pending_.clear();
+      pending_keys_.clear();
+      last_cost_ = best_.result.cost;
+      std::vector<double> x = start;
+      double f = 0;
+      nlopt_srand(static_cast<unsigned long>(spec_.algorithm.seed + index));
+      const nlopt_result r = nlopt_optimize(opt, x.data(), &f);
+      if (fatal_) return NLOPT_FORCED_STOP;
+      if (!speculate_ || pending_.empty()) {
+        result_.speculative_unused += static_cast<long long>(ahead_.size());
+        ahead_.clear();
+        // a pass with true values only is NLopt's own run; a stopping pass ended at an unknown point
+        if (on_path_) return r;
+        return timed_out ? NLOPT_MAXTIME_REACHED : NLOPT_FORCED_STOP;
+      }
+      timed_out = stage.max_time_s > 0 &&
+                  std::chrono::duration<double>(Clock::now() - stage_start).count() >= stage.max_time_s;
+      if (ShouldStop() || timed_out) {
+        speculate_ = false;  // one more pass journals what is known and stops at the first unknown
+        continue;
+      }
+      std::vector<Gains> gains;
+      for (const Point& q : pending_) gains.push_back(space_.ToGains(q.values));
+      std::vector<CandidateResult> scored = evaluator_.Evaluate(gains, nullptr);
+      for (size_t i = 0; i < pending_.size(); ++i) {
+        ahead_.emplace(Journal::Key(pending_[i].values), std::move(scored[i]));
+      }
+      Progress();
+    }
   }
 
   void RunRefine() {
@@ -393,6 +515,14 @@ class Run {
   std::string current_stage_;
   StageSummary* current_summary_ = nullptr;
   double last_cost_ = 0;
+  // speculative DIRECT stages (RunSpeculativeStage)
+  long long pass_calls_ = 0;  ///< objective calls of the current pass
+  long long path_done_ = 0;   ///< calls of NLopt's path already answered with true values
+  bool on_path_ = true;       ///< no placeholder value returned yet in this pass
+  bool speculate_ = true;     ///< false: the pass stops at the first unknown point
+  std::vector<Point> pending_;
+  std::unordered_set<std::string> pending_keys_;
+  std::unordered_map<std::string, CandidateResult> ahead_;  ///< simulated, not yet on the path
   bool stop_ = false;
   std::string stop_reason_;
   std::exception_ptr fatal_;

@@ -38,6 +38,13 @@ struct TuneOptions {
   /// its next objective call and the best so far is returned.
   const std::atomic<bool>* interrupt = nullptr;
   std::function<void(const TuneProgress&)> on_progress;  ///< after every objective call
+  /// Points a DIRECT stage simulates in one SimulateBatch call: NLopt's path is replayed and the
+  /// unknown points ahead of it are simulated together (tuner.cc, RunSpeculativeStage). The journal
+  /// and every result are the same for any value (1 = one point per call); only the work ahead
+  /// that the path never reaches depends on it. 8 candidates of the shipped 16-instance set are 8
+  /// blocks of 16 lanes, 4 per core on 2 cores. Not tied to the thread count, so that the
+  /// simulated work is the same on any machine.
+  int speculative_batch = 8;
 };
 
 struct StageSummary {
@@ -63,7 +70,11 @@ struct TuneResult {
   /// journaled candidates simulated again by this run because the refinement needed their residual
   /// vectors and DIR/residuals.bin did not have them (its start point, or a store that was removed)
   long long resimulated_for_residuals = 0;
+  /// candidates a DIRECT stage simulated ahead of NLopt's path that the path never reached (they are
+  /// not journaled; see tuner.cc, RunSpeculativeStage)
+  long long speculative_unused = 0;
   long long instance_steps = 0;   ///< RK4 instance-steps simulated by this run
+  long long batch_calls = 0;      ///< SimulateBatch calls of this run
   double simulation_s = 0;        ///< wall time inside SimulateBatch, this run
   double run_s = 0;               ///< wall time of this run
   double elapsed_s = 0;           ///< wall time summed over the runs of this directory
