@@ -10,7 +10,7 @@
 #include <sstream>
 #include <utility>
 
-#include "ftq/random.h"
+#include "ftq/counter_rng.h"
 #include "ftq/trajectory.h"
 
 namespace ftq {
@@ -189,57 +189,90 @@ struct LaneMetrics {
   }
 };
 
-/// Per-lane random processes of DisturbanceParams (see params.h), advanced once per step.
-struct LaneNoise {
-  Rng rng{0, 0};
-  double gust[3] = {0, 0, 0}, torque[3] = {0, 0, 0};
-  double gust_decay = 0, gust_drive = 0, torque_decay = 0, torque_drive = 0;
-  const DisturbanceParams* p = nullptr;  ///< the instance's, which outlives the run
-  double inv_mass = 0;
-
-  void Start(const DisturbanceParams& d, std::uint64_t stream, double dt, double mass) {
-    p = &d;
-    inv_mass = 1.0 / mass;
-    rng = Rng(static_cast<std::uint64_t>(d.seed), stream);
-    gust_decay = std::exp(-dt / d.gust_time_constant);
-    gust_drive = std::sqrt(1.0 - gust_decay * gust_decay);
-    torque_decay = std::exp(-dt / d.torque_time_constant);
-    torque_drive = std::sqrt(1.0 - torque_decay * torque_decay);
-    for (int i = 0; i < 3; ++i) {
-      gust[i] = d.gust_sigma[i] > 0 ? d.gust_sigma[i] * rng.Normal() : 0.0;  // stationary start
-      torque[i] = d.torque_sigma[i] > 0 ? d.torque_sigma[i] * rng.Normal() : 0.0;
-    }
-  }
-  /// Fills lane l of `e` with this step's values, then advances the coloured processes.
-  template <class T>
-  void Draw(Exogenous<T>& e, int l) {
-    const Vec3* sig[4] = {&p->noise_position, &p->noise_velocity, &p->noise_attitude,
-                          &p->noise_body_rates};
-    for (int g = 0; g < 4; ++g) {
-      for (int i = 0; i < 3; ++i) {
-        const double s = (*sig[g])[i];
-        LaneRef(e.noise[3 * g + i], l) = s > 0 ? s * rng.Normal() : 0.0;
-      }
-    }
-    for (int i = 0; i < 3; ++i) {
-      LaneRef(e.force_accel[i], l) = gust[i] * inv_mass;
-      LaneRef(e.torque[i], l) = torque[i];
-      if (p->gust_sigma[i] > 0) {
-        gust[i] = gust_decay * gust[i] + p->gust_sigma[i] * gust_drive * rng.Normal();
-      }
-      if (p->torque_sigma[i] > 0) {
-        torque[i] = torque_decay * torque[i] + p->torque_sigma[i] * torque_drive * rng.Normal();
-      }
-    }
-  }
-};
-
-/// The random processes of a block and the exogenous values of the current step; only a block
-/// with some noisy lane has one (sizeof(BlockNoise) / lanes is what noise adds per instance).
+/// The random processes of DisturbanceParams (params.h) for every lane of a block, advanced once
+/// per step with lane-parallel arithmetic (issue 13: drawn lane by lane with libm, they cost more
+/// than the closed loop). Deviates come from the counter-based generator of ftq/counter_rng.h: the
+/// draw of step s uses normals 18·s + j of the lane's stream (seed, noise_stream) — j = 0..11 the
+/// sensor noise of (p, v, Θ, Ω), 12..14 the gust drive, 15..17 the torque drive — and s = 0 gives
+/// the stationary start of the two coloured processes (j = 0..2 gust, 3..5 torque). Every value is
+/// a pure function of (seed, stream, step): any block width, thread count or replay of one
+/// instance draws the same bits, and the reference path (T = double) too. A zero σ gives +0.
 template <class T>
 struct BlockNoise {
-  Exogenous<T> exo;
-  LaneNoise lanes[kLanesOf<T>];
+  static constexpr int kPairsPerStep = 9;  ///< 18 normal deviates per step
+  Exogenous<T> exo;                        ///< this step's values, read by the closed loop
+  crng::LaneKeys<T> key;
+  T sigma[12];                   ///< σ of the sensor noise of (p, v, Θ, Ω) [m, m/s, rad, rad/s]
+  T gust[3], torque[3];          ///< Ornstein–Uhlenbeck states: force [N], torque [N m]
+  T gust_drive[3], torque_drive[3];  ///< σ·sqrt(1 − decay²): the stationary σ is kept
+  T gust_decay, torque_decay;    ///< exp(−dt/τ)
+  T inv_mass;                    ///< of the truth plant [1/kg]
+  bool pair_used[kPairsPerStep] = {};  ///< some lane has a non-zero σ in the pair
+  std::uint64_t draws = 0;       ///< steps drawn so far
+
+  /// Lane l's parameters (gust and torque hold their stationary σ until Start()).
+  void SetLane(int l, const DisturbanceParams& d, std::uint64_t stream, double dt, double mass) {
+    key.Set(l, crng::StreamKey(static_cast<std::uint64_t>(d.seed), stream));
+    const Vec3* sig[4] = {&d.noise_position, &d.noise_velocity, &d.noise_attitude,
+                          &d.noise_body_rates};
+    for (int g = 0; g < 4; ++g) {
+      for (int i = 0; i < 3; ++i) LaneRef(sigma[3 * g + i], l) = (*sig[g])[i];
+    }
+    const double gd = std::exp(-dt / d.gust_time_constant);
+    const double td = std::exp(-dt / d.torque_time_constant);
+    LaneRef(gust_decay, l) = gd;
+    LaneRef(torque_decay, l) = td;
+    LaneRef(inv_mass, l) = 1.0 / mass;
+    for (int i = 0; i < 3; ++i) {
+      LaneRef(gust[i], l) = d.gust_sigma[i];
+      LaneRef(torque[i], l) = d.torque_sigma[i];
+      LaneRef(gust_drive[i], l) = d.gust_sigma[i] * std::sqrt(1.0 - gd * gd);
+      LaneRef(torque_drive[i], l) = d.torque_sigma[i] * std::sqrt(1.0 - td * td);
+    }
+    const double sd[18] = {d.noise_position[0],   d.noise_position[1],   d.noise_position[2],
+                           d.noise_velocity[0],   d.noise_velocity[1],   d.noise_velocity[2],
+                           d.noise_attitude[0],   d.noise_attitude[1],   d.noise_attitude[2],
+                           d.noise_body_rates[0], d.noise_body_rates[1], d.noise_body_rates[2],
+                           d.gust_sigma[0],       d.gust_sigma[1],       d.gust_sigma[2],
+                           d.torque_sigma[0],     d.torque_sigma[1],     d.torque_sigma[2]};
+    for (int p = 0; p < kPairsPerStep; ++p) {
+      pair_used[p] = pair_used[p] || sd[2 * p] > 0.0 || sd[2 * p + 1] > 0.0;
+    }
+  }
+
+  /// After every lane is set: the stationary start of the coloured processes, then the values of
+  /// the first step (t_0).
+  void Start() {
+    T z[6];
+    for (int p = 0; p < 3; ++p) crng::NormalPair(key, p, z[2 * p], z[2 * p + 1]);
+    for (int i = 0; i < 3; ++i) {
+      gust[i] = Select(gust[i] > 0.0, gust[i] * z[i], T(0.0));
+      torque[i] = Select(torque[i] > 0.0, torque[i] * z[3 + i], T(0.0));
+    }
+    draws = 0;
+    Draw();
+  }
+
+  /// Fills `exo` with this step's values, then advances the coloured processes.
+  void Draw() {
+    const std::uint64_t first_pair = kPairsPerStep * ++draws;
+    T z[2 * kPairsPerStep];
+    for (int p = 0; p < kPairsPerStep; ++p) {
+      if (pair_used[p]) {
+        crng::NormalPair(key, first_pair + p, z[2 * p], z[2 * p + 1]);
+      } else {
+        z[2 * p] = z[2 * p + 1] = T(0.0);
+      }
+    }
+    for (int i = 0; i < 12; ++i) exo.noise[i] = Select(sigma[i] > 0.0, sigma[i] * z[i], T(0.0));
+    for (int i = 0; i < 3; ++i) {
+      exo.force_accel[i] = gust[i] * inv_mass;
+      exo.torque[i] = torque[i];
+      gust[i] = Select(gust_drive[i] > 0.0, gust_decay * gust[i] + gust_drive[i] * z[12 + i], gust[i]);
+      torque[i] = Select(torque_drive[i] > 0.0, torque_decay * torque[i] + torque_drive[i] * z[15 + i],
+                         torque[i]);
+    }
+  }
 };
 
 /// kLanesOf<T> instances flown together: parameters, state, the integrator's scratch, metric sums,
@@ -318,10 +351,7 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
   DesiredT<T>& d = b.d;
   T stage_asin_ok = T(1.0);
   Exogenous<T>* exo = nullptr;
-  if (b.noise != nullptr) {
-    exo = &b.noise->exo;
-    for (int l = 0; l < L; ++l) b.noise->lanes[l].Draw(*exo, l);
-  }
+  if (b.noise != nullptr) exo = &b.noise->exo;  // holds the values of t_0 (BlockNoise::Start)
 
   // Command filter starts at the first command: ζ1 = Θ_d(t0), ζ2 = 0 (SPEC §4).
   b.DesiredAt(t0, d);
@@ -341,9 +371,7 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
     const double t = t0 + static_cast<double>(step) * dt;
     b.DesiredAt(t, d);
     const bool sample = !zoh || step % control_every == 0;
-    if (exo != nullptr && step > 0) {
-      for (int l = 0; l < L; ++l) b.noise->lanes[l].Draw(*exo, l);
-    }
+    if (exo != nullptr && step > 0) b.noise->Draw();
     EvaluateClosedLoop<Math>(b.k, x, d, !zoh, held, exo, ks, out, applied);  // k1
     if (zoh && sample) {
       // Zero-order hold: U sampled now and held for one controller period; the controller's own
@@ -544,8 +572,9 @@ void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recor
       if (b.noise != nullptr) {
         for (int l = 0; l < L; ++l) {
           const Instance& in = pb.instances[first + (l < b.active ? l : 0)];
-          noise.lanes[l].Start(in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
+          noise.SetLane(l, in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
         }
+        noise.Start();
       }
       RunBlock<FastMath>(b, pb.simulation, control_every, pb.settling);
     }
@@ -675,7 +704,8 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
   b.any_recording = recording != nullptr;
   BlockNoise<double> noise;
   if (in.disturbances.any()) {
-    noise.lanes[0].Start(in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
+    noise.SetLane(0, in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
+    noise.Start();
     b.noise = &noise;
   }
   RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim), settling);

@@ -194,6 +194,34 @@ TEST(Disturbances, StreamsAreReproducibleAndDistinct) {
   EXPECT_LE(test::RelDiff(ref.metrics.ise_position, r.instances[2].metrics.ise_position, 1e-9), 1e-12);
 }
 
+TEST(Disturbances, AnInstanceDrawsTheSameBitsInAnyLaneAndBlock) {
+  // the noise of a block is drawn for all lanes at once from (seed, stream, step): which lane, which
+  // block width and which neighbours an instance has changes no bit of its flight
+  Scenario s;
+  s.simulation.t_end = 1.0;
+  s.disturbances.gust_sigma = {0.3, 0.2, 0.1};
+  s.disturbances.torque_sigma = {1e-3, 1e-3, 0.0};
+  s.disturbances.noise_attitude = {1e-3, 0.0, 1e-3};
+  s.disturbances.noise_body_rates = {0.0, 2e-3, 0.0};
+  BatchProblem alone = ProblemFromScenario(s, false);
+  alone.instances[0].noise_stream = 17;
+  BatchProblem crowd = alone;
+  crowd.instances.assign(37, alone.instances[0]);
+  for (int i = 0; i < 37; ++i) {
+    crowd.instances[i].noise_stream = 100 + i;
+    if (i % 3 == 0) crowd.instances[i].disturbances = DisturbanceParams{};  // quiet neighbours
+  }
+  crowd.instances[29] = alone.instances[0];
+  const auto a = SimulateBatch(alone, {.threads = 1}), c = SimulateBatch(crowd, {.threads = 2});
+  EXPECT_EQ(std::memcmp(&a.instances[0].metrics, &c.instances[29].metrics, sizeof(Metrics)), 0);
+  EXPECT_EQ(a.instances[0].final_state, c.instances[29].final_state);
+  // a quiet lane in a noisy block flies the noise-free bits
+  Scenario calm = s;
+  calm.disturbances = DisturbanceParams{};
+  const auto q = SimulateBatch(ProblemFromScenario(calm, false), {.threads = 1});
+  EXPECT_EQ(std::memcmp(&q.instances[0].metrics, &c.instances[3].metrics, sizeof(Metrics)), 0);
+}
+
 TEST(Settling, OnTheFlySettlingTimesFollowSpec6) {
   Scenario s;
   s.trajectory.type = TrajectoryType::kSetpoint;
