@@ -9,6 +9,7 @@ add_library(ftq_core
   src/fixed_time_bound.cc
   src/metric_table.cc
   src/format.cc
+  src/output_files.cc
 )
 add_library(ftq::core ALIAS ftq_core)
 target_include_directories(ftq_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,7 +1,7 @@
 # The ftquad command and the experiments built on it.
 add_library(ftq_cli STATIC ftquad/output.cc)
 target_include_directories(ftq_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ftquad)
-target_link_libraries(ftq_cli PUBLIC ftq::core nlohmann_json::nlohmann_json)
+target_link_libraries(ftq_cli PUBLIC ftq::core nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(ftq_cli PRIVATE FTQ_SOURCE_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot")
 
 # Every ftquad/*_command.cc registers one subcommand (FTQ_REGISTER_COMMAND); they are compiled into

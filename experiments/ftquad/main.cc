@@ -1,5 +1,7 @@
 // ftquad: simulate, tune and verify the fixed-time adaptive neural backstepping quadrotor controller.
 #include <iostream>
+#include <new>
+#include <stdexcept>
 
 #include "commands.h"
 #include "output.h"
@@ -22,5 +24,23 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : ftq::cli::kExitBadInput;
   }
-  return run ? run() : ftq::cli::kExitBadInput;
+  if (!run) return ftq::cli::kExitBadInput;
+  ftq::cli::SetCommandLine(argc, argv);
+  // Commands catch what they expect; anything that still escapes is reported, never an abort.
+  const std::string name = "ftquad " + app.get_subcommands().front()->get_name();
+  try {
+    return run();
+  } catch (const std::invalid_argument& e) {  // ftq::FieldError, ftq::ConfigError: bad input
+    std::cerr << name << ": " << e.what() << '\n';
+    return ftq::cli::kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << name << ": out of memory\n";
+    return ftq::cli::kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << name << ": " << e.what() << '\n';
+    return ftq::cli::kExitFailure;
+  } catch (...) {
+    std::cerr << name << ": unexpected error\n";
+    return ftq::cli::kExitFailure;
+  }
 }

@@ -34,6 +34,7 @@ struct MontecarloArgs {
   int threads = 0;
   std::optional<long long> replay;
   bool no_plots = false;
+  bool force = false;
 };
 
 /// A shell word: as is when it is plain, else in single quotes.
@@ -57,13 +58,13 @@ std::string ReplayPrefix(const MontecarloArgs& a, std::uint64_t seed) {
   return s;
 }
 
-void WriteSamplesCsv(const std::filesystem::path& path, const Sampler& sampler,
+void WriteSamplesCsv(OutputDir& out, const Sampler& sampler,
                      const std::vector<InstanceResult>& results) {
   std::string header;
   for (const std::string& h : robustness::SamplesCsvHeader(sampler)) {
     header += (header.empty() ? "" : ",") + h;
   }
-  CsvWriter csv(path, header);
+  CsvWriter csv(out, "samples.csv", header);
   for (long long i = 0; i < static_cast<long long>(results.size()); ++i) {
     const InstanceResult& r = results[i];
     std::vector<std::string> cells{std::to_string(i), r.diverged() ? "diverged" : "ok",
@@ -72,7 +73,7 @@ void WriteSamplesCsv(const std::filesystem::path& path, const Sampler& sampler,
     for (double x : robustness::SamplesCsvNumbers(sampler, i, r)) cells.push_back(FormatDouble(x));
     csv.Row(cells);
   }
-  csv.Flush();
+  csv.Commit();
 }
 
 /// --replay I: sample I alone, with its trajectory recorded.
@@ -85,11 +86,14 @@ int RunReplay(const MontecarloArgs& a, const Sampler& sampler, long long index) 
   const InstanceResult& r = res.instances[0];
   nlohmann::json summary = robustness::SampleJson(sampler, index, r);
   summary["study"] = {{"file", sampler.study().file}, {"seed", sampler.study().seed}};
-  EnsureDir(a.out);
-  WriteJson(std::filesystem::path(a.out) / "summary.json", summary);
-  CsvWriter csv(std::filesystem::path(a.out) / "trajectory.csv", kRecordHeader);
+  const auto out = OpenOutputDir(a.out, a.force, {"summary.json", "trajectory.csv"});
+  out->RecordInput(a.scenario);
+  out->RecordInput(a.study);
+  out->WriteJson("summary.json", summary);
+  CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
   for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
-  csv.Flush();
+  csv.Commit();
+  out->Finish();
   std::cout << "sample " << index << ": " << summary["status"].get<std::string>();
   if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << summary["cause_text"].get<std::string>();
   std::cout << "\nmax position error " << r.metrics.max_position << " m, rms "
@@ -160,11 +164,14 @@ int RunMontecarlo(const MontecarloArgs& a) {
     }
   }
 
-  const std::filesystem::path out(a.out);
+  std::unique_ptr<OutputDir> out;
   int ready = kExitOk;
   if (world->root()) {
     try {
-      EnsureDir(out);
+      out = OpenOutputDir(a.out, a.force,
+                          {"report.json", "samples.csv", "run.json", "histograms.png", "sensitivity.png"});
+      out->RecordInput(a.scenario);
+      out->RecordInput(a.study);
     } catch (const std::exception& e) {
       std::cerr << "ftquad montecarlo: " << e.what() << '\n';
       ready = kExitFailure;
@@ -198,13 +205,13 @@ int RunMontecarlo(const MontecarloArgs& a) {
     const robustness::Summary summary = robustness::Summarize(*sampler, *all);
     const nlohmann::json report =
         robustness::ReportJson(*sampler, *all, summary, ReplayPrefix(a, sampler->study().seed));
-    WriteJson(out / "report.json", report);
-    WriteSamplesCsv(out / "samples.csv", *sampler, *all);
+    out->WriteJson("report.json", report);
+    WriteSamplesCsv(*out, *sampler, *all);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const SimOptions& sim = sampler->nominal().simulation;
     // Timing lives apart from report.json, which must not depend on how the run was spread.
-    WriteJson(out / "run.json",
+    out->WriteJson("run.json",
               {{"samples", n},
                {"ranks", world->size()},
                {"threads_per_rank", threads},
@@ -217,11 +224,12 @@ int RunMontecarlo(const MontecarloArgs& a) {
                {"flight_duration_s", sim.t_end - sim.t_start},
                {"dt_s", sim.dt}});
     if (!a.no_plots) {
-      RunPlotScript("robustness_histograms.py", {out.string()});
-      RunPlotScript("robustness_sensitivity.py", {out.string()});
+      RunPlotScript(*out, "robustness_histograms.py", {"{in}", "{out}"}, {"histograms.png"});
+      RunPlotScript(*out, "robustness_sensitivity.py", {"{in}", "{out}"}, {"sensitivity.png"});
     }
+    out->Finish();
     PrintSummary(report, summary, wall_s);
-    std::cout << "wrote " << (out / "report.json").string() << ", samples.csv, run.json"
+    std::cout << "wrote " << (*out / "report.json").string() << ", samples.csv, run.json"
               << (a.no_plots ? "" : ", histograms.png, sensitivity.png") << '\n';
   } catch (const std::exception& e) {
     std::cerr << "ftquad montecarlo: " << e.what() << '\n';
@@ -249,6 +257,7 @@ void AddMontecarloCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--replay", args->replay,
                   "Replay sample I alone and write its summary.json and trajectory.csv");
   cmd->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
+  AddForceFlag(cmd, args->force);
   cmd->callback([args, &run] { run = [args] { return RunMontecarlo(*args); }; });
 }
 

@@ -2,57 +2,71 @@
 
 #include "ftq/format.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
 
+extern char** environ;
+
 namespace ftq::cli {
 
-void EnsureDir(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create directory " + dir.string() + ": " + ec.message());
+namespace {
+std::vector<std::string>& CommandLineStore() {
+  static std::vector<std::string> argv;
+  return argv;
+}
+}  // namespace
+
+void SetCommandLine(int argc, char** argv) { CommandLineStore().assign(argv, argv + argc); }
+const std::vector<std::string>& CommandLine() { return CommandLineStore(); }
+
+std::unique_ptr<OutputDir> OpenOutputDir(const std::string& dir, bool force,
+                                         std::vector<std::string> outputs, bool resume,
+                                         bool can_resume) {
+  OutputDir::Options o;
+  if (can_resume) o.force_flag = "--resume to continue that run, --force";
+  o.force = force;
+  o.resume = resume;
+  o.outputs = std::move(outputs);
+  return std::make_unique<OutputDir>(dir, CommandLine(), std::move(o));
 }
 
-void WriteText(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << text;
-    if (!out) throw std::runtime_error("error writing " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-void WriteJson(const std::filesystem::path& path, const nlohmann::json& j) {
-  WriteText(path, j.dump(2) + "\n");
+void AddForceFlag(CLI::App* cmd, bool& force) {
+  cmd->add_flag("--force", force,
+                "Reuse an --out that holds an earlier run's files: they are removed first");
 }
 
 std::string FormatDouble(double x) { return FormatRoundTrip(x); }
 
-CsvWriter::CsvWriter(const std::filesystem::path& path, const std::string& header)
-    : out_(path), path_(path) {
-  if (!out_) throw std::runtime_error("cannot write " + path.string());
-  out_ << header << '\n';
+CsvWriter::CsvWriter(OutputDir& dir, const std::string& name, const std::string& header)
+    : dir_(dir), file_(dir.Create(name)) {
+  file_.Line(header);
 }
 
 void CsvWriter::Row(const double* values, int n) {
-  std::string line;
+  line_.clear();
   for (int i = 0; i < n; ++i) {
-    if (i) line += ',';
-    line += FormatDouble(values[i]);
+    if (i) line_ += ',';
+    line_ += FormatDouble(values[i]);
   }
-  out_ << line << '\n';
+  file_.Line(line_);
 }
 
 void CsvWriter::Row(const std::vector<std::string>& cells) {
-  for (size_t i = 0; i < cells.size(); ++i) out_ << (i ? "," : "") << cells[i];
-  out_ << '\n';
+  line_.clear();
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i) line_ += ',';
+    line_ += cells[i];
+  }
+  file_.Line(line_);
 }
 
 std::filesystem::path PlotDir() {
@@ -60,16 +74,66 @@ std::filesystem::path PlotDir() {
   return FTQ_SOURCE_PLOT_DIR;
 }
 
-bool RunPlotScript(const std::string& script, const std::vector<std::string>& args) {
+namespace {
+
+/// Runs argv (no shell: paths with quotes or spaces pass as they are); the exit status, or -1.
+int Spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool IsPng(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  char sig[8] = {};
+  return in.read(sig, 8) && std::string(sig, 8) == "\x89PNG\r\n\x1a\n";
+}
+
+}  // namespace
+
+bool RunPlotScript(OutputDir& dir, const std::string& script, const std::vector<std::string>& args,
+                   const std::vector<std::string>& figures) {
   // Debian's interpreter, not the first python3 on PATH (which may lack matplotlib).
   const char* python = std::getenv("FTQ_PYTHON");
-  std::string cmd = std::string(python ? python : "/usr/bin/python3") + " '" +
-                    (PlotDir() / script).string() + "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::cerr << "warning: figure script " << script << " failed (exit " << rc
-              << "); JSON and CSV outputs are complete\n";
+  // A name ending in .tmp: a killed run's staging directory is cleared by the next --force.
+  const std::filesystem::path staging = dir / ".figures.tmp";
+  std::error_code ec;
+  std::filesystem::remove_all(staging, ec);
+  std::filesystem::create_directory(staging, ec);
+  if (ec) throw OutputError(staging, "cannot create directory (" + ec.message() + ")");
+  std::vector<std::string> cmd{python ? python : "/usr/bin/python3", (PlotDir() / script).string()};
+  for (std::string a : args) {
+    if (a == "{in}") a = dir.path().string();
+    if (a.rfind("{out}", 0) == 0) a = (staging / a.substr(std::min<size_t>(a.size(), 6))).string();
+    cmd.push_back(a);
+  }
+  const int rc = Spawn(cmd);
+  std::string missing;
+  if (rc == 0) {
+    for (const std::string& f : figures) {
+      if (!IsPng(staging / f)) missing += (missing.empty() ? "" : ", ") + f;
+    }
+  }
+  if (rc == 0 && missing.empty()) {
+    for (const std::string& f : figures) {
+      const std::filesystem::path to = dir / f;
+      std::filesystem::rename(staging / f, to, ec);
+      if (ec) throw OutputError(to, "cannot install figure (" + ec.message() + ")");
+      dir.RecordExisting(f);
+    }
+  }
+  std::filesystem::remove_all(staging, ec);
+  if (rc != 0 || !missing.empty()) {
+    std::cerr << "warning: figure script " << script
+              << (rc != 0 ? " failed (exit " + std::to_string(rc) + ")" : " did not write " + missing)
+              << "; JSON and CSV outputs are complete\n";
     return false;
   }
   return true;

@@ -1,15 +1,18 @@
-// Output helpers shared by every ftquad command: directories, JSON, CSV, number formatting, and
-// the progress line on stderr.
+// Output helpers shared by every ftquad command: the output directory (ftq::OutputDir), CSV,
+// figures, number formatting, and the progress line on stderr.
 #pragma once
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+
+#include "ftq/output_files.h"
 
 namespace ftq::cli {
 
@@ -18,33 +21,46 @@ inline constexpr int kExitOk = 0;         ///< the run completed (a diverged veh
 inline constexpr int kExitFailure = 1;    ///< the run could not complete (I/O error, ...)
 inline constexpr int kExitBadInput = 2;   ///< bad input: the message is on stderr
 
-/// Creates the directory (and parents); throws std::runtime_error with the path on failure.
-void EnsureDir(const std::filesystem::path& dir);
+/// This process's command line as typed (main records it), for the manifest of every run.
+void SetCommandLine(int argc, char** argv);
+const std::vector<std::string>& CommandLine();
 
-/// Writes `j` pretty-printed, replacing the file atomically (write to .tmp, then rename).
-void WriteJson(const std::filesystem::path& path, const nlohmann::json& j);
-void WriteText(const std::filesystem::path& path, const std::string& text);
+/// The output directory of a command (ftq::OutputDir: locked, checked for another run's files,
+/// manifest written last). `outputs` are the names the command may write, removed by --force.
+/// `resume` (tune --resume) accepts the files of the run being continued.
+std::unique_ptr<OutputDir> OpenOutputDir(const std::string& dir, bool force,
+                                         std::vector<std::string> outputs, bool resume = false,
+                                         bool can_resume = false);
+
+/// Adds --force ("replace the files of an earlier run in --out") to a command.
+void AddForceFlag(CLI::App* cmd, bool& force);
 
 /// Shortest representation that reads back to the same double ("0.1", "1e-12").
 std::string FormatDouble(double x);
 
-/// CSV file with a header; rows of doubles or preformatted cells.
+/// A CSV output with a header: rows of doubles or preformatted cells, every write checked, the file
+/// installed under its name only by Commit() (which records it in the directory's manifest).
 class CsvWriter {
  public:
-  CsvWriter(const std::filesystem::path& path, const std::string& header);
+  CsvWriter(OutputDir& dir, const std::string& name, const std::string& header);
   void Row(const double* values, int n);
   void Row(const std::vector<std::string>& cells);
-  void Flush() { out_.flush(); }
+  void Commit() { dir_.Record(file_.Commit()); }
 
  private:
-  std::ofstream out_;
-  std::filesystem::path path_;
+  OutputDir& dir_;
+  AtomicFile file_;
+  std::string line_;
 };
 
-/// Runs the plotting script with Debian's python3 (which has python3-matplotlib), passing args.
-/// Returns false (after a warning on stderr) when python3 or matplotlib is missing: figures are an
-/// extra, the JSON/CSV outputs are already written.
-bool RunPlotScript(const std::string& script, const std::vector<std::string>& args);
+/// Runs a plotting script with Debian's python3 (which has python3-matplotlib) and installs the
+/// figures it makes. In `args`, "{in}" stands for the output directory (where the script reads
+/// report.json, samples.csv, ...) and "{out}" for a private staging directory where it must write
+/// `figures`; each figure is then checked (a PNG signature) and renamed into the output directory
+/// and recorded. Returns false (after a warning on stderr) when python3 or matplotlib is missing
+/// or a figure is absent: figures are an extra, the JSON/CSV outputs are already written.
+bool RunPlotScript(OutputDir& dir, const std::string& script, const std::vector<std::string>& args,
+                   const std::vector<std::string>& figures);
 
 /// Directory holding the plotting scripts (FTQ_PLOT_DIR, else the source tree path baked in).
 std::filesystem::path PlotDir();

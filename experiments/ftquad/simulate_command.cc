@@ -14,6 +14,7 @@ struct SimulateArgs {
   std::string scenario;
   std::string out;
   std::vector<std::string> overrides;
+  bool force = false;
 };
 
 int RunSimulate(const SimulateArgs& a) {
@@ -25,7 +26,8 @@ int RunSimulate(const SimulateArgs& a) {
     return kExitBadInput;
   }
   try {
-    EnsureDir(a.out);
+    const auto out = OpenOutputDir(a.out, a.force, {"summary.json", "trajectory.csv"});
+    out->RecordInput(a.scenario);
     const BatchResult res = SimulateBatch(ProblemFromScenario(s, /*record=*/true));
     const InstanceResult& r = res.instances[0];
     nlohmann::json summary;
@@ -37,10 +39,11 @@ int RunSimulate(const SimulateArgs& a) {
     summary["metrics"] = MetricsToJson(r.metrics);
     summary["final_state"] = r.final_state;
     summary["scenario"] = ScenarioToJson(s);
-    WriteJson(std::filesystem::path(a.out) / "summary.json", summary);
-    CsvWriter csv(std::filesystem::path(a.out) / "trajectory.csv", kRecordHeader);
+    out->WriteJson("summary.json", summary);
+    CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
     for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
-    csv.Flush();
+    csv.Commit();
+    out->Finish();
     std::cout << "status " << summary["status"].get<std::string>();
     if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, s.simulation);
     std::cout << "\nrms position error " << r.metrics.rms_position << " m, max "
@@ -61,6 +64,7 @@ void AddSimulateCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--scenario", args->scenario, "Scenario file (YAML); default: built-in paper scenario");
   cmd->add_option("--out", args->out, "Output directory")->required();
   cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
+  AddForceFlag(cmd, args->force);
   cmd->callback([args, &run] { run = [args] { return RunSimulate(*args); }; });
 }
 

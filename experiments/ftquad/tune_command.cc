@@ -27,6 +27,7 @@ struct TuneArgs {
   std::string out;
   bool resume = false;
   int threads = 0;
+  bool force = false;
   std::vector<std::string> overrides;
   std::vector<std::string> tuning_overrides;
 };
@@ -161,13 +162,19 @@ int RunTune(const TuneArgs& a) {
     std::cerr << "ftquad tune: " << e.what() << '\n';
     return kExitBadInput;
   }
-  const std::filesystem::path out(a.out);
+  std::unique_ptr<OutputDir> dir;
   tuning::TuneResult result;
   std::unique_ptr<Progress> progress;
   try {
-    EnsureDir(out);
+    // The lock is held for the whole run: a second tune on this --out would corrupt the journal.
+    dir = OpenOutputDir(a.out, a.force,
+                        {"history.csv", "residuals.bin", "tuning_setup.json", "best.yaml",
+                         "report.json", "convergence.png"},
+                        a.resume, /*can_resume=*/true);
+    dir->RecordInput(a.scenario);
+    dir->RecordInput(a.tuning);
     tuning::TuneOptions options;
-    options.out_dir = out;
+    options.out_dir = dir->path();
     options.resume = a.resume;
     options.threads = a.threads;
     options.interrupt = &g_interrupt;
@@ -201,13 +208,19 @@ int RunTune(const TuneArgs& a) {
     Scenario tuned = base;
     tuned.gains = result.best_gains;
     tuned.name = base.name + "-tuned";
-    WriteText(out / "best.yaml",
+    dir->Write("best.yaml",
               "# " + std::string(result.interrupted ? "best so far (interrupted)" : "tuned") +
                   " by ftquad tune --tuning " + a.tuning + ": cost " + FormatDouble(result.best.result.cost) +
                   " (start " + FormatDouble(result.initial.result.cost) + ")\n" + ScenarioToYaml(tuned));
-    WriteJson(out / "report.json", Report(a, base, spec, result));
-    RunPlotScript("tuning_convergence.py",
-                  {(out / "history.csv").string(), (out / "convergence.png").string()});
+    dir->WriteJson("report.json", Report(a, base, spec, result));
+    for (const char* journal : {"history.csv", "residuals.bin", "tuning_setup.json"}) {
+      if (std::filesystem::exists(*dir / journal)) dir->RecordExisting(journal);
+    }
+    RunPlotScript(*dir, "tuning_convergence.py",
+                  {(*dir / "history.csv").string(), "{out}/convergence.png"}, {"convergence.png"});
+    if (a.resume) dir->Note("resumed", true);
+    if (result.interrupted) dir->Note("interrupted", true);
+    dir->Finish();
   } catch (const std::exception& e) {
     std::cerr << "ftquad tune: " << e.what() << '\n';
     return kExitFailure;
@@ -241,7 +254,9 @@ void AddTuneCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
   cmd->add_option("--tuning-set", args->tuning_overrides,
                   "Override a tuning-file key: key.path=value (repeatable)");
-  cmd->add_option("--threads", args->threads, "Simulation threads (0 = all cores)");
+  cmd->add_option("--threads", args->threads, "Simulation threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+  AddForceFlag(cmd, args->force);
   cmd->callback([args, &run] { run = [args] { return RunTune(*args); }; });
 }
 

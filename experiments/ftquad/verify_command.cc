@@ -42,6 +42,7 @@ struct VerifyArgs {
   std::optional<std::string> mode;
   std::optional<double> position_tol, attitude_tol, confidence;
   bool no_plots = false;
+  bool force = false;
 };
 
 /// Command-line flags on top of the options file, as --option assignments (one rule set).
@@ -65,13 +66,13 @@ std::vector<std::string> FlagOverrides(const VerifyArgs& a) {
 
 std::string Cell(double x) { return FormatDouble(x); }
 
-void WriteSamplesCsv(const std::filesystem::path& path, const std::vector<SampleOutcome>& outs) {
+void WriteSamplesCsv(OutputDir& out, const std::vector<SampleOutcome>& outs) {
   std::string header = "index,shell";
   for (const char* n : verify::kOffsetNames) header += std::string(",") + n;
   header +=
       ",initial_position_error,status,position_settled,position_settling_time,attitude_settled,"
       "attitude_settling_time,verdict,score,diverged_at,cause";
-  CsvWriter csv(path, header);
+  CsvWriter csv(out, "samples.csv", header);
   for (const SampleOutcome& o : outs) {
     std::vector<std::string> c{std::to_string(o.index), o.shell >= 0 ? std::to_string(o.shell) : ""};
     for (double d : o.offsets) c.push_back(Cell(d));
@@ -88,7 +89,7 @@ void WriteSamplesCsv(const std::filesystem::path& path, const std::vector<Sample
     c.push_back(div ? CauseName(o.cause) : "");
     csv.Row(c);
   }
-  csv.Flush();
+  csv.Commit();
 }
 
 double Seconds(std::chrono::steady_clock::time_point since) {
@@ -96,7 +97,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }
 
 /// --replay I: sample I alone with its trajectory recorded.
-int RunReplay(const VerifyProblem& p, long long index, const std::filesystem::path& out) {
+int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
   const verify::OffsetVector d =
       verify::SampleOffsets(p.options.sampling, static_cast<std::uint64_t>(p.options.seed),
                             static_cast<std::uint64_t>(index));
@@ -105,15 +106,15 @@ int RunReplay(const VerifyProblem& p, long long index, const std::filesystem::pa
   pb.record = {0};
   const BatchResult res = SimulateBatch(pb, BatchOptions{p.options.threads});
   const SampleOutcome o = verify::Classify(p, res.instances[0], d, index, stream);
-  EnsureDir(out);
   nlohmann::json j = verify::OutcomeToJson(p, o);
   j["T_max"] = {{"position", p.bounds.position.T_max}, {"attitude", p.bounds.attitude.T_max}};
   j["metrics"] = MetricsToJson(res.instances[0].metrics);
-  WriteJson(out / "sample.json", j);
-  CsvWriter csv(out / "trajectory.csv", kRecordHeader);
+  out.WriteJson("sample.json", j);
+  CsvWriter csv(out, "trajectory.csv", kRecordHeader);
   for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
-  csv.Flush();
-  WriteText(out / "scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, d)));
+  csv.Commit();
+  out.Write("scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, d)));
+  out.Finish();
   std::cout << "sample " << index << ": " << verify::StatusName(o.status) << ", verdict "
             << verify::VerdictName(o.verdict) << "\nwrote " << (out / "sample.json").string() << ", "
             << (out / "trajectory.csv").string() << " and " << (out / "scenario.yaml").string() << "\n";
@@ -177,19 +178,26 @@ int RunVerify(const VerifyArgs& a) {
     return kExitBadInput;
   }
   try {
-    const std::filesystem::path out(a.out);
     if (a.replay) {
       if (!root) return kExitOk;  // a replay is one simulation: rank 0 alone
       if (*a.replay < 0) {
         std::cerr << "ftquad verify: --replay " << *a.replay << " is not a sample index\n";
         return kExitBadInput;
       }
-      return RunReplay(p, *a.replay, out);
+      const auto out = OpenOutputDir(a.out, a.force, {"sample.json", "trajectory.csv", "scenario.yaml"});
+      out->RecordInput(a.scenario);
+      out->RecordInput(a.config);
+      return RunReplay(p, *a.replay, *out);
     }
+    std::unique_ptr<OutputDir> out;
     int ready = kExitOk;
     if (root) {
       try {
-        EnsureDir(out);
+        out = OpenOutputDir(a.out, a.force,
+                            {"report.json", "run.json", "samples.csv", "worst_scenario.yaml",
+                             "settling_vs_initial_error.png", "settling_hist.png"});
+        out->RecordInput(a.scenario);
+        out->RecordInput(a.config);
       } catch (const std::exception& e) {
         std::cerr << "ftquad verify: " << e.what() << '\n';
         ready = kExitFailure;
@@ -239,23 +247,24 @@ int RunVerify(const VerifyArgs& a) {
     timing.lyapunov_s = Seconds(t0);
 
     nlohmann::json report = verify::ReportToJson(p, outcomes, summary, &fals, &lyap);
-    WriteJson(out / "report.json", report);
-    WriteJson(out / "run.json", verify::TimingToJson(timing));
-    WriteSamplesCsv(out / "samples.csv", outcomes);
+    out->WriteJson("report.json", report);
+    out->WriteJson("run.json", verify::TimingToJson(timing));
+    WriteSamplesCsv(*out, outcomes);
     // The worst case found (falsification if it beat the Monte Carlo) as a plain scenario.
     const bool fals_wins = fals.best_run >= 0 && summary.worst >= 0 &&
                            fals.runs[fals.best_run].best.score > outcomes[summary.worst].score;
     if (summary.worst >= 0) {
       const verify::OffsetVector& worst =
           fals_wins ? fals.runs[fals.best_run].best.offsets : outcomes[summary.worst].offsets;
-      WriteText(out / "worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, worst)));
+      out->Write("worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, worst)));
     }
     PrintSummary(p, summary, summary.worst >= 0 ? outcomes[summary.worst].score : 0.0, fals, timing);
     if (!a.no_plots) {
-      RunPlotScript("verify_settling.py", {out.string()});
-      RunPlotScript("verify_hist.py", {out.string()});
+      RunPlotScript(*out, "verify_settling.py", {"{in}", "{out}"}, {"settling_vs_initial_error.png"});
+      RunPlotScript(*out, "verify_hist.py", {"{in}", "{out}"}, {"settling_hist.png"});
     }
-    std::cout << "wrote " << (out / "report.json").string() << ", samples.csv, worst_scenario.yaml"
+    out->Finish();
+    std::cout << "wrote " << (*out / "report.json").string() << ", samples.csv, worst_scenario.yaml"
               << (a.no_plots ? "" : ", settling_vs_initial_error.png, settling_hist.png") << "\n";
   } catch (const std::exception& e) {
     std::cerr << "ftquad verify: " << e.what() << '\n';
@@ -287,6 +296,7 @@ void AddVerifyCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--option", a->options, "Override a verify option: key.path=value (repeatable)");
   cmd->add_option("--replay", a->replay, "Simulate sample I alone, with its trajectory recorded");
   cmd->add_flag("--no-plots", a->no_plots, "Skip the figures");
+  AddForceFlag(cmd, a->force);
   cmd->callback([a, &run] { run = [a] { return RunVerify(*a); }; });
 }
 

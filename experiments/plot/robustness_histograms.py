@@ -3,7 +3,7 @@
 
 One panel per headline metric over the completed samples, with p50 and p95 marked and the success
 bound (if the study sets one for that metric) drawn in red; a last panel shows when and why the
-diverged samples diverged. Usage: robustness_histograms.py DIR
+diverged samples diverged. Usage: robustness_histograms.py DIR [FIGURE_DIR]
 """
 import csv
 import json
@@ -26,7 +26,7 @@ PANELS = [
 ]
 
 
-def main(out_dir):
+def main(out_dir, fig_dir=None):
     report = json.load(open(os.path.join(out_dir, "report.json")))
     rows = list(csv.DictReader(open(os.path.join(out_dir, "samples.csv"))))
     ok = [r for r in rows if r["status"] == "ok"]
@@ -63,8 +63,8 @@ def main(out_dir):
         f"{100 * report['success_rate']:.1f} % (95 % CI {100 * lo:.1f}-{100 * hi:.1f} %), "
         f"{c['diverged']} diverged")
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "histograms.png"), dpi=110)
+    fig.savefig(os.path.join(fig_dir or out_dir, "histograms.png"), dpi=110)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)

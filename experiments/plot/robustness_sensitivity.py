@@ -4,7 +4,7 @@
 A heat map of Spearman's rank correlation between every uncertain parameter (columns) and every
 metric plus the failure indicator (rows); blank cells have no correlation (a constant column or
 metric). Values beyond 3 null standard deviations (1/sqrt(n-1)) are bold; smaller ones appear by
-chance. Usage: robustness_sensitivity.py DIR
+chance. Usage: robustness_sensitivity.py DIR [FIGURE_DIR]
 """
 import json
 import math
@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main(out_dir):
+def main(out_dir, fig_dir=None):
     report = json.load(open(os.path.join(out_dir, "report.json")))
     sens = report["sensitivity"]
     params = sens["parameters"]
@@ -26,7 +26,7 @@ def main(out_dir):
         fig, ax = plt.subplots(figsize=(6, 2))
         ax.text(0.5, 0.5, "no uncertain parameter", ha="center", va="center")
         ax.axis("off")
-        fig.savefig(os.path.join(out_dir, "sensitivity.png"), dpi=110)
+        fig.savefig(os.path.join(fig_dir or out_dir, "sensitivity.png"), dpi=110)
         return
     grid = [[sens["rho"][m][p] for p in params] for m in rows]
     values = [[math.nan if v is None else v for v in row] for row in grid]
@@ -46,8 +46,8 @@ def main(out_dir):
     ax.set_title(f"{report['study']['name']}: sensitivity of each metric to each parameter "
                  f"({report['counts']['completed']} completed samples)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "sensitivity.png"), dpi=110)
+    fig.savefig(os.path.join(fig_dir or out_dir, "sensitivity.png"), dpi=110)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)

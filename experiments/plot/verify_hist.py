@@ -5,7 +5,7 @@ DIR/settling_hist.png.
 One panel per subsystem over the samples whose subsystem settled, with p50, p95 and p99 marked;
 T_max is drawn when it lies within reach of the horizon, otherwise named in the title (a bound of
 thousands of seconds against times of seconds is the finding itself). The counts of samples that
-did not settle or diverged are given in the legend. Usage: verify_hist.py DIR
+did not settle or diverged are given in the legend. Usage: verify_hist.py DIR [FIGURE_DIR] (the figure goes to FIGURE_DIR when given)
 """
 import csv
 import json
@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def main(out_dir):
+def main(out_dir, fig_dir=None):
     report = json.load(open(os.path.join(out_dir, "report.json")))
     rows = list(csv.DictReader(open(os.path.join(out_dir, "samples.csv"))))
     horizon = report["horizon"]
@@ -50,10 +50,10 @@ def main(out_dir):
         ax.legend(fontsize=8)
         ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "settling_hist.png"), dpi=120)
+    fig.savefig(os.path.join(fig_dir or out_dir, "settling_hist.png"), dpi=120)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit("usage: verify_hist.py DIR")
-    main(sys.argv[1])
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: verify_hist.py DIR [FIGURE_DIR]")
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)

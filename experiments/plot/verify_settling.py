@@ -8,7 +8,7 @@ the measured times (seconds) fit in one picture. Samples that did not settle wit
 drawn at the horizon (triangles), diverged samples at their divergence time (crosses), t_s = 0 at
 the resolution dt. In shell mode the per-shell maximum of the settled times is joined by a line: the
 fixed-time claim says that this line stays below T_max however large the initial error.
-Usage: verify_settling.py DIR
+Usage: verify_settling.py DIR [FIGURE_DIR] (the figure goes to FIGURE_DIR when given)
 """
 import csv
 import json
@@ -28,7 +28,7 @@ def load(out_dir):
     return report, rows
 
 
-def main(out_dir):
+def main(out_dir, fig_dir=None):
     report, rows = load(out_dir)
     horizon = report["horizon"]
     dt = report["resolution"]
@@ -81,10 +81,10 @@ def main(out_dir):
     fig.suptitle(f"{name}: {report['samples']} samples, mu = {report['scenario']['gains']['mu']:.4g}, "
                  f"nu = {report['scenario']['gains']['nu']:.4g}")
     fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, "settling_vs_initial_error.png"), dpi=120)
+    fig.savefig(os.path.join(fig_dir or out_dir, "settling_vs_initial_error.png"), dpi=120)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit("usage: verify_settling.py DIR")
-    main(sys.argv[1])
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: verify_settling.py DIR [FIGURE_DIR]")
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)

@@ -8,6 +8,7 @@ add_executable(core_tests
   fixed_time_bound_test.cc
   fast_math_test.cc
   counter_rng_test.cc
+  output_files_test.cc
 )
 target_link_libraries(core_tests PRIVATE ftq::core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE FTQ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/experiments/scenarios"

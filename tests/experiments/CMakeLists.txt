@@ -13,3 +13,9 @@ if(FTQ_WITH_MPI AND TARGET ftq::verify)
   set_tests_properties(cli.verify.MpirunTwoRanksWriteTheBytesOfOneProcess PROPERTIES
                        SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
 endif()
+
+# Outputs: manifest, reuse, full disk (a real tmpfs when mounting is permitted), kill -9, the lock.
+add_test(NAME cli.outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_cli_test.sh $<TARGET_FILE:ftquad>
+                 ${CMAKE_CURRENT_BINARY_DIR}/outputs_cli)
+set_tests_properties(cli.outputs PROPERTIES TIMEOUT 300)

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -72,16 +73,14 @@ Journal::Journal(const std::filesystem::path& dir, const std::vector<std::string
   if (resume && exists) {
     ReadHistory();
     ReadResiduals();
-    out_.open(path_, std::ios::app);
+    out_ = std::make_unique<AppendFile>(path_, /*truncate=*/false);
   } else {
-    out_.open(path_, std::ios::trunc);
-    out_ << Header() << '\n';
-    out_.flush();
+    out_ = std::make_unique<AppendFile>(path_, /*truncate=*/true);
+    out_->Line(Header());
+    out_->Flush();
     std::filesystem::remove(residual_path_);
   }
-  if (!out_) throw std::runtime_error("cannot write " + path_.string());
-  residual_out_.open(residual_path_, std::ios::app | std::ios::binary);
-  if (!residual_out_) throw std::runtime_error("cannot write " + residual_path_.string());
+  residual_out_ = std::make_unique<AppendFile>(residual_path_, /*truncate=*/false);
 }
 
 void Journal::ReadHistory() {
@@ -160,14 +159,29 @@ void Journal::ReadHistory() {
 void Journal::ReadResiduals() {
   std::ifstream in(residual_path_, std::ios::binary);
   if (!in) return;
+  const std::uintmax_t size = std::filesystem::file_size(residual_path_);
   std::streamoff good = 0;
+  // A length is trusted only when the file holds that many bytes after it (a record cut short by a
+  // kill is the last one and is dropped below); a length beyond that inside the file is corruption.
+  auto check = [&](std::uint64_t n, std::uint64_t limit, std::uint64_t width, const char* what) {
+    const auto at = static_cast<std::uint64_t>(in.tellg());
+    if (n > limit) {
+      throw std::runtime_error(residual_path_.string() + ": corrupt record at byte " +
+                               std::to_string(good) + " (" + what + " " + std::to_string(n) +
+                               " exceeds " + std::to_string(limit) + "); remove the file to resume " +
+                               "without the stored residuals");
+    }
+    return at + n * width <= size;  // n * width cannot overflow below the limits
+  };
   for (;;) {
     std::uint32_t key_len = 0;
     std::uint64_t count = 0;
     if (!in.read(reinterpret_cast<char*>(&key_len), sizeof key_len)) break;
+    if (!check(key_len, kMaxResidualKey, 1, "key length")) break;
     std::string key(key_len, '\0');
     if (!in.read(key.data(), key_len)) break;
     if (!in.read(reinterpret_cast<char*>(&count), sizeof count)) break;
+    if (!check(count, kMaxResiduals, sizeof(double), "residual count")) break;
     std::vector<double> r(count);
     if (!in.read(reinterpret_cast<char*>(r.data()), static_cast<std::streamsize>(count * sizeof(double)))) break;
     residuals_[key] = std::move(r);
@@ -199,9 +213,8 @@ const JournalEntry& Journal::Append(JournalEntry e) {
     line += ',';
     line += RoundTrip(m);
   }
-  out_ << line << '\n';
-  out_.flush();
-  if (!out_) throw std::runtime_error("error writing " + path_.string());
+  out_->Line(line);
+  out_->Flush();
   index_.emplace(e.key, entries_.size());
   entries_.push_back(std::move(e));
   return entries_.back();
@@ -215,12 +228,11 @@ const std::vector<double>* Journal::FindResiduals(const std::string& key) const 
 void Journal::AppendResiduals(const std::string& key, const std::vector<double>& r) {
   const std::uint32_t key_len = static_cast<std::uint32_t>(key.size());
   const std::uint64_t count = r.size();
-  residual_out_.write(reinterpret_cast<const char*>(&key_len), sizeof key_len);
-  residual_out_.write(key.data(), key_len);
-  residual_out_.write(reinterpret_cast<const char*>(&count), sizeof count);
-  residual_out_.write(reinterpret_cast<const char*>(r.data()), static_cast<std::streamsize>(count * sizeof(double)));
-  residual_out_.flush();
-  if (!residual_out_) throw std::runtime_error("error writing " + residual_path_.string());
+  residual_out_->Write({reinterpret_cast<const char*>(&key_len), sizeof key_len});
+  residual_out_->Write(key);
+  residual_out_->Write({reinterpret_cast<const char*>(&count), sizeof count});
+  residual_out_->Write({reinterpret_cast<const char*>(r.data()), count * sizeof(double)});
+  residual_out_->Flush();
   residuals_[key] = r;
 }
 

@@ -1,5 +1,7 @@
 #include "ftq/tuning/tuner.h"
 
+#include "ftq/output_files.h"
+
 #include <nlopt.h>
 
 #include <chrono>
@@ -69,13 +71,7 @@ void CheckSetup(const std::filesystem::path& dir, const nlohmann::json& setup, b
     }
     return;
   }
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << setup.dump(2) << '\n';
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  WriteFileAtomically(path, setup.dump(2) + "\n");
 }
 
 struct Point {

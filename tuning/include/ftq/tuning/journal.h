@@ -8,16 +8,19 @@
 // one column per free parameter (by name), then mean_<metric> for every metric of MetricTable.
 //
 // The refinement also needs the residual vector of a point; those go to DIR/residuals.bin
-// (records: u32 key length, key bytes, u64 count, count doubles), read back the same way.
+// (records: u32 key length, key bytes, u64 count, count doubles), read back the same way. A record
+// whose sizes exceed what the file holds, or kMaxResidualKey / kMaxResiduals, is corrupt: the resume
+// stops with the offset rather than allocate what a damaged length asks for.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "ftq/output_files.h"
 #include "ftq/tuning/cost.h"
 
 namespace ftq::tuning {
@@ -33,6 +36,11 @@ struct JournalEntry {
   CandidateResult result;    ///< without residuals and message
   std::string key;           ///< the parameter cells joined by ','
 };
+
+/// Bounds on a residuals.bin record (far above any real one: a key is the parameter cells of at most
+/// a few dozen parameters; residuals are samples x instances x 6).
+inline constexpr std::uint32_t kMaxResidualKey = 1u << 16;
+inline constexpr std::uint64_t kMaxResiduals = 1ull << 28;
 
 class Journal {
  public:
@@ -66,7 +74,7 @@ class Journal {
   std::vector<JournalEntry> entries_;
   std::unordered_map<std::string, size_t> index_;
   std::unordered_map<std::string, std::vector<double>> residuals_;
-  std::ofstream out_, residual_out_;
+  std::unique_ptr<AppendFile> out_, residual_out_;  ///< every write checked (OutputError)
   double elapsed_offset_ = 0;
 };
 

@@ -1,0 +1,367 @@
+#include "ftq/output_files.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <set>
+
+namespace ftq {
+namespace {
+
+std::string Errno(int err) { return std::strerror(err); }
+
+std::filesystem::path TempName(const std::filesystem::path& path) { return path.string() + ".tmp"; }
+
+constexpr std::array<std::uint32_t, 64> kK = {
+    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
+    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
+    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
+    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+
+std::uint32_t Rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+
+/// write(2) until every byte is taken; EINTR retried, anything else is the caller's error.
+int WriteAll(int fd, const char* p, size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    p += w;
+    n -= static_cast<size_t>(w);
+  }
+  return 0;
+}
+
+}  // namespace
+
+// ---- Sha256 ---------------------------------------------------------------------------------
+
+Sha256::Sha256()
+    : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab,
+         0x5be0cd19} {}
+
+void Sha256::Block(const unsigned char* p) {
+  std::uint32_t w[64];
+  for (int i = 0; i < 16; ++i) {
+    w[i] = (std::uint32_t(p[4 * i]) << 24) | (std::uint32_t(p[4 * i + 1]) << 16) |
+           (std::uint32_t(p[4 * i + 2]) << 8) | std::uint32_t(p[4 * i + 3]);
+  }
+  for (int i = 16; i < 64; ++i) {
+    const std::uint32_t s0 = Rotr(w[i - 15], 7) ^ Rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
+    const std::uint32_t s1 = Rotr(w[i - 2], 17) ^ Rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
+    w[i] = w[i - 16] + s0 + w[i - 7] + s1;
+  }
+  std::uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6], h = h_[7];
+  for (int i = 0; i < 64; ++i) {
+    const std::uint32_t t1 = h + (Rotr(e, 6) ^ Rotr(e, 11) ^ Rotr(e, 25)) + ((e & f) ^ (~e & g)) + kK[i] + w[i];
+    const std::uint32_t t2 = (Rotr(a, 2) ^ Rotr(a, 13) ^ Rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+    h = g;
+    g = f;
+    f = e;
+    e = d + t1;
+    d = c;
+    c = b;
+    b = a;
+    a = t1 + t2;
+  }
+  h_[0] += a, h_[1] += b, h_[2] += c, h_[3] += d, h_[4] += e, h_[5] += f, h_[6] += g, h_[7] += h;
+}
+
+void Sha256::Update(std::string_view bytes) {
+  length_ += bytes.size();
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
+  size_t n = bytes.size();
+  while (n > 0) {
+    const size_t take = std::min(n, sizeof buf_ - fill_);
+    std::memcpy(buf_ + fill_, p, take);
+    fill_ += take, p += take, n -= take;
+    if (fill_ == sizeof buf_) {
+      Block(buf_);
+      fill_ = 0;
+    }
+  }
+}
+
+std::string Sha256::HexDigest() {
+  const std::uint64_t bits = length_ * 8;
+  const unsigned char pad = 0x80;
+  Update(std::string_view(reinterpret_cast<const char*>(&pad), 1));
+  const unsigned char zero = 0;
+  while (fill_ != 56) Update(std::string_view(reinterpret_cast<const char*>(&zero), 1));
+  unsigned char len[8];
+  for (int i = 0; i < 8; ++i) len[i] = static_cast<unsigned char>(bits >> (56 - 8 * i));
+  Update(std::string_view(reinterpret_cast<const char*>(len), 8));
+  static const char* kHex = "0123456789abcdef";
+  std::string out;
+  for (std::uint32_t v : h_) {
+    for (int s = 28; s >= 0; s -= 4) out += kHex[(v >> s) & 0xf];
+  }
+  return out;
+}
+
+FileRecord HashFile(const std::filesystem::path& file, std::string recorded_as) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw OutputError(file, "cannot read (" + Errno(errno) + ")");
+  Sha256 h;
+  FileRecord r;
+  r.path = std::move(recorded_as);
+  std::string chunk(1 << 16, '\0');
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = static_cast<size_t>(in.gcount());
+    h.Update(std::string_view(chunk.data(), got));
+    r.bytes += got;
+  }
+  if (in.bad()) throw OutputError(file, "read error");
+  r.sha256 = h.HexDigest();
+  return r;
+}
+
+// ---- CheckedWriter --------------------------------------------------------------------------
+
+CheckedWriter::CheckedWriter(std::filesystem::path path, std::filesystem::path file, int flags)
+    : path_(std::move(path)), file_(std::move(file)) {
+  fd_ = ::open(file_.c_str(), flags | O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw OutputError(path_, "cannot create (" + Errno(errno) + ")");
+  buffer_.reserve(1 << 16);
+}
+
+CheckedWriter::CheckedWriter(CheckedWriter&& o) noexcept
+    : path_(std::move(o.path_)), file_(std::move(o.file_)), fd_(o.fd_), buffer_(std::move(o.buffer_)),
+      bytes_(o.bytes_), hash_(o.hash_) {
+  o.fd_ = -1;
+  o.path_.clear();
+  o.file_.clear();
+}
+
+CheckedWriter::~CheckedWriter() { CloseQuietly(); }
+
+void CheckedWriter::CloseQuietly() noexcept {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+}
+
+void CheckedWriter::Write(std::string_view bytes) {
+  if (fd_ < 0) throw OutputError(path_, "write after close");
+  hash_.Update(bytes);
+  bytes_ += bytes.size();
+  if (buffer_.size() + bytes.size() > (1 << 16)) Flush();
+  if (bytes.size() >= (1 << 16)) {
+    if (const int err = WriteAll(fd_, bytes.data(), bytes.size())) {
+      throw OutputError(path_, "write failed (" + Errno(err) + ")");
+    }
+    return;
+  }
+  buffer_.append(bytes);
+}
+
+void CheckedWriter::Flush() {
+  if (fd_ < 0 || buffer_.empty()) return;
+  const int err = WriteAll(fd_, buffer_.data(), buffer_.size());
+  buffer_.clear();
+  if (err) throw OutputError(path_, "write failed (" + Errno(err) + ")");
+}
+
+void CheckedWriter::SyncAndClose() {
+  Flush();
+  // fsync: the rename that follows must not install a name whose data is still only in memory
+  // (after a crash, ext4 and xfs could otherwise show a complete name with empty contents).
+  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) {
+    const int err = errno;
+    CloseQuietly();
+    throw OutputError(path_, "fsync failed (" + Errno(err) + ")");
+  }
+  const int rc = ::close(fd_);
+  fd_ = -1;
+  if (rc != 0 && errno != EINTR) throw OutputError(path_, "close failed (" + Errno(errno) + ")");
+}
+
+// ---- AtomicFile, AppendFile -----------------------------------------------------------------
+
+AtomicFile::AtomicFile(std::filesystem::path path)
+    : CheckedWriter(path, TempName(path), O_TRUNC) {}
+
+AtomicFile::~AtomicFile() {
+  if (committed_ || file_.empty()) return;
+  CloseQuietly();
+  ::unlink(file_.c_str());
+}
+
+FileRecord AtomicFile::Commit() {
+  try {
+    SyncAndClose();
+  } catch (...) {
+    ::unlink(file_.c_str());
+    committed_ = true;  // nothing left to remove
+    throw;
+  }
+  if (::rename(file_.c_str(), path_.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(file_.c_str());
+    committed_ = true;
+    throw OutputError(path_, "cannot rename the finished temp file into place (" + Errno(err) + ")");
+  }
+  committed_ = true;
+  return {path_.string(), bytes_, hash_.HexDigest()};
+}
+
+AppendFile::AppendFile(std::filesystem::path path, bool truncate)
+    : CheckedWriter(path, path, O_APPEND | (truncate ? O_TRUNC : 0)) {}
+
+AppendFile::~AppendFile() {
+  try {
+    Flush();
+  } catch (...) {  // a destructor cannot report; Close() is the checked way to end
+  }
+}
+
+void AppendFile::Sync() {
+  Flush();
+  if (fd_ >= 0 && ::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) {
+    throw OutputError(path_, "fsync failed (" + Errno(errno) + ")");
+  }
+}
+
+void AppendFile::Close() {
+  if (fd_ >= 0) SyncAndClose();
+}
+
+FileRecord WriteFileAtomically(const std::filesystem::path& path, std::string_view text) {
+  AtomicFile f(path);
+  f.Write(text);
+  return f.Commit();
+}
+
+// ---- OutputDir ------------------------------------------------------------------------------
+
+OutputDir::OutputDir(std::filesystem::path dir, std::vector<std::string> command, Options options)
+    : dir_(std::move(dir)), command_(std::move(command)) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir_, ec) && !std::filesystem::is_directory(dir_, ec)) {
+    throw OutputError(dir_, "exists and is not a directory");
+  }
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw OutputError(dir_, "cannot create directory (" + ec.message() + ")");
+  lock_fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock_fd_ < 0) throw OutputError(dir_, "cannot open directory (" + Errno(errno) + ")");
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    if (err == EWOULDBLOCK) {
+      throw OutputError(dir_, "in use by another ftquad process (its output directory is locked); "
+                              "wait for it to finish or choose another --out");
+    }
+    throw OutputError(dir_, "cannot lock directory (" + Errno(err) + ")");
+  }
+  try {
+    CheckReuse(options);
+    WriteManifest(false);
+  } catch (...) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw;
+  }
+}
+
+OutputDir::~OutputDir() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // closing the descriptor releases the flock
+}
+
+void OutputDir::CheckReuse(const Options& options) {
+  std::vector<std::string> present;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+    present.push_back(entry.path().filename().string());
+  }
+  std::sort(present.begin(), present.end());
+  if (present.empty() || options.resume) return;
+  if (!options.force) {
+    std::string list;
+    for (size_t i = 0; i < present.size() && i < 4; ++i) list += (i ? ", " : "") + present[i];
+    if (present.size() > 4) list += ", ...";
+    throw OutputError(dir_, "holds another run's files (" + list + "); pass " + options.force_flag +
+                                " to replace them, or choose another --out");
+  }
+  // --force: remove what the previous run wrote (its manifest's outputs, the manifest, and any
+  // temp file a killed run left); anything else is not ours to delete and stays.
+  std::set<std::string> doomed(options.outputs.begin(), options.outputs.end());
+  doomed.insert(kManifest);
+  std::ifstream in(dir_ / kManifest);
+  if (in) {
+    try {
+      const nlohmann::json old = nlohmann::json::parse(in);
+      for (const auto& o : old.value("outputs", nlohmann::json::array())) {
+        doomed.insert(o.value("path", std::string()));
+      }
+    } catch (const std::exception&) {  // a torn manifest names nothing more
+    }
+  }
+  for (const std::string& name : present) {
+    const bool temp = name.size() > 4 && name.compare(name.size() - 4, 4, ".tmp") == 0;
+    const std::filesystem::path p = dir_ / name;
+    if (!(temp || doomed.count(name)) || std::filesystem::is_directory(p)) continue;
+    std::error_code ec;
+    std::filesystem::remove(p, ec);
+    if (ec) throw OutputError(p, "cannot remove the previous run's file (" + ec.message() + ")");
+  }
+}
+
+void OutputDir::Write(const std::string& name, std::string_view text) {
+  Record(WriteFileAtomically(dir_ / name, text));
+}
+
+void OutputDir::WriteJson(const std::string& name, const nlohmann::json& j) {
+  Write(name, j.dump(2) + "\n");
+}
+
+void OutputDir::Record(FileRecord record) {
+  const std::filesystem::path p(record.path);
+  record.path = p.lexically_relative(dir_).string();
+  if (record.path.empty() || record.path.rfind("..", 0) == 0) record.path = p.string();
+  for (FileRecord& r : outputs_) {
+    if (r.path == record.path) {
+      r = std::move(record);
+      return;
+    }
+  }
+  outputs_.push_back(std::move(record));
+}
+
+void OutputDir::RecordExisting(const std::string& name) { Record(HashFile(dir_ / name, (dir_ / name).string())); }
+
+void OutputDir::RecordInput(const std::string& path) {
+  if (path.empty()) return;
+  inputs_.push_back(HashFile(path, path));
+}
+
+void OutputDir::Finish() { WriteManifest(true); }
+
+void OutputDir::WriteManifest(bool complete) {
+  auto files = [](const std::vector<FileRecord>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const FileRecord& r : v) a.push_back({{"path", r.path}, {"bytes", r.bytes}, {"sha256", r.sha256}});
+    return a;
+  };
+  nlohmann::json m = {{"format", 1},
+                      {"complete", complete},
+                      {"argv", command_},
+                      {"inputs", files(inputs_)},
+                      {"outputs", files(outputs_)}};
+  for (const auto& [k, v] : notes_.items()) m[k] = v;
+  WriteFileAtomically(dir_ / kManifest, m.dump(2) + "\n");
+}
+
+}  // namespace ftq

@@ -1,0 +1,101 @@
+// The output writer: SHA-256 against FIPS 180-4 vectors, temp-and-rename, a failed write reported
+// with the path and leaving no temp file, the directory lock and the reuse rule.
+#include "ftq/output_files.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+
+namespace ftq {
+namespace {
+
+std::filesystem::path Fresh(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ftq_output_files_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+std::string Hash(const std::string& s) {
+  Sha256 h;
+  h.Update(s);
+  return h.HexDigest();
+}
+
+TEST(Sha256, MatchesTheStandardsVectors) {
+  EXPECT_EQ(Hash(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Hash("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Hash("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  Sha256 split;  // fed in pieces that straddle the 64-byte blocks
+  std::string million(1000000, 'a');
+  for (size_t i = 0; i < million.size(); i += 777) split.Update(std::string_view(million).substr(i, 777));
+  EXPECT_EQ(split.HexDigest(), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(AtomicFile, AppearsOnlyWhenCommitted) {
+  const auto dir = Fresh("commit");
+  std::filesystem::create_directories(dir);
+  {
+    AtomicFile f(dir / "a.csv");
+    f.Line("x,y");
+    EXPECT_TRUE(std::filesystem::exists(dir / "a.csv.tmp"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "a.csv"));
+    const FileRecord r = f.Commit();
+    EXPECT_EQ(r.bytes, 4u);
+    EXPECT_EQ(r.sha256, Hash("x,y\n"));
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.csv.tmp"));
+  {
+    AtomicFile f(dir / "b.csv");  // abandoned (as by an exception): no temp file, no file
+    f.Write("partial");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.csv.tmp"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.csv"));
+}
+
+TEST(AppendFile, AFullDeviceIsAnErrorWithThePath) {
+  // /dev/full refuses every write with ENOSPC, like a full disk.
+  AppendFile f("/dev/full", /*truncate=*/false);
+  f.Write(std::string(100, 'x'));  // buffered
+  try {
+    f.Flush();
+    FAIL() << "a write to /dev/full succeeded";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), "/dev/full: write failed (No space left on device)");
+  }
+}
+
+TEST(OutputDir, RefusesAnotherRunsFilesAndASecondUser) {
+  const auto dir = Fresh("dir");
+  {
+    OutputDir out(dir, {"ftquad", "test"}, {});
+    out.Write("report.json", "{}\n");
+    try {
+      OutputDir second(dir, {"ftquad", "test"}, {});
+      FAIL() << "a second OutputDir on a locked directory";
+    } catch (const OutputError& e) {
+      EXPECT_NE(std::string(e.what()).find("in use by another ftquad process"), std::string::npos);
+    }
+    out.Finish();
+  }
+  try {
+    OutputDir again(dir, {"ftquad", "test"}, {});
+    FAIL() << "reused a directory holding another run's files";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds another run's files (manifest.json, report.json)"),
+              std::string::npos)
+        << e.what();
+  }
+  OutputDir::Options force;
+  force.force = true;
+  OutputDir replaced(dir, {"ftquad", "test"}, force);
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.json"));  // the earlier run's output is gone
+  std::ifstream in(dir / OutputDir::kManifest);
+  const auto m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["complete"], false);  // until Finish()
+}
+
+}  // namespace
+}  // namespace ftq
