@@ -7,13 +7,7 @@
 set -u
 ftquad=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
-py=/usr/bin/python3
-pass=0 fail=0
-check() {  # check NAME CONDITION-COMMAND...
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); echo "ok   $name"; else fail=$((fail + 1)); echo "FAIL $name"; fi
-}
-json() { $py -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2"; }
+source "$(dirname "$0")/cli_checks.sh"
 no_tmp() { test -z "$(find "$1" -name '*.tmp' 2>/dev/null)"; }
 # every output the manifest lists has the size and SHA-256 it records
 manifest_matches() {
@@ -122,5 +116,4 @@ check "two tunes: first's manifest complete" manifest_matches "$work/tune"
 "$ftquad" tune --tuning "$work/t.yaml" --set simulation.t_end=5 --threads 1 --out "$work/tune" > /dev/null 2> "$work/tune3.err"
 check "tune reuse: refused, names --resume and --force" grep -q "pass --resume to continue that run, --force to replace them" "$work/tune3.err"
 
-echo "$pass passed, $fail failed"
-test $fail -eq 0
+finish

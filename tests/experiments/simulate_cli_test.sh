@@ -4,13 +4,7 @@
 set -u
 ftquad=$1 scenarios=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-py=/usr/bin/python3
-pass=0 fail=0
-check() {  # check NAME CONDITION-COMMAND...
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); echo "ok   $name"; else fail=$((fail + 1)); echo "FAIL $name"; fi
-}
-json() { $py -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2"; }
+source "$(dirname "$0")/cli_checks.sh"
 no_nan() { ! grep -qiE '(^|[,: \[])-?(nan|inf)' "$@"; }
 
 header='t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,xd,yd,zd,phid,thetad,psid,U1,U2,U3,U4'
@@ -50,5 +44,4 @@ check "bad --set: message" grep -q "unknown key 'gains.nope'" "$work/bad2.err"
 "$ftquad" simulate > /dev/null 2>&1
 check "missing --out: exit 2" test $? -eq 2
 
-echo "$pass passed, $fail failed"
-test $fail -eq 0
+finish
