@@ -5,27 +5,46 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <sstream>
 #include <string>
 
 namespace ftq {
 namespace {
 
-
 [[noreturn]] void Invalid(const std::string& what, double value, const std::string& rule) {
   throw std::invalid_argument(what + " = " + FormatNumber(value) + " violates " + rule);
 }
 
+/// A usable constant: finite and, where it divides or is raised to a power, a normal positive number
+/// (a subnormal ρ is 0 in all but name: 1/ρ overflows).
+bool Usable(double x) { return std::isfinite(x) && x > 0.0 && std::isnormal(x); }
+
 }  // namespace
+
+const char* BoundKindName(BoundKind k) { return kBoundKindNames[static_cast<int>(k)]; }
+
+double SubsystemBound::Time(BoundKind k) const {
+  switch (k) {
+    case BoundKind::kPrinted: return T_max;
+    case BoundKind::kCorrected: return T_max_corrected;
+    case BoundKind::kTight: return T_star;
+  }
+  return T_max;
+}
+
+double SubsystemBound::RhoHTilde(BoundKind k) const {
+  return k == BoundKind::kPrinted ? rho_h_tilde : rho_h_tilde_corrected;
+}
 
 SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec3& k21,
                                      const Vec3& k22, const Vec3& beta, double mu, double nu,
-                                     double eta, int n) {
+                                     double epsilon, double eta, int n) {
   if (!(mu > 1.0) || !std::isfinite(mu)) Invalid("mu", mu, "mu > 1");
   if (!(nu > 0.5 && nu < 1.0)) Invalid("nu", nu, "0.5 < nu < 1");
+  if (!(epsilon > 0.0) || !std::isfinite(epsilon)) Invalid("epsilon", epsilon, "epsilon > 0");
   if (!(eta > 0.0 && eta < 1.0)) Invalid("eta", eta, "0 < eta < 1");
   if (n < 1) Invalid("n", n, "n >= 1 (number of axes)");
   double k_min = INFINITY;
+  int k_arg = 0, k_comp = 0;
   const char* names[4] = {"k11", "k12", "k21", "k22"};
   const Vec3* gains[4] = {&k11, &k12, &k21, &k22};
   for (int g = 0; g < 4; ++g) {
@@ -34,15 +53,16 @@ SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec
       if (!(v > 0.0) || !std::isfinite(v)) {
         Invalid(std::string(names[g]) + "[" + std::to_string(i) + "]", v, "gain > 0");
       }
-      k_min = std::min(k_min, v);
+      if (v < k_min) k_min = v, k_arg = g, k_comp = i;
     }
   }
   double beta_min = INFINITY;
+  int beta_comp = 0;
   for (int i = 0; i < 3; ++i) {
     if (!(beta[i] > 0.0) || !std::isfinite(beta[i])) {
       Invalid("beta[" + std::to_string(i) + "]", beta[i], "beta > 0");
     }
-    beta_min = std::min(beta_min, beta[i]);
+    if (beta[i] < beta_min) beta_min = beta[i], beta_comp = i;
   }
   SubsystemBound r;
   r.eta = eta;
@@ -53,22 +73,108 @@ SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec
   r.d0 = (1 / (1 + nu)) *
          (1 - std::pow(2.0, 2 * nu - 1) + nu / (1 + nu) + std::pow(2.0, nu) * (1 - nu * nu) / (1 + nu));
   // 2^μ k is increasing in k, so the minimum over components is 2^μ (min k).
-  r.rho_h = std::min(std::pow(2.0, mu) * k_min, r.a_mu);
-  r.rho_l = std::min(std::pow(2.0, nu) * k_min, r.a_nu);
+  const double gain_h = std::pow(2.0, mu) * k_min, gain_l = std::pow(2.0, nu) * k_min;
+  r.rho_h = std::min(gain_h, r.a_mu);
+  r.rho_l = std::min(gain_l, r.a_nu);
   r.rho_h_tilde = std::min(std::pow(nn, 1 - mu) * r.rho_h, r.rho_h);
   r.T_max = 1 / (eta * r.rho_h_tilde * (mu - 1)) + 1 / (eta * r.rho_l * (1 - nu));
+
+  // SPEC §5a, corrected Lemma 4: Lemma 6 twice (n = 3 axes, then the three terms of V).
+  r.rho_h_tilde_corrected = std::pow(3.0, 2 * (1 - mu)) * r.rho_h;
+  r.T_max_corrected =
+      1 / (eta * r.rho_h_tilde_corrected * (mu - 1)) + 1 / (eta * r.rho_l * (1 - nu));
+  for (double k : k12) r.C_switching += std::pow(epsilon, 2 * nu) * k;  // eq. (22): e1 ε^(2ν) ρ12
+
+  // SPEC §5a, least upper bound of V̇ ≤ −a V^μ − b V^ν.
+  r.tight_a = eta * r.rho_h_tilde_corrected;
+  r.tight_b = eta * r.rho_l;
+  r.tight_m = (1 - nu) / (mu - nu);
+  r.T_star = M_PI / ((mu - nu) * std::sin(M_PI * r.tight_m) * std::pow(r.tight_a, r.tight_m) *
+                     std::pow(r.tight_b, 1 - r.tight_m));
+
+  // A bound that is not a finite positive number is an error, never an output (issue 10, part 3).
+  // Which input drives it: the branch of the minimum that set ρ_h or ρ_l.
+  const auto fail = [&](const char* constant, double value, bool low_branch) {
+    const std::string msg = std::string(constant) + " = " + FormatNumber(value) +
+                            " is not a finite positive number (mu = " + FormatNumber(mu) +
+                            ", nu = " + FormatNumber(nu) + ", min gain = " + FormatNumber(k_min) +
+                            ", min beta = " + FormatNumber(beta_min) + ")";
+    const double rate = low_branch ? r.a_nu : r.a_mu;
+    const double gain = low_branch ? gain_l : gain_h;
+    if (low_branch && !Usable(r.c0)) throw BoundOverflow(msg, "nu");
+    if (!std::isnormal(std::pow(2.0, mu)) || !std::isnormal(std::pow(nn, 1 - mu))) {
+      throw BoundOverflow(msg, "mu");
+    }
+    if (gain <= rate && Usable(rate)) throw BoundOverflow(msg, names[k_arg], k_comp);
+    throw BoundOverflow(msg, "beta", beta_comp);
+  };
+  const struct {
+    const char* name;
+    double value;
+    bool low;
+  } checks[] = {{"rho_h", r.rho_h, false},
+                {"rho_l", r.rho_l, true},
+                {"rho_h_tilde", r.rho_h_tilde, false},
+                {"rho_h_tilde_corrected", r.rho_h_tilde_corrected, false},
+                {"T_max", r.T_max, r.rho_l <= r.rho_h_tilde},
+                {"T_max_corrected", r.T_max_corrected, r.rho_l <= r.rho_h_tilde_corrected},
+                {"tight_a", r.tight_a, false},
+                {"tight_b", r.tight_b, true},
+                {"T_star", r.T_star, r.rho_l <= r.rho_h_tilde_corrected}};
+  for (const auto& c : checks) {
+    if (!Usable(c.value)) fail(c.name, c.value, c.low);
+  }
+  if (!std::isfinite(r.C_switching)) {
+    const std::string msg = "C_switching = " + FormatNumber(r.C_switching) +
+                            " is not a finite number (epsilon = " + FormatNumber(epsilon) + ")";
+    if (std::isfinite(std::pow(epsilon, 2 * nu))) throw BoundOverflow(msg, "k12");
+    throw BoundOverflow(msg, "epsilon");
+  }
   return r;
 }
 
 FixedTimeBounds ComputeFixedTimeBounds(const Gains& g, double eta) {
   g.Validate();
-  return {ComputeSubsystemBound(g.rho11, g.rho12, g.rho21, g.rho22, g.beta_att, g.mu, g.nu, eta),
-          ComputeSubsystemBound(g.lambda11, g.lambda12, g.lambda21, g.lambda22, g.beta_pos, g.mu,
-                                g.nu, eta)};
+  struct Keys {
+    const char* k[4];
+    const char* beta;
+    const char* epsilon;
+  };
+  static constexpr Keys kAttitude{{"rho11", "rho12", "rho21", "rho22"}, "beta_att", "eps1"};
+  static constexpr Keys kPosition{{"lambda11", "lambda12", "lambda21", "lambda22"}, "beta_pos", "eps2"};
+  const auto one = [&](const Keys& keys, const Vec3& k11, const Vec3& k12, const Vec3& k21,
+                       const Vec3& k22, const Vec3& beta, double epsilon) {
+    try {
+      return ComputeSubsystemBound(k11, k12, k21, k22, beta, g.mu, g.nu, epsilon, eta);
+    } catch (const BoundOverflow& e) {
+      // Name the scenario key that drives the overflow, with its value.
+      std::string key;
+      double value = 0.0;
+      const std::string& in = e.input();
+      const Vec3* vectors[4] = {&k11, &k12, &k21, &k22};
+      if (in == "mu") key = "mu", value = g.mu;
+      else if (in == "nu") key = "nu", value = g.nu;
+      else if (in == "epsilon") key = keys.epsilon, value = epsilon;
+      else if (in == "beta") key = keys.beta, value = beta[std::max(e.component(), 0)];
+      else {
+        const int i = in[1] == '1' ? (in[2] == '1' ? 0 : 1) : (in[2] == '1' ? 2 : 3);
+        key = keys.k[i], value = (*vectors[i])[std::max(e.component(), 0)];
+      }
+      const std::string path = "gains." + key;
+      const std::string comp =
+          e.component() >= 0 ? " (component " + std::to_string(e.component()) + ")" : "";
+      throw FieldError(path, path + " = " + FormatNumber(value) + comp +
+                                 ": the fixed-time bound of the " +
+                                 (&keys == &kAttitude ? "attitude" : "position") +
+                                 " subsystem is not a number (too small or too large for a double): " + e.what());
+    }
+  };
+  return {one(kAttitude, g.rho11, g.rho12, g.rho21, g.rho22, g.beta_att, g.eps1),
+          one(kPosition, g.lambda11, g.lambda12, g.lambda21, g.lambda22, g.beta_pos, g.eps2)};
 }
 
 double ResidualConstant(const SubsystemBound& b, const Vec3& theta, double delta_bar, double a,
-                        double mu, double nu) {
+                        double mu, double nu, BoundKind kind) {
   if (!(delta_bar >= 0.0)) Invalid("delta_bar", delta_bar, "delta_bar >= 0");
   if (!(a > 0.0)) Invalid("a", a, "a > 0");
   double c = 1.5 * a + 0.5 * a * delta_bar * delta_bar;
@@ -76,12 +182,13 @@ double ResidualConstant(const SubsystemBound& b, const Vec3& theta, double delta
     if (!(t >= 0.0)) Invalid("theta", t, "theta = ||W*||^2 >= 0");
     c += ((2 * mu - 1) / (2 * mu)) * std::pow(t, 2 * mu) + b.d0 * std::pow(t, 2 * nu);
   }
+  if (kind != BoundKind::kPrinted) c += b.C_switching;  // SPEC §5a: the term of (22)
   return c;
 }
 
-double ResidualRadius(const SubsystemBound& b, double C, double mu, double nu) {
+double ResidualRadius(const SubsystemBound& b, double C, double mu, double nu, BoundKind kind) {
   if (!(C >= 0.0)) Invalid("C", C, "C >= 0");
-  return std::min(std::pow(C / ((1 - b.eta) * b.rho_h_tilde), 1 / mu),
+  return std::min(std::pow(C / ((1 - b.eta) * b.RhoHTilde(kind)), 1 / mu),
                   std::pow(C / ((1 - b.eta) * b.rho_l), 1 / nu));
 }
 

@@ -12,7 +12,7 @@ namespace ftq {
 Scenario DefaultScenario() { return Scenario{}; }
 
 Scenario ParseScenario(const std::string& text, const std::string& file,
-                       const std::vector<std::string>& overrides) {
+                       const std::vector<std::string>& overrides, const ScenarioCheck& check) {
   YamlSource src{file, {}};
   YAML::Node root = LoadYamlText(text, file);
   RequireMap(root, "", src);
@@ -23,15 +23,17 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
   reader.Finish();
   try {
     s.Validate();
+    if (check) check(s);
   } catch (const FieldError& e) {
     src.Fail(NodeAt(root, e.path()), e.path(), e.what());
   }
   return s;
 }
 
-Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  if (path.empty()) return ParseScenario("", "(built-in paper scenario)", overrides);
-  return ParseScenario(ReadTextFile(path), path, overrides);
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides,
+                      const ScenarioCheck& check) {
+  if (path.empty()) return ParseScenario("", "(built-in paper scenario)", overrides, check);
+  return ParseScenario(ReadTextFile(path), path, overrides, check);
 }
 
 std::string ScenarioToYaml(const Scenario& s) {

@@ -1,8 +1,9 @@
 // ftquad bound [--scenario FILE] [--set key.path=value ...] [--eta η] [--json]
 //
-// T_max of Lemma 4 for the attitude and the position subsystem with every intermediate constant
-// (SPEC §5), from the scenario's gains. Invalid gains (μ ≤ 1, ν ≥ 1, a gain ≤ 0) are an error with
-// the file and line, exit code 2.
+// The three fixed-time bounds for the attitude and the position subsystem with every intermediate
+// constant, from the scenario's gains: Lemma 4 as printed (SPEC §5), the corrected Lemma 4 and the
+// least upper bound T* (SPEC §5a). Invalid gains (μ ≤ 1, ν ≥ 1, a gain ≤ 0), and gains whose bound
+// is not a finite number (β_att = 1e-320), are an error with the file and line, exit code 2.
 #include <iostream>
 #include <memory>
 
@@ -25,20 +26,22 @@ struct BoundArgs {
 
 int RunBound(const BoundArgs& a) {
   FixedTimeBounds b;
+  if (!(a.eta > 0.0 && a.eta < 1.0)) {
+    std::cerr << "ftquad bound: --eta " << a.eta << " violates 0 < eta < 1\n";
+    return kExitBadInput;
+  }
   try {
-    const Scenario s = LoadScenario(a.scenario, a.overrides);
-    b = ComputeFixedTimeBounds(s.gains, a.eta);
+    // The bound is computed inside the scenario check, so that a bound that is not a number
+    // (FieldError from ComputeFixedTimeBounds) points at the line of the key that drives it.
+    LoadScenario(a.scenario, a.overrides, [&](const Scenario& s) { b = ComputeFixedTimeBounds(s.gains, a.eta); });
   } catch (const ConfigError& e) {
     std::cerr << "ftquad bound: " << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {  // --eta outside (0, 1)
-    std::cerr << "ftquad bound: --eta " << e.what() << '\n';
     return kExitBadInput;
   }
   if (a.json) {
     std::cout << verify::FixedTimeBoundsToJson(b).dump(2) << '\n';
   } else {
-    std::cout << "Fixed-time bound of Lemma 4 (SPEC 5): Vdot <= -rho_h~ V^mu - rho_l V^nu + C\n"
+    std::cout << "Fixed-time bounds (SPEC 5, 5a): Vdot <= -rho_h~ V^mu - rho_l V^nu + C\n"
               << verify::FormatBoundTable(b);
   }
   return kExitOk;
@@ -48,7 +51,7 @@ int RunBound(const BoundArgs& a) {
 
 void AddBoundCommand(CLI::App& app, Runner& run) {
   auto args = std::make_shared<BoundArgs>();
-  CLI::App* cmd = app.add_subcommand("bound", "T_max of Lemma 4 with every constant, per subsystem");
+  CLI::App* cmd = app.add_subcommand("bound", "T_max of Lemma 4 (printed, corrected) and T*, with every constant, per subsystem");
   cmd->add_option("--scenario", args->scenario, "Scenario file (YAML); default: built-in paper scenario");
   cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
   cmd->add_option("--eta", args->eta, "Lemma 4's eta, 0 < eta < 1")->capture_default_str();

@@ -8,7 +8,13 @@ nlohmann::json SubsystemBoundToJson(const SubsystemBound& b) {
   return {{"a_mu", b.a_mu},   {"a_nu", b.a_nu},   {"c0", b.c0},
           {"d0", b.d0},       {"rho_h", b.rho_h}, {"rho_l", b.rho_l},
           {"rho_h_tilde", b.rho_h_tilde},         {"T_max", b.T_max},
-          {"eta", b.eta}};
+          {"eta", b.eta},
+          // SPEC §5a, beside the printed constants
+          {"rho_h_tilde_corrected", b.rho_h_tilde_corrected},
+          {"T_max_corrected", b.T_max_corrected},
+          {"C_switching", b.C_switching},
+          {"tight_a", b.tight_a},   {"tight_b", b.tight_b}, {"tight_m", b.tight_m},
+          {"T_star", b.T_star}};
 }
 
 nlohmann::json FixedTimeBoundsToJson(const FixedTimeBounds& b) {
@@ -32,15 +38,28 @@ std::string FormatBoundTable(const FixedTimeBounds& b) {
       {"rho_h_tilde", "min(n^(1-mu) rho_h, rho_h)", &SubsystemBound::rho_h_tilde},
       {"eta", "Lemma 4's eta", &SubsystemBound::eta},
       {"T_max", "[s] 1/(eta rho_h~ (mu-1)) + 1/(eta rho_l (1-nu))", &SubsystemBound::T_max},
+      {nullptr, "corrected Lemma 4 (SPEC 5a)", nullptr},
+      {"rho_h_tilde_corrected", "3^(2(1-mu)) rho_h (Lemma 6 twice)", &SubsystemBound::rho_h_tilde_corrected},
+      {"C_switching", "sum_j eps^(2nu) k12_j, added to C (eq. 22)", &SubsystemBound::C_switching},
+      {"T_max_corrected", "[s] 1/(eta rho_h~c (mu-1)) + 1/(eta rho_l (1-nu))", &SubsystemBound::T_max_corrected},
+      {nullptr, "least upper bound of Vdot <= -a V^mu - b V^nu (SPEC 5a)", nullptr},
+      {"tight_a", "a = eta rho_h~c", &SubsystemBound::tight_a},
+      {"tight_b", "b = eta rho_l", &SubsystemBound::tight_b},
+      {"tight_m", "m = (1-nu)/(mu-nu)", &SubsystemBound::tight_m},
+      {"T_star", "[s] pi/((mu-nu) sin(pi m) a^m b^(1-m))", &SubsystemBound::T_star},
   };
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof(line), "%-12s %16s %16s   %s\n", "constant", "attitude", "position",
-                "definition (SPEC 5)");
+  std::snprintf(line, sizeof(line), "%-21s %16s %16s   %s\n", "constant", "attitude", "position",
+                "definition (SPEC 5, Lemma 4 as printed)");
   out += line;
   for (const Row& r : kRows) {
-    std::snprintf(line, sizeof(line), "%-12s %16.9g %16.9g   %s\n", r.name, b.attitude.*r.field,
-                  b.position.*r.field, r.meaning);
+    if (r.field == nullptr) {
+      std::snprintf(line, sizeof(line), "-- %s\n", r.meaning);
+    } else {
+      std::snprintf(line, sizeof(line), "%-21s %16.9g %16.9g   %s\n", r.name, b.attitude.*r.field,
+                    b.position.*r.field, r.meaning);
+    }
     out += line;
   }
   return out;
