@@ -2,6 +2,9 @@
 add_test(NAME cli.simulate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_cli_test.sh $<TARGET_FILE:ftquad>
                  ${PROJECT_SOURCE_DIR}/experiments/scenarios ${CMAKE_CURRENT_BINARY_DIR}/simulate_cli)
+add_test(NAME cli.bound
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bound_cli_test.sh $<TARGET_FILE:ftquad>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bound_cli)
 
 # `mpirun -n 2 ftquad verify` writes the bytes of one process (samples sharded, outcomes gathered).
 if(FTQ_WITH_MPI AND TARGET ftq::verify)

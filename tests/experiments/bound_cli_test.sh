@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# usage: bound_cli_test.sh FTQUAD WORK_DIR
+# Checks `ftquad bound` as a user scripts it: the three bounds of SPEC §5a in --json, and gains
+# whose bound is not a finite number rejected with exit 2 (never inf/null with exit 0).
+set -u
+ftquad=$1 work=$2
+rm -rf "$work" && mkdir -p "$work"
+py=/usr/bin/python3
+pass=0 fail=0
+check() {  # check NAME CONDITION-COMMAND...
+  local name=$1; shift
+  if "$@"; then pass=$((pass + 1)); echo "ok   $name"; else fail=$((fail + 1)); echo "FAIL $name"; fi
+}
+json() { $py -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2"; }
+
+"$ftquad" bound --json > "$work/table1.json"
+check "table1: exit 0" test $? -eq 0
+check "table1: T_star 603.0, T_max_corrected 4389.1 (SPEC 5a)" test \
+  "$(json "$work/table1.json" "all(round(d[s]['T_star'], 1) == 603.0 and round(d[s]['T_max_corrected'], 1) == 4389.1 for s in ('attitude', 'position'))")" = True
+check "table1: printed T_max unchanged" test "$(json "$work/table1.json" "round(d['attitude']['T_max'], 2)")" = 4388.78
+"$ftquad" bound --json --set gains.mu=1.6666666666666667 --set gains.nu=0.6 > "$work/mu53.json"
+check "mu53: T_star 20.88, T_max_corrected 54.94 (SPEC 5a)" test \
+  "$(json "$work/mu53.json" "all(round(d[s]['T_star'], 2) == 20.88 and round(d[s]['T_max_corrected'], 2) == 54.94 for s in ('attitude', 'position'))")" = True
+
+"$ftquad" bound --json --set gains.beta_att=1e-320 > "$work/under.json" 2> "$work/under.err"
+check "beta_att=1e-320: exit 2" test $? -eq 2
+check "beta_att=1e-320: nothing on stdout" test ! -s "$work/under.json"
+check "beta_att=1e-320: key, value, reason" grep -q "gains.beta_att = .*not a number" "$work/under.err"
+printf 'gains:\n  rho12: [3, 1e-320, 3]\n' > "$work/under.yaml"
+"$ftquad" bound --scenario "$work/under.yaml" > /dev/null 2> "$work/under2.err"
+check "rho12 in a file: exit 2" test $? -eq 2
+check "rho12 in a file: file:line" grep -q "under.yaml:2: gains.rho12 = " "$work/under2.err"
+"$ftquad" bound --eta 1 > /dev/null 2>&1
+check "--eta 1: exit 2" test $? -eq 2
+
+echo "$pass passed, $fail failed"
+test $fail -eq 0
