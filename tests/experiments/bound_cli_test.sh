@@ -5,13 +5,7 @@
 set -u
 ftquad=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
-py=/usr/bin/python3
-pass=0 fail=0
-check() {  # check NAME CONDITION-COMMAND...
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); echo "ok   $name"; else fail=$((fail + 1)); echo "FAIL $name"; fi
-}
-json() { $py -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$1" "$2"; }
+source "$(dirname "$0")/cli_checks.sh"
 
 "$ftquad" bound --json > "$work/table1.json"
 check "table1: exit 0" test $? -eq 0
@@ -33,5 +27,4 @@ check "rho12 in a file: file:line" grep -q "under.yaml:2: gains.rho12 = " "$work
 "$ftquad" bound --eta 1 > /dev/null 2>&1
 check "--eta 1: exit 2" test $? -eq 2
 
-echo "$pass passed, $fail failed"
-test $fail -eq 0
+finish
