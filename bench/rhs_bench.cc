@@ -50,7 +50,7 @@ void BM_RhsScalar(benchmark::State& state) {
   ControlOutput<double> out;
   int l = 0;
   for (auto _ : state) {
-    EvaluateClosedLoop<Math>(in.k, in.x[l].data(), in.d, /*live_control=*/true, out.u,
+    EvaluateClosedLoop<Math>(in.k, in.x[l].data(), in.d,
                              static_cast<const Exogenous<double>*>(nullptr), dx, out, applied);
     benchmark::DoNotOptimize(dx);
     benchmark::ClobberMemory();
@@ -82,7 +82,7 @@ void BM_RhsBatched(benchmark::State& state) {
   d.yaw = in.d.yaw;
   ControlOutput<LanePack> out;
   for (auto _ : state) {
-    EvaluateClosedLoop<FastMath>(k, x, d, /*live_control=*/true, out.u,
+    EvaluateClosedLoop<FastMath>(k, x, d,
                                  static_cast<const Exogenous<LanePack>*>(nullptr), dx, out, applied);
     benchmark::DoNotOptimize(dx);
     benchmark::ClobberMemory();

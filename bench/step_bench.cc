@@ -60,7 +60,7 @@ struct PaperSystem {
     d.yaw = v.yaw;
     ControlOutput<double> out;
     double applied[4];
-    EvaluateClosedLoop<ReferenceMath>(k, x.data(), d, /*live_control=*/true, out.u,
+    EvaluateClosedLoop<ReferenceMath>(k, x.data(), d,
                                       static_cast<const Exogenous<double>*>(nullptr), dxdt.data(),
                                       out, applied);
   }

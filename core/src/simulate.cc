@@ -322,8 +322,24 @@ struct Block {
   }
 };
 
+/// When the controller acts (SPEC §4): inside every RK4 stage (continuous), or at the ticks
+/// t_c = t_0 + k·T_c of a zero-order hold, every `every` steps.
+struct ControlSchedule {
+  bool hold = false;    ///< zero-order hold (controller.control_rate > 0)
+  long long every = 1;  ///< steps per controller period T_c
+  double period = 0.0;  ///< T_c = every·dt [s]
+};
+
+ControlSchedule ScheduleOf(const ControllerOptions& c, const SimOptions& sim) {
+  ControlSchedule s;
+  s.hold = c.control_rate > 0.0;
+  s.every = ControlEvery(c, sim);
+  s.period = sim.dt * static_cast<double>(s.every);
+  return s;
+}
+
 template <class Math, class T>
-void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
+void RunBlock(Block<T>& b, const SimOptions& sim, const ControlSchedule& control,
               const SettlingTolerances& settle) {
   using M = MaskOf<T>;
   constexpr int L = kLanesOf<T>;
@@ -334,8 +350,7 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
   const double pos_limit_sq = sim.max_position_error * sim.max_position_error;
   const double tol_pos_sq = settle.position * settle.position;
   const double tol_att_sq = settle.attitude * settle.attitude;
-  const bool zoh = control_every > 1;
-  const double control_period = dt * static_cast<double>(control_every);
+  const bool hold = control.hold;
 
   M alive;
   for (int l = 0; l < L; ++l) SetLaneMask(alive, l, l < b.active);
@@ -370,15 +385,19 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
   for (long long step = 0;; ++step) {
     const double t = t0 + static_cast<double>(step) * dt;
     b.DesiredAt(t, d);
-    const bool sample = !zoh || step % control_every == 0;
     if (exo != nullptr && step > 0) b.noise->Draw();
-    EvaluateClosedLoop<Math>(b.k, x, d, !zoh, held, exo, ks, out, applied);  // k1
-    if (zoh && sample) {
-      // Zero-order hold: U sampled now and held for one controller period; the controller's own
-      // states advance by one forward-Euler step of their ODE over that period.
-      for (int i = 0; i < 4; ++i) held[i] = out.u[i];
-      for (int i = kVarthetaHat; i < kStateSize; ++i) x[i] = x[i] + control_period * ks[i];
-      EvaluatePlant(b.k, x, AttitudeTrig<T>(x + kAtt), held, ks, applied, exo);
+    if (!hold) {
+      EvaluateClosedLoop<Math>(b.k, x, d, exo, ks, out, applied);  // k1
+    } else {
+      if (step % control.every == 0) {
+        // Tick of the zero-order hold (SPEC §4): the controller reads the (measured) plant state,
+        // computes U1..U4 and the derivatives of its own states, holds U for the period, and
+        // advances its states by one forward-Euler step x_c ← x_c + T_c·ẋ_c(t_c).
+        EvaluateMeasuredController<Math>(b.k, x, AttitudeTrig<T>(x + kAtt), d, exo, ks, out);
+        for (int i = 0; i < 4; ++i) held[i] = out.u[i];
+        for (int i = kVarthetaHat; i < kStateSize; ++i) x[i] = x[i] + control.period * ks[i];
+      }
+      EvaluateHeldPlant(b.k, x, held, exo, ks, applied);  // k1
     }
 
     // ---- checks: lane-parallel; the per-lane cause only when some lane failed ----
@@ -459,22 +478,28 @@ void RunBlock(Block<T>& b, const SimOptions& sim, long long control_every,
       ksum[i] = ks[i];
       other[i] = x[i] + half * ks[i];
     }
-    b.DesiredAt(t + half, d);
-    EvaluateClosedLoop<Math>(b.k, other, d, !zoh, held, exo, ks, out, applied);  // k2
-    stage_asin_ok = out.asin_ok;
+    if (!hold) b.DesiredAt(t + half, d);
+    const auto stage = [&](const T* xs) {
+      if (hold) {
+        EvaluateHeldPlant(b.k, xs, held, exo, ks, applied);
+        return;
+      }
+      EvaluateClosedLoop<Math>(b.k, xs, d, exo, ks, out, applied);
+      stage_asin_ok = Min(stage_asin_ok, out.asin_ok);
+    };
+    stage_asin_ok = T(1.0);
+    stage(other);  // k2
     for (int i = 0; i < kStateSize; ++i) {
       ksum[i] = ksum[i] + 2.0 * ks[i];
       other[i] = x[i] + half * ks[i];
     }
-    EvaluateClosedLoop<Math>(b.k, other, d, !zoh, held, exo, ks, out, applied);  // k3
-    stage_asin_ok = Min(stage_asin_ok, out.asin_ok);
+    stage(other);  // k3
     for (int i = 0; i < kStateSize; ++i) {
       ksum[i] = ksum[i] + 2.0 * ks[i];
       other[i] = x[i] + dt * ks[i];
     }
-    b.DesiredAt(t0 + static_cast<double>(step + 1) * dt, d);
-    EvaluateClosedLoop<Math>(b.k, other, d, !zoh, held, exo, ks, out, applied);  // k4
-    stage_asin_ok = Min(stage_asin_ok, out.asin_ok);
+    if (!hold) b.DesiredAt(t0 + static_cast<double>(step + 1) * dt, d);
+    stage(other);  // k4
     const double sixth = dt / 6.0;
     for (int i = 0; i < kStateSize; ++i) other[i] = x[i] + sixth * (ksum[i] + ks[i]);
     if (n_alive < L) {  // stopped lanes (and padding) stay at their frozen state
@@ -542,7 +567,7 @@ static_assert(sizeof(Block<Pack<kLanes>>) <= 2048 * kLanes, "block state exceeds
 
 template <int L>
 void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recording*>& rec_of,
-               long long control_every, int threads) {
+               const ControlSchedule& control, int threads) {
   const int n = static_cast<int>(pb.instances.size());
   const int n_blocks = (n + L - 1) / L;
   auto run_blocks = [&](const tbb::blocked_range<int>& range) {
@@ -576,7 +601,7 @@ void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recor
         }
         noise.Start();
       }
-      RunBlock<FastMath>(b, pb.simulation, control_every, pb.settling);
+      RunBlock<FastMath>(b, pb.simulation, control, pb.settling);
     }
   };
   tbb::task_arena arena(threads);
@@ -613,6 +638,7 @@ void BatchProblem::Validate() const {
   }
   const long long control_every =
       instances.empty() ? 1 : ControlEvery(instances[0].controller, simulation);
+  const bool hold = !instances.empty() && instances[0].controller.control_rate > 0.0;
   for (size_t i = 0; i < instances.size(); ++i) {
     const Instance& in = instances[i];
     ValidatePart("instances", i, "plant", [&](const std::string& p) { in.plant.Validate(p); });
@@ -631,7 +657,8 @@ void BatchProblem::Validate() const {
       throw FieldError(p + ".trajectory", p + ".trajectory = " + std::to_string(in.trajectory) +
                                               " is not an index into trajectories");
     }
-    if (ControlEvery(in.controller, simulation) != control_every) [[unlikely]] {
+    if (ControlEvery(in.controller, simulation) != control_every ||
+        (in.controller.control_rate > 0.0) != hold) [[unlikely]] {
       const std::string p = "instances[" + std::to_string(i) + "]";
       throw FieldError(p + ".controller.control_rate",
                        p + ".controller.control_rate differs from instances[0]: one batch shares "
@@ -662,12 +689,12 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
     rec_of[pb.record[r]] = &res.recordings[r];
   }
   if (n == 0) return res;
-  const long long control_every = ControlEvery(pb.instances[0].controller, pb.simulation);
+  const ControlSchedule control = ScheduleOf(pb.instances[0].controller, pb.simulation);
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   if (UseWideBlocks(n, threads)) {
-    FlyBlocks<kLanes>(pb, res, rec_of, control_every, threads);
+    FlyBlocks<kLanes>(pb, res, rec_of, control, threads);
   } else {
-    FlyBlocks<kNarrowLanes>(pb, res, rec_of, control_every, threads);
+    FlyBlocks<kNarrowLanes>(pb, res, rec_of, control, threads);
   }
   return res;
 }
@@ -708,7 +735,7 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
     noise.Start();
     b.noise = &noise;
   }
-  RunBlock<ReferenceMath>(b, sim, ControlEvery(in.controller, sim), settling);
+  RunBlock<ReferenceMath>(b, sim, ScheduleOf(in.controller, sim), settling);
   return result;
 }
 

@@ -4,6 +4,7 @@ add_executable(core_tests
   trajectory_test.cc
   integrator_test.cc
   batch_test.cc
+  zero_order_hold_test.cc
   scenario_test.cc
   fixed_time_bound_test.cc
   fast_math_test.cc

@@ -46,9 +46,8 @@ DesiredT<double> DesiredAt(const TrajectorySpec& spec, double t) {
 void ClosedLoopRhs(const KernelParams<double>& k, const double* x, const DesiredT<double>& d, double* dx,
                    ControlOutput<double>& out) {
   double applied[4];
-  const double* held = nullptr;               // continuous control: nothing held
   const Exogenous<double>* exo = nullptr;     // no noise (RunLyapunovCheck refuses it)
-  EvaluateClosedLoop<ReferenceMath>(k, x, d, /*live_control=*/true, held, exo, dx, out, applied);
+  EvaluateClosedLoop<ReferenceMath>(k, x, d, exo, dx, out, applied);
 }
 
 /// ‖S(X)‖² W-residual: r = S(X)·W − f, ∂r/∂W = S(X).

@@ -348,28 +348,42 @@ inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTr
 }
 
 
-/// One right-hand side of the closed loop (24 derivatives), as the simulator evaluates it.
-/// `live_control`: the controller drives the plant and its own states; otherwise (zero-order hold)
-/// the plant sees `held` and the controller states rest (dx[12..24) = 0). With measurement noise
-/// (`exo` set) the controller acts on the measured state x + noise while the plant integrates the
-/// true one. `out` receives the controller's outputs, `applied` the controls after actuator limits.
+/// The controller as it acts on the plant: on the measured state x + noise when `exo` is set (the
+/// plant integrates the true x), else on x. Writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2)
+/// into dx[12..24); `tr` is the trigonometry of the true attitude x[6..9).
 template <class Math, class T, class P>
-inline void EvaluateClosedLoop(const KernelParams<P>& k, const T* x, const DesiredT<T>& d,
-                               bool live_control, const T* held, const Exogenous<T>* exo, T* dx,
-                               ControlOutput<T>& out, T* applied) {
-  const AttitudeTrig<T> tr(x + kAtt);
+inline void EvaluateMeasuredController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
+                                       const DesiredT<T>& d, const Exogenous<T>* exo, T* dx,
+                                       ControlOutput<T>& out) {
   if (exo == nullptr) {
     EvaluateController<Math>(k, x, tr, d, dx, out);
-  } else {
-    T xm[kStateSize];
-    for (int i = 0; i < 12; ++i) xm[i] = x[i] + exo->noise[i];
-    for (int i = 12; i < kStateSize; ++i) xm[i] = x[i];
-    EvaluateController<Math>(k, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
+    return;
   }
-  if (!live_control) {
-    for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
-  }
-  EvaluatePlant(k, x, tr, live_control ? out.u : held, dx, applied, exo);
+  T xm[kStateSize];
+  for (int i = 0; i < 12; ++i) xm[i] = x[i] + exo->noise[i];
+  for (int i = 12; i < kStateSize; ++i) xm[i] = x[i];
+  EvaluateController<Math>(k, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
+}
+
+/// One right-hand side of the continuous closed loop (24 derivatives): the controller, evaluated
+/// in every RK4 stage, drives the plant and its own states. `out` receives the controller's
+/// outputs, `applied` the controls after actuator limits.
+template <class Math, class T, class P>
+inline void EvaluateClosedLoop(const KernelParams<P>& k, const T* x, const DesiredT<T>& d,
+                               const Exogenous<T>* exo, T* dx, ControlOutput<T>& out, T* applied) {
+  const AttitudeTrig<T> tr(x + kAtt);
+  EvaluateMeasuredController<Math>(k, x, tr, d, exo, dx, out);
+  EvaluatePlant(k, x, tr, out.u, dx, applied, exo);
+}
+
+/// The right-hand side between two ticks of the zero-order hold (SPEC §4): the plant under the
+/// held U1..U4; the controller states do not flow (dx[12..24) = 0) — they jump by one forward-Euler
+/// step at each tick instead (see HoldTick in simulate.cc).
+template <class T, class P>
+inline void EvaluateHeldPlant(const KernelParams<P>& k, const T* x, const T* held,
+                              const Exogenous<T>* exo, T* dx, T* applied) {
+  EvaluatePlant(k, x, AttitudeTrig<T>(x + kAtt), held, dx, applied, exo);
+  for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
 }
 
 }  // namespace ftq

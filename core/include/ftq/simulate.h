@@ -4,6 +4,9 @@
 // numerical policy.
 //
 // Integration (SPEC §4): classical RK4, stage times t_k, t_k + dt/2, t_k + dt with t_k = t_0 + k·dt.
+// With controller.control_rate > 0 the controller runs as a zero-order hold (SPEC §4): at each tick
+// it computes U and its state derivatives, holds U, and forward-Eulers its states by T_c; the RK4
+// stages between ticks integrate the plant alone (docs/departures.md).
 // Metrics are accumulated on the fly at the step start t_k (left Riemann sums over [t_0, t_end));
 // maxima include t_end. A diverged instance stops at the step where a check fails; its metrics cover
 // [t_0, t_div) and it never writes a non-finite value.
