@@ -22,6 +22,7 @@ find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Boost REQUIRED)
 
 option(FTQ_MPI "Build the MPI engine of montecarlo/verify when MPI is found" ON)
 if(FTQ_MPI)

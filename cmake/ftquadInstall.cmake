@@ -19,9 +19,6 @@ endforeach()
 if(TARGET ftq_tuning OR TARGET ftq_verify)
   string(APPEND FTQ_PACKAGE_EXTRA_DEPENDENCIES "find_dependency(NLopt)\nfind_dependency(Ceres)\n")
 endif()
-if(TARGET ftq_verify)
-  string(APPEND FTQ_PACKAGE_EXTRA_DEPENDENCIES "find_dependency(Boost)\n")
-endif()
 
 install(TARGETS ${FTQ_INSTALLED_LIBRARIES} EXPORT ftquadTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

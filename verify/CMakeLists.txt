@@ -6,13 +6,10 @@
 # Depends on ftq::core only (plus NLopt, Ceres and Boost headers); knows nothing of the command line.
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
-find_package(Boost REQUIRED)
 
 add_library(ftq_verify
   src/bound_report.cc
-  src/sampling.cc
   src/settling.cc
-  src/statistics.cc
   src/verify_options.cc
   src/monte_carlo.cc
   src/falsify.cc
@@ -20,7 +17,6 @@ add_library(ftq_verify
   src/report.cc
   src/study.cc
   src/sampler.cc
-  src/robustness_statistics.cc
   src/montecarlo.cc
 )
 add_library(ftq::verify ALIAS ftq_verify)

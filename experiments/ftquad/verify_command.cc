@@ -123,7 +123,7 @@ int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
 
 void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double mc_worst_score,
                   const verify::FalsificationResult& f, const verify::Timing& t) {
-  auto stats = [](const verify::TimeStats& ts) {
+  auto stats = [](const Stats& ts) {
     if (ts.count == 0) return std::string("none settled");
     char b[200];
     std::snprintf(b, sizeof(b), "max %.3f mean %.3f p50 %.3f p95 %.3f p99 %.3f s (n = %lld)", ts.max,

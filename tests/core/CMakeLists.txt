@@ -10,6 +10,8 @@ add_executable(core_tests
   fast_math_test.cc
   counter_rng_test.cc
   output_files_test.cc
+  statistics_test.cc
+  monte_carlo_test.cc
 )
 target_link_libraries(core_tests PRIVATE ftq::core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE FTQ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/experiments/scenarios"

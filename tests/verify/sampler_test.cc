@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "ftq/verify/sampler.h"
-#include "ftq/verify/robustness_statistics.h"
+#include "ftq/statistics.h"
 #include "ftq/scenario_io.h"
 
 namespace ftq::robustness {

@@ -2,21 +2,36 @@
 
 #include <cmath>
 
+#include "ftq/monte_carlo.h"
 #include "ftq/random.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::tuning {
 namespace {
 
-void Jitter(Vec3& v, const Vec3& half_width, Rng& rng) {
-  for (int i = 0; i < 3; ++i) v[i] += rng.Uniform(-half_width[i], half_width[i]);
-}
-
-double Scaled(double value, double relative, Rng& rng) {
-  return value * (1.0 + rng.Uniform(-relative, relative));
-}
-
 bool Nominal(bool include_nominal, int k) { return include_nominal && k == 0; }
+
+UncertainParameter Uniform(UncertainField field, bool relative, const Vec3& spread) {
+  UncertainParameter u;
+  u.field = field;
+  u.relative = relative;
+  u.spread = spread;
+  return u;
+}
+
+/// The plant perturbation as the engine's parameter model: every field drawn (a zero half-width
+/// draws δ = 0), in the canonical order, uniform; forces and torques absolute.
+std::vector<UncertainParameter> PlantModel(const PlantPerturbation& p) {
+  using F = UncertainField;
+  return {Uniform(F::kMass, true, {p.mass, 0, 0}),
+          Uniform(F::kInertia, true, p.inertia),
+          Uniform(F::kRotorInertia, true, {p.rotor_inertia, 0, 0}),
+          Uniform(F::kThrustCoefficient, true, {p.thrust_coefficient, 0, 0}),
+          Uniform(F::kTorqueCoefficient, true, {p.torque_coefficient, 0, 0}),
+          Uniform(F::kDragCoefficient, true, {p.drag_coefficient, 0, 0}),
+          Uniform(F::kWindForce, false, p.wind_force),
+          Uniform(F::kBodyTorque, false, p.body_torque)};
+}
 
 }  // namespace
 
@@ -27,30 +42,23 @@ int ScenarioSetSpec::size() const {
 
 InitialState SampleInitial(const InitialState& nominal, const InitialPerturbation& p,
                            std::uint64_t seed, int k) {
-  InitialState s = nominal;
-  if (Nominal(p.include_nominal, k)) return s;
-  Rng rng(seed, 2 * static_cast<std::uint64_t>(k));
-  Jitter(s.position, p.position, rng);
-  Jitter(s.velocity, p.velocity, rng);
-  Jitter(s.attitude, p.attitude, rng);
-  Jitter(s.body_rates, p.body_rates, rng);
-  return s;
+  if (Nominal(p.include_nominal, k)) return nominal;
+  InitialStateSampling box;
+  box.position = p.position;
+  box.velocity = p.velocity;
+  box.attitude = p.attitude;
+  box.body_rates = p.body_rates;
+  return ApplyOffsets(nominal, SampleOffsets(box, seed, 2 * static_cast<std::uint64_t>(k)));
 }
 
 PlantParams SamplePlant(const PlantParams& nominal, const PlantPerturbation& p, std::uint64_t seed,
                         int k) {
-  PlantParams s = nominal;
-  if (Nominal(p.include_nominal, k)) return s;
+  if (Nominal(p.include_nominal, k)) return nominal;
+  const std::vector<UncertainParameter> model = PlantModel(p);
+  std::vector<double> deltas(static_cast<size_t>(DrawCount(model)));
   Rng rng(seed, 2 * static_cast<std::uint64_t>(k) + 1);
-  s.mass = Scaled(s.mass, p.mass, rng);
-  for (int i = 0; i < 3; ++i) s.inertia[i] = Scaled(s.inertia[i], p.inertia[i], rng);
-  s.rotor_inertia = Scaled(s.rotor_inertia, p.rotor_inertia, rng);
-  s.thrust_coefficient = Scaled(s.thrust_coefficient, p.thrust_coefficient, rng);
-  s.torque_coefficient = Scaled(s.torque_coefficient, p.torque_coefficient, rng);
-  s.drag_coefficient = Scaled(s.drag_coefficient, p.drag_coefficient, rng);
-  Jitter(s.wind_force, p.wind_force, rng);
-  Jitter(s.body_torque, p.body_torque, rng);
-  return s;
+  DrawParameters(model, rng, deltas.data());
+  return PerturbPlant(nominal, model, deltas.data());
 }
 
 ScenarioSet BuildScenarioSet(const Scenario& base, const ScenarioSetSpec& spec) {

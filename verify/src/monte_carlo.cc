@@ -65,14 +65,28 @@ VerifyProblem VerifyProblem::Make(const Scenario& scenario, const VerifyOptions&
       throw FieldError("sampling.attitude", m.str());
     }
   }
+  p.model.nominal = scenario;
+  p.model.seed = static_cast<std::uint64_t>(options.seed);
+  p.model.initial = options.sampling;
+  p.model.settling.position = options.settling.position;
+  p.model.settling.attitude = options.settling.attitude;
+  p.model.chunk = options.chunk;
   return p;
 }
 
+namespace {
+
+SampleDraw DrawOf(const OffsetVector& offsets, std::uint64_t stream) {
+  SampleDraw d;
+  d.index = stream;
+  d.offsets = offsets;
+  return d;
+}
+
+}  // namespace
+
 Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets, std::uint64_t stream) {
-  Instance in = InstanceFromScenario(p.scenario);
-  in.initial = ApplyOffsets(p.scenario.initial, offsets);
-  in.noise_stream = stream;
-  return in;
+  return SampleInstance(p.model, DrawOf(offsets, stream));
 }
 
 BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
@@ -81,13 +95,10 @@ BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& 
     throw std::invalid_argument("MakeBatch: " + std::to_string(offsets.size()) + " offsets but " +
                                 std::to_string(streams.size()) + " streams");
   }
-  BatchProblem b = ProblemFromScenario(p.scenario, /*record=*/false);
-  b.settling.position = p.options.settling.position;
-  b.settling.attitude = p.options.settling.attitude;
-  b.instances.clear();
-  b.instances.reserve(offsets.size());
-  for (size_t i = 0; i < offsets.size(); ++i) b.instances.push_back(MakeInstance(p, offsets[i], streams[i]));
-  return b;
+  std::vector<SampleDraw> draws;
+  draws.reserve(offsets.size());
+  for (size_t i = 0; i < offsets.size(); ++i) draws.push_back(DrawOf(offsets[i], streams[i]));
+  return SampleBatch(p.model, draws);
 }
 
 SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const OffsetVector& offsets,
@@ -156,26 +167,17 @@ std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressF
 
 std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long begin, long long end,
                                               const ProgressFn& progress) {
-  const VerifyOptions& o = p.options;
-  const auto seed = static_cast<std::uint64_t>(o.seed);
   std::vector<SampleOutcome> out;
   out.reserve(static_cast<size_t>(std::max(0LL, end - begin)));
-  if (progress) progress(0, end - begin);
-  for (long long first = begin; first < end; first += o.chunk) {
-    const long long last = std::min(end, first + o.chunk);
-    std::vector<OffsetVector> offsets;
-    std::vector<std::uint64_t> streams;
-    offsets.reserve(static_cast<size_t>(last - first));
-    for (long long i = first; i < last; ++i) {
-      offsets.push_back(SampleOffsets(o.sampling, seed, static_cast<std::uint64_t>(i)));
-      streams.push_back(static_cast<std::uint64_t>(i));
-    }
-    const BatchResult res = SimulateBatch(MakeBatch(p, offsets, streams), BatchOptions{o.threads});
-    for (long long i = first; i < last; ++i) {
-      out.push_back(Classify(p, res.instances[i - first], offsets[i - first], i, streams[i - first]));
-    }
-    if (progress) progress(last - begin, end - begin);
+  EngineOptions engine;
+  engine.threads = p.options.threads;
+  if (progress) {
+    progress(0, end - begin);
+    engine.progress = [&](long long done) { progress(done, end - begin); };
   }
+  RunMonteCarlo(p.model, begin, end, engine, [&](const SampleDraw& d, const InstanceResult& r) {
+    out.push_back(Classify(p, r, d.offsets, static_cast<long long>(d.index), d.index));
+  });
   return out;
 }
 
@@ -219,9 +221,9 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
       s.worst = static_cast<long long>(i);
     }
   }
-  s.settling = SummarizeTimes(std::move(both));
-  s.position.settling = SummarizeTimes(std::move(pos));
-  s.attitude.settling = SummarizeTimes(std::move(att));
+  s.settling = Describe(std::move(both));
+  s.position.settling = Describe(std::move(pos));
+  s.attitude.settling = Describe(std::move(att));
   s.violation_upper_bound = ClopperPearsonUpper(s.violations, s.samples - s.inconclusive, s.confidence);
   s.violation_lower_bound = ClopperPearsonLower(s.violations, s.samples - s.inconclusive, s.confidence);
   s.violation_upper_bound_conservative =

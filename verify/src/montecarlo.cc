@@ -11,11 +11,6 @@
 namespace ftq::robustness {
 namespace {
 
-nlohmann::json QuantilesJson(const Quantiles& q) {
-  return {{"count", q.count}, {"mean", q.mean}, {"min", q.min}, {"p05", q.p05}, {"p50", q.p50},
-          {"p95", q.p95},     {"p99", q.p99},   {"max", q.max}};
-}
-
 nlohmann::json OptionalJson(const std::optional<double>& x) {
   return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
 }
@@ -60,15 +55,11 @@ std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, 
                                        const RunOptions& options) {
   std::vector<InstanceResult> out;
   out.reserve(static_cast<size_t>(std::max(0LL, end - begin)));
-  const long long chunk = sampler.study().chunk_size;
-  BatchOptions batch;
-  batch.threads = options.threads;
-  for (long long first = begin; first < end; first += chunk) {
-    const long long last = std::min(end, first + chunk);
-    const BatchResult res = SimulateBatch(sampler.MakeProblem(first, last), batch);
-    out.insert(out.end(), res.instances.begin(), res.instances.end());
-    if (options.progress) options.progress(last - begin);
-  }
+  EngineOptions engine;
+  engine.threads = options.threads;
+  engine.progress = options.progress;
+  RunMonteCarlo(sampler.model(), begin, end, engine,
+                [&](const SampleDraw&, const InstanceResult& r) { out.push_back(r); });
   return out;
 }
 
@@ -136,13 +127,13 @@ Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& res
     }
     for (size_t c = 0; c < cols.size(); ++c) draws_completed[c].push_back(d[c]);
   }
-  s.divergence_time = QuantilesOf(std::move(div_times));
+  s.divergence_time = Describe(std::move(div_times));
   s.sensitivity.assign(kMetricCount + 1, std::vector<std::optional<double>>(cols.size()));
   for (int m = 0; m < kMetricCount; ++m) {
     for (size_t c = 0; c < cols.size(); ++c) {
       s.sensitivity[m][c] = SpearmanCorrelation(draws_completed[c], metric_values[m]);
     }
-    s.metrics[m] = QuantilesOf(std::move(metric_values[m]));
+    s.metrics[m] = Describe(std::move(metric_values[m]));
   }
   for (size_t c = 0; c < cols.size(); ++c) {
     s.sensitivity[kMetricCount][c] = SpearmanCorrelation(draws_all[c], failure);
@@ -228,12 +219,12 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
     causes[CauseName(static_cast<DivergenceCause>(c))] = s.causes[c];
   }
   j["divergence_causes"] = causes;
-  j["divergence_time"] = QuantilesJson(s.divergence_time);
+  j["divergence_time"] = StatsToJson(s.divergence_time);
   j["settled"] = {{"position", s.position_settled}, {"attitude", s.attitude_settled}};
 
   nlohmann::json metrics = nlohmann::json::object();
   for (int m = 0; m < kMetricCount; ++m) {
-    nlohmann::json q = QuantilesJson(s.metrics[m]);
+    nlohmann::json q = StatsToJson(s.metrics[m]);
     q["unit"] = MetricTable()[m].unit;
     metrics[MetricTable()[m].name] = q;
   }

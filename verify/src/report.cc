@@ -17,7 +17,7 @@ nlohmann::json SubsystemOutcomeToJson(const SubsystemOutcome& s) {
 nlohmann::json SubsystemSummaryToJson(const SubsystemSummary& s) {
   return {{"T_max", s.T_max},           {"settled", s.settled},
           {"not_settled", s.not_settled}, {"violations", s.violations},
-          {"inconclusive", s.inconclusive}, {"settling_time", TimeStatsToJson(s.settling)}};
+          {"inconclusive", s.inconclusive}, {"settling_time", StatsToJson(s.settling)}};
 }
 
 nlohmann::json Vec(const Vec3& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
@@ -122,7 +122,7 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
       {"holds", s.holds},
       {"violations", s.violations},
       {"inconclusive", s.inconclusive},
-      {"settling_time", TimeStatsToJson(s.settling)},
+      {"settling_time", StatsToJson(s.settling)},
       {"position", SubsystemSummaryToJson(s.position)},
       {"attitude", SubsystemSummaryToJson(s.attitude)},
       {"confidence", s.confidence},

@@ -1,21 +1,9 @@
 #include "ftq/verify/sampler.h"
 
-#include <cmath>
-
-#include "ftq/random.h"
+#include <algorithm>
 
 namespace ftq::robustness {
 namespace {
-
-/// The standardised draw z of one column (see study.h): U[−1, 1), or N(0, 1) redrawn until
-/// |z| ≤ truncate (acceptance ≥ 68 % for truncate ≥ 1, so the loop is short).
-double StandardDraw(Rng& rng, const UncertainParameter& u) {
-  if (u.distribution == Distribution::kUniform) return rng.Uniform(-1.0, 1.0);
-  for (;;) {
-    const double z = rng.Normal();
-    if (std::fabs(z) <= u.truncate) return z;
-  }
-}
 
 constexpr const char* kAxisSuffix[3] = {"_x", "_y", "_z"};
 
@@ -25,6 +13,15 @@ std::string ParameterColumn::unit() const { return relative ? "1" : InfoOf(field
 
 Sampler::Sampler(Scenario nominal, Study study)
     : nominal_(std::move(nominal)), study_(std::move(study)) {
+  model_.nominal = nominal_;
+  model_.seed = study_.seed;
+  model_.parameters = study_.uncertain;
+  model_.truth_plant = study_.plant;
+  model_.controller_model = study_.controller_model;
+  model_.disturbances = study_.disturbances;
+  model_.disturbances->seed = static_cast<double>(NoiseSeed(study_.seed));
+  model_.settling = study_.settling;
+  model_.chunk = study_.chunk_size;
   for (int p = 0; p < static_cast<int>(study_.uncertain.size()); ++p) {
     const UncertainParameter& u = study_.uncertain[p];
     const FieldInfo& info = InfoOf(u.field);
@@ -44,54 +41,24 @@ Sampler::Sampler(Scenario nominal, Study study)
 }
 
 void Sampler::Draw(std::uint64_t index, double* deltas) const {
-  Rng rng(study_.seed, index);
-  int c = 0;
-  for (const UncertainParameter& u : study_.uncertain) {
-    for (int a = 0; a < u.draws(); ++a, ++c) deltas[c] = u.spread[a] * StandardDraw(rng, u);
-  }
+  const std::vector<double> d = Draw(index);
+  std::copy(d.begin(), d.end(), deltas);
 }
 
-std::vector<double> Sampler::Draw(std::uint64_t index) const {
-  std::vector<double> d(columns_.size());
-  Draw(index, d.data());
-  return d;
-}
+std::vector<double> Sampler::Draw(std::uint64_t index) const { return DrawSample(model_, index).deltas; }
 
 PlantParams Sampler::Perturb(const double* deltas) const {
-  PlantParams p = study_.plant;
-  int c = 0;
-  for (const UncertainParameter& u : study_.uncertain) {
-    double* v = FieldValues(p, u.field);
-    const int n = InfoOf(u.field).vector ? 3 : 1;
-    for (int a = 0; a < n; ++a) {
-      const double d = deltas[c + (u.draws() == 3 ? a : 0)];
-      // δ = 0 leaves the value bit-identical (x · 1 and x + 0 are exact)
-      v[a] = u.relative ? v[a] * (1.0 + d) : v[a] + d;
-    }
-    c += u.draws();
-  }
-  return p;
+  return PerturbPlant(study_.plant, study_.uncertain, deltas);
 }
 
 Instance Sampler::MakeInstance(std::uint64_t index) const {
-  const std::vector<double> d = Draw(index);
-  Instance in = InstanceFromScenario(nominal_);
-  in.plant = Perturb(d.data());
-  if (study_.controller_model == ControllerModel::kNominal) in.controller_model = nominal_.plant;
-  in.disturbances = study_.disturbances;
-  in.disturbances.seed = static_cast<double>(NoiseSeed(study_.seed));
-  in.noise_stream = index;
-  return in;
+  return SampleInstance(model_, DrawSample(model_, index));
 }
 
 BatchProblem Sampler::MakeProblem(long long begin, long long end) const {
-  BatchProblem pb;
-  pb.simulation = nominal_.simulation;
-  pb.trajectories = {nominal_.trajectory};
-  pb.settling = study_.settling;
-  pb.instances.reserve(static_cast<size_t>(end - begin));
-  for (long long i = begin; i < end; ++i) pb.instances.push_back(MakeInstance(i));
-  return pb;
+  std::vector<SampleDraw> draws;
+  for (long long i = begin; i < end; ++i) draws.push_back(DrawSample(model_, static_cast<std::uint64_t>(i)));
+  return SampleBatch(model_, draws);
 }
 
 }  // namespace ftq::robustness

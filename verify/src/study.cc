@@ -120,51 +120,6 @@ UncertainParameter ReadUncertain(const YAML::Node& node, const FieldInfo& info,
 
 }  // namespace
 
-const std::array<FieldInfo, kUncertainFieldCount>& UncertainFields() {
-  static const std::array<FieldInfo, kUncertainFieldCount> fields{{
-      {UncertainField::kMass, "mass", "kg", false, FieldInfo::kPositive},
-      {UncertainField::kInertia, "inertia", "kg m^2", true, FieldInfo::kPositive},
-      {UncertainField::kRotorInertia, "rotor_inertia", "kg m^2", false, FieldInfo::kNonNegative},
-      {UncertainField::kThrustCoefficient, "thrust_coefficient", "N s^2", false, FieldInfo::kPositive},
-      {UncertainField::kTorqueCoefficient, "torque_coefficient", "N m s^2", false,
-       FieldInfo::kPositive},
-      {UncertainField::kArmLength, "arm_length", "m", false, FieldInfo::kPositive},
-      {UncertainField::kDragCoefficient, "drag_coefficient", "kg/m", false, FieldInfo::kNonNegative},
-      {UncertainField::kMaxRotorSpeed, "max_rotor_speed", "rad/s", false, FieldInfo::kPositive},
-      {UncertainField::kWindForce, "wind_force", "N", true, FieldInfo::kAny},
-      {UncertainField::kBodyTorque, "body_torque", "N m", true, FieldInfo::kAny},
-  }};
-  return fields;
-}
-
-const FieldInfo& InfoOf(UncertainField f) { return UncertainFields()[static_cast<int>(f)]; }
-
-double* FieldValues(PlantParams& p, UncertainField f) {
-  switch (f) {
-    case UncertainField::kMass: return &p.mass;
-    case UncertainField::kInertia: return p.inertia.data();
-    case UncertainField::kRotorInertia: return &p.rotor_inertia;
-    case UncertainField::kThrustCoefficient: return &p.thrust_coefficient;
-    case UncertainField::kTorqueCoefficient: return &p.torque_coefficient;
-    case UncertainField::kArmLength: return &p.arm_length;
-    case UncertainField::kDragCoefficient: return &p.drag_coefficient;
-    case UncertainField::kMaxRotorSpeed: return &p.max_rotor_speed;
-    case UncertainField::kWindForce: return p.wind_force.data();
-    case UncertainField::kBodyTorque: return p.body_torque.data();
-  }
-  throw std::logic_error("unknown UncertainField");
-}
-
-const double* FieldValues(const PlantParams& p, UncertainField f) {
-  return FieldValues(const_cast<PlantParams&>(p), f);
-}
-
-int UncertainParameter::draws() const { return InfoOf(field).vector && per_axis ? 3 : 1; }
-
-std::uint64_t NoiseSeed(std::uint64_t seed) {
-  return Mix64(seed ^ 0xD1B54A32D192ED03ULL) >> 11;  // 53 bits: exact as a double
-}
-
 Study ParseStudy(const std::string& text, const std::string& file, const Scenario& nominal) {
   const YamlSource src{file, {}};
   const YAML::Node root = LoadYamlText(text, file);

@@ -1,6 +1,7 @@
 // The scenario set a candidate is scored on: trajectories × initial-state perturbations ×
-// plant-parameter perturbations of one base scenario (tuning_spec.h: ScenarioSetSpec). Every sample
-// is a pure function of (seed, sample index), so the set does not depend on threads and any
+// plant-parameter perturbations of one base scenario (tuning_spec.h: ScenarioSetSpec): a front end
+// of the Monte-Carlo engine's perturbation model (ftq/monte_carlo.h), whose draws it uses. Every
+// sample is a pure function of (seed, sample index), so the set does not depend on threads and any
 // instance can be rebuilt alone.
 #pragma once
 

@@ -25,10 +25,11 @@
 #include <vector>
 
 #include "ftq/fixed_time_bound.h"
+#include "ftq/monte_carlo.h"
 #include "ftq/params.h"
 #include "ftq/simulate.h"
 #include "ftq/verify/sampling.h"
-#include "ftq/verify/statistics.h"
+#include "ftq/statistics.h"
 #include "ftq/verify/verify_options.h"
 
 namespace ftq::verify {
@@ -70,6 +71,8 @@ struct VerifyProblem {
   VerifyOptions options;
   FixedTimeBounds bounds;
   double horizon = 0.0;  ///< t_end − t_start [s]
+  /// The engine's model: the scenario, the initial-state sampling, seed, settling tolerances, chunk.
+  MonteCarloModel model;
   /// Validates both, computes the bounds; throws FieldError (options or scenario paths) when a
   /// sample could start beyond the divergence angle.
   static VerifyProblem Make(const Scenario& scenario, const VerifyOptions& options);
@@ -103,7 +106,7 @@ static_assert(std::is_trivially_copyable_v<SampleOutcome>, "outcomes are gathere
 struct SubsystemSummary {
   double T_max = 0.0;
   long long settled = 0, not_settled = 0, violations = 0, inconclusive = 0;
-  TimeStats settling;  ///< over the samples whose subsystem settled
+  Stats settling;  ///< over the samples whose subsystem settled
 };
 
 struct VerifySummary {
@@ -112,7 +115,7 @@ struct VerifySummary {
   long long not_settled = 0;  ///< ran to t_end, some subsystem not settled
   long long diverged = 0;
   long long holds = 0, violations = 0, inconclusive = 0;
-  TimeStats settling;  ///< max(t_s,pos, t_s,att) over the settled samples
+  Stats settling;  ///< max(t_s,pos, t_s,att) over the settled samples
   SubsystemSummary position, attitude;
   double confidence = 0.95;
   /// Clopper–Pearson upper bound on P(violation) over the conclusive samples (n = samples −

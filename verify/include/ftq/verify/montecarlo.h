@@ -17,7 +17,7 @@
 
 #include "ftq/metric_table.h"
 #include "ftq/verify/sampler.h"
-#include "ftq/verify/robustness_statistics.h"
+#include "ftq/statistics.h"
 #include "ftq/simulate.h"
 
 namespace ftq::robustness {
@@ -43,8 +43,8 @@ struct Summary {
   long long diverged = 0;
   long long succeeded = 0;
   std::array<long long, kCauseCount> causes{};   ///< diverged samples per DivergenceCause
-  Quantiles divergence_time;                     ///< over diverged samples [s]
-  std::array<Quantiles, kMetricCount> metrics;   ///< over completed samples
+  Stats divergence_time;                         ///< over diverged samples [s]
+  std::array<Stats, kMetricCount> metrics;       ///< over completed samples
   long long position_settled = 0, attitude_settled = 0;  ///< completed samples that settled
   /// Spearman ρ of metric m (rows 0..kMetricCount−1, over completed samples) and of the failure
   /// indicator (row kMetricCount, 1 = not Succeeded, over all samples) with each parameter column.

@@ -1,12 +1,14 @@
-// Drawing the samples of a study: sample i is a pure function of (seed, i). Its parameter draws
-// come from Rng(seed, i) in the canonical order of UncertainField, and its disturbance processes
-// from Rng(NoiseSeed(seed), i) inside the simulator, so any sample replays alone, on any rank.
+// A study as a model of the Monte-Carlo engine (ftq/monte_carlo.h): sample i is a pure function of
+// (seed, i). Its parameter draws come from Rng(seed, i) in the canonical order of UncertainField,
+// and its disturbance processes from seed NoiseSeed(seed), stream i, inside the simulator, so any
+// sample replays alone, on any rank. The Sampler adds the study's column names.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "ftq/monte_carlo.h"
 #include "ftq/params.h"
 #include "ftq/verify/study.h"
 #include "ftq/simulate.h"
@@ -33,6 +35,8 @@ class Sampler {
 
   const Scenario& nominal() const { return nominal_; }
   const Study& study() const { return study_; }
+  /// The engine's model of the study.
+  const MonteCarloModel& model() const { return model_; }
   const std::vector<ParameterColumn>& columns() const { return columns_; }
 
   /// δ of every column for sample `index`; `deltas` has columns().size() entries.
@@ -53,6 +57,7 @@ class Sampler {
  private:
   Scenario nominal_;
   Study study_;
+  MonteCarloModel model_;
   std::vector<ParameterColumn> columns_;
 };
 

@@ -4,7 +4,7 @@
 // An uncertain parameter p of the truth model is drawn per sample as
 //   relative:  p = p_nominal · (1 + δ)      absolute:  p = p_nominal + δ
 // with δ = spread · z and z a standardised draw:
-//   uniform:   z ~ U[−1, 1)                  (δ spans ±spread; standard deviation spread/√3)
+//   uniform:   z = 2U − 1 ∈ (−1, 1)          (δ spans ±spread; standard deviation spread/√3)
 //   normal:    z ~ N(0, 1) truncated to |z| ≤ truncate, by redrawing
 //              (standard deviation spread · sqrt(1 − 2 c φ(c) / (2Φ(c) − 1)), c = truncate).
 // The controller keeps the nominal model (`controller_model: nominal`, the default), so the
@@ -17,57 +17,25 @@
 #include <string>
 #include <vector>
 
+#include "ftq/monte_carlo.h"
 #include "ftq/params.h"
 #include "ftq/simulate.h"
 
 namespace ftq::robustness {
 
-enum class Distribution { kUniform, kNormal };
-inline constexpr std::array<const char*, 2> kDistributionNames{"uniform", "normal"};
-
-/// The truth-model fields a study may perturb, in the order their draws are taken from a sample's
-/// generator (the canonical order: the order of keys in the file does not change any sample).
-enum class UncertainField {
-  kMass,
-  kInertia,
-  kRotorInertia,
-  kThrustCoefficient,
-  kTorqueCoefficient,
-  kArmLength,
-  kDragCoefficient,
-  kMaxRotorSpeed,
-  kWindForce,
-  kBodyTorque,
-};
-inline constexpr int kUncertainFieldCount = 10;
-
-/// How a field may be perturbed: its key, unit, whether it is a 3-vector, and the sign rule the
-/// perturbed value must keep (PlantParams::Validate).
-struct FieldInfo {
-  UncertainField field;
-  const char* key;
-  const char* unit;
-  bool vector;
-  enum Sign { kPositive, kNonNegative, kAny } sign;
-};
-const std::array<FieldInfo, kUncertainFieldCount>& UncertainFields();
-const FieldInfo& InfoOf(UncertainField f);
-
-/// The value(s) of a field inside a plant: one double, or the three of a vector field.
-double* FieldValues(PlantParams& plant, UncertainField f);
-const double* FieldValues(const PlantParams& plant, UncertainField f);
-
-struct UncertainParameter {
-  UncertainField field = UncertainField::kMass;
-  Distribution distribution = Distribution::kUniform;
-  bool relative = true;     ///< δ is a fraction of the nominal value; false: δ in the field's unit
-  Vec3 spread{0, 0, 0};     ///< uniform: half-width; normal: σ. Scalars use spread[0]. ≥ 0
-  double truncate = 3.0;    ///< normal only: |z| ≤ truncate [σ], > 0
-  bool per_axis = true;     ///< 3-vector fields: one draw per axis; false: one draw for all three
-  std::string where;        ///< "file:line" of the entry, for messages
-  /// Number of draws (columns of samples.csv) this parameter contributes: 1 or 3.
-  int draws() const;
-};
+// The perturbation model's types live with the engine (ftq/monte_carlo.h).
+using ftq::ControllerModel;
+using ftq::Distribution;
+using ftq::FieldInfo;
+using ftq::FieldValues;
+using ftq::InfoOf;
+using ftq::kControllerModelNames;
+using ftq::kDistributionNames;
+using ftq::kUncertainFieldCount;
+using ftq::NoiseSeed;
+using ftq::UncertainField;
+using ftq::UncertainFields;
+using ftq::UncertainParameter;
 
 /// A sample succeeds when it did not diverge, every bound holds (metric ≤ bound) and the
 /// required settling happened.
@@ -76,9 +44,6 @@ struct SuccessCriteria {
   bool position_settled = false;
   bool attitude_settled = false;
 };
-
-enum class ControllerModel { kNominal, kTruth };
-inline constexpr std::array<const char*, 2> kControllerModelNames{"nominal", "truth"};
 
 struct Study {
   std::string name = "study";
@@ -105,10 +70,5 @@ struct Study {
 /// nominal value are rejected). Throws ConfigError "file:line: key = value: reason".
 Study ParseStudy(const std::string& text, const std::string& file, const Scenario& nominal);
 Study LoadStudy(const std::string& path, const Scenario& nominal);
-
-/// The seed of every sample's disturbance processes, derived from the study seed so that the
-/// noise and the parameter draws (Rng(seed, index)) are different streams. < 2^53, so that it is
-/// exact as DisturbanceParams::seed (a double).
-std::uint64_t NoiseSeed(std::uint64_t seed);
 
 }  // namespace ftq::robustness
