@@ -3,7 +3,8 @@
 //
 // Monte-Carlo verification of the fixed-time claim (docs/verify-reference.md): N initial conditions
 // around the scenario's start (regulation to a set-point by default), their settling times against
-// T_max of Lemma 4, a Clopper–Pearson bound on the violation probability, an NLopt search for the
+// the three bounds of SPEC §5a (--bound picks the one of the summary line and the falsifier), a
+// Clopper–Pearson bound on the violation probability per bound, an NLopt search for the
 // worst case from the worst samples, and an empirical check of inequality (41) with fitted RBF
 // networks. Writes DIR/report.json, DIR/samples.csv, DIR/worst_scenario.yaml and two figures.
 #include <chrono>
@@ -39,7 +40,7 @@ struct VerifyArgs {
   std::vector<std::string> overrides, options;
   std::optional<long long> samples, seed, replay;
   std::optional<int> shells, falsify, lyapunov_runs, threads;
-  std::optional<std::string> mode;
+  std::optional<std::string> mode, bound;
   std::optional<double> position_tol, attitude_tol, confidence;
   bool no_plots = false;
   bool force = false;
@@ -61,6 +62,7 @@ std::vector<std::string> FlagOverrides(const VerifyArgs& a) {
   add("settling.attitude", a.attitude_tol);
   add("statistics.confidence", a.confidence);
   if (a.mode) o.push_back("sampling.mode=" + *a.mode);
+  if (a.bound) o.push_back("bound=" + *a.bound);
   return o;
 }
 
@@ -72,6 +74,7 @@ void WriteSamplesCsv(OutputDir& out, const std::vector<SampleOutcome>& outs) {
   header +=
       ",initial_position_error,status,position_settled,position_settling_time,attitude_settled,"
       "attitude_settling_time,verdict,score,diverged_at,cause";
+  for (BoundKind b : kBoundKinds) header += std::string(",verdict_") + BoundKindName(b);
   CsvWriter csv(out, "samples.csv", header);
   for (const SampleOutcome& o : outs) {
     std::vector<std::string> c{std::to_string(o.index), o.shell >= 0 ? std::to_string(o.shell) : ""};
@@ -87,6 +90,7 @@ void WriteSamplesCsv(OutputDir& out, const std::vector<SampleOutcome>& outs) {
     const bool div = o.status == verify::SampleStatus::kDiverged;
     c.push_back(div ? Cell(o.diverged_at) : "");
     c.push_back(div ? CauseName(o.cause) : "");
+    for (verify::Verdict v : o.verdicts) c.push_back(verify::VerdictName(v));
     csv.Row(c);
   }
   csv.Commit();
@@ -108,6 +112,9 @@ int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
   const SampleOutcome o = verify::Classify(p, res.instances[0], d, index, stream);
   nlohmann::json j = verify::OutcomeToJson(p, o);
   j["T_max"] = {{"position", p.bounds.position.T_max}, {"attitude", p.bounds.attitude.T_max}};
+  j["T_max_corrected"] = {{"position", p.bounds.position.T_max_corrected},
+                          {"attitude", p.bounds.attitude.T_max_corrected}};
+  j["T_star"] = {{"position", p.bounds.position.T_star}, {"attitude", p.bounds.attitude.T_star}};
   j["metrics"] = MetricsToJson(res.instances[0].metrics);
   out.WriteJson("sample.json", j);
   CsvWriter csv(out, "trajectory.csv", kRecordHeader);
@@ -130,18 +137,35 @@ void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double
                   ts.mean, ts.p50, ts.p95, ts.p99, ts.count);
     return std::string(b);
   };
-  std::printf("T_max: position %.6g s, attitude %.6g s; horizon %.6g s\n", p.bounds.position.T_max,
-              p.bounds.attitude.T_max, p.horizon);
+  std::printf("bounds (position / attitude): printed T_max %.6g / %.6g s, corrected T_max %.6g / %.6g s, "
+              "T* %.6g / %.6g s; horizon %.6g s\n",
+              p.bounds.position.T_max, p.bounds.attitude.T_max, p.bounds.position.T_max_corrected,
+              p.bounds.attitude.T_max_corrected, p.bounds.position.T_star, p.bounds.attitude.T_star,
+              p.horizon);
   std::printf("samples %lld: settled %lld, not settled %lld, diverged %lld\n", s.samples, s.settled,
               s.not_settled, s.diverged);
-  std::printf("verdicts: holds %lld, violations %lld, inconclusive %lld\n", s.holds, s.violations,
-              s.inconclusive);
+  for (BoundKind kind : kBoundKinds) {
+    const verify::BoundSummary& b = s.by_bound[static_cast<size_t>(kind)];
+    std::string from = "none violated";
+    if (b.first_violation_initial_error) {
+      char f[160];
+      std::snprintf(f, sizeof(f), "violated from |xi1(0)| = %.4g m on (%lld of the %lld samples from there)",
+                    *b.first_violation_initial_error, b.violations, b.samples_from_first_violation);
+      from = f;
+    }
+    std::printf("  against %-9s holds %lld, violations %lld (position %lld, attitude %lld), inconclusive "
+                "%lld, P(violation) <= %.4g; %s\n",
+                BoundKindName(kind), b.holds, b.violations, b.position_violations, b.attitude_violations,
+                b.inconclusive, b.violation_upper_bound, from.c_str());
+  }
+  std::printf("verdicts (%s bound): holds %lld, violations %lld, inconclusive %lld\n",
+              BoundKindName(s.bound), s.holds, s.violations, s.inconclusive);
   std::printf("settling time (both): %s\n", stats(s.settling).c_str());
   std::printf("  position (%lld settled): %s\n", s.position.settled, stats(s.position.settling).c_str());
   std::printf("  attitude (%lld settled): %s\n", s.attitude.settled, stats(s.attitude.settling).c_str());
-  std::printf("P(violation) in [%.4g, %.4g] at confidence %.3g each side (conclusive samples); "
-              "<= %.4g counting inconclusive as violations\n",
-              s.violation_lower_bound, s.violation_upper_bound, s.confidence,
+  std::printf("P(violation of the %s bound) in [%.4g, %.4g] at confidence %.3g each side (conclusive "
+              "samples); <= %.4g counting inconclusive as violations\n",
+              BoundKindName(s.bound), s.violation_lower_bound, s.violation_upper_bound, s.confidence,
               s.violation_upper_bound_conservative);
   if (f.best_run >= 0) {
     std::printf("falsification: %lld simulations, worst score %.6g (Monte-Carlo worst %.6g)\n",
@@ -286,6 +310,8 @@ void AddVerifyCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--seed", a->seed, "Seed; sample i is a function of (seed, i) (default 1)");
   cmd->add_option("--shells", a->shells, "Shell mode: K initial-error sizes on a log grid (0 = box)");
   cmd->add_option("--mode", a->mode, "Sampling: uniform or sobol");
+  cmd->add_option("--bound", a->bound,
+                  "Bound of the summary and the falsifier: printed (default), corrected or tight");
   cmd->add_option("--position-tol", a->position_tol, "Settling tolerance on |xi1| [m] (default 0.05)");
   cmd->add_option("--attitude-tol", a->attitude_tol, "Settling tolerance on |Z1| [rad] (default 0.02)");
   cmd->add_option("--confidence", a->confidence, "Confidence of the Clopper-Pearson bound (default 0.95)");

@@ -2,6 +2,8 @@
 // sample alone, summary counts.
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 #include "ftq/scenario_io.h"
 #include "ftq/verify/monte_carlo.h"
 #include "ftq/verify/report.h"
@@ -79,6 +81,60 @@ TEST(Classify, VerdictsAgainstTmax) {
   EXPECT_EQ(o.verdict, Verdict::kInconclusive);
   o = Classify(short_p, FakeRun(true, 2.0, true, 19.0), zero, 5);
   EXPECT_EQ(o.verdict, Verdict::kHolds);  // 19 s ≪ T_max = 4389 s
+}
+
+// SPEC §5a, §6: a verdict against each bound. μ = 5/3, ν = 3/5: printed T_max = 54.23 s, corrected
+// 54.94 s, T* = 20.88 s (both subsystems), horizon 100 s.
+TEST(Classify, VerdictsAgainstEachBound) {
+  Scenario s = Regulation(100.0);
+  s.gains.mu = 5.0 / 3.0;
+  s.gains.nu = 0.6;
+  VerifyOptions opt = SmallOptions(1);
+  const VerifyProblem p = VerifyProblem::Make(s, opt);
+  constexpr auto kP = static_cast<size_t>(BoundKind::kPrinted);
+  constexpr auto kC = static_cast<size_t>(BoundKind::kCorrected);
+  constexpr auto kT = static_cast<size_t>(BoundKind::kTight);
+  const OffsetVector zero{};
+  SampleOutcome o = Classify(p, FakeRun(true, 30.0, true, 1.0), zero, 0);  // T* < 30 s < T_max
+  EXPECT_EQ(o.verdicts[kP], Verdict::kHolds);
+  EXPECT_EQ(o.verdicts[kC], Verdict::kHolds);
+  EXPECT_EQ(o.verdicts[kT], Verdict::kViolation);
+  EXPECT_EQ(o.position.verdicts[kT], Verdict::kViolation);
+  EXPECT_EQ(o.attitude.verdicts[kT], Verdict::kHolds);
+  EXPECT_EQ(o.verdict, Verdict::kHolds);  // default: the printed bound drives `verdict`
+  o = Classify(p, FakeRun(true, 1.0, true, 54.5), zero, 1);  // printed 54.23 < 54.5 < corrected 54.94
+  EXPECT_EQ(o.verdicts[kP], Verdict::kViolation);
+  EXPECT_EQ(o.verdicts[kC], Verdict::kHolds);
+  EXPECT_EQ(o.attitude.verdict, Verdict::kViolation);
+  // A horizon between T* and T_max: not settled violates T* only.
+  s.simulation.t_end = 30.0;
+  const VerifyProblem mid = VerifyProblem::Make(s, opt);
+  o = Classify(mid, FakeRun(false, 0.0, true, 1.0), zero, 2);
+  EXPECT_EQ(o.verdicts[kP], Verdict::kInconclusive);
+  EXPECT_EQ(o.verdicts[kT], Verdict::kViolation);
+  // --bound tight: `verdict` follows it.
+  opt.bound = BoundKind::kTight;
+  EXPECT_EQ(Classify(VerifyProblem::Make(s, opt), FakeRun(false, 0.0, true, 1.0), zero, 2).verdict,
+            Verdict::kViolation);
+}
+
+// The falsifier's objective for a settled run measures each settling time against its subsystem's
+// selected bound: with different bounds per subsystem the one closer to its bound scores higher.
+TEST(Classify, SettledScoreIsRelativeToTheSelectedBound) {
+  Scenario s = Regulation(100.0);
+  s.gains.mu = 5.0 / 3.0;
+  s.gains.nu = 0.6;
+  s.gains.lambda22 = {1.0, 3.0, 3.0};  // position bounds: T_max 115.57 s, T* 50.43 s
+  s.gains.beta_pos = {2.0, 7.0, 7.0};
+  VerifyOptions opt = SmallOptions(1);
+  for (BoundKind b : kBoundKinds) {
+    opt.bound = b;
+    const VerifyProblem p = VerifyProblem::Make(s, opt);
+    const double tp = p.bounds.position.Time(b), ta = p.bounds.attitude.Time(b);
+    ASSERT_GT(tp, ta);
+    const SampleOutcome o = Classify(p, FakeRun(true, 10.0, true, 8.0), OffsetVector{}, 0);
+    EXPECT_DOUBLE_EQ(o.score, std::max(10.0 * ta / tp, 8.0)) << BoundKindName(b);
+  }
 }
 
 TEST(Classify, MinimumDwellBeforeTheEnd) {
@@ -159,6 +215,7 @@ TEST(MonteCarlo, SummaryCountsAndBounds) {
     o.index = static_cast<long long>(outs.size());
     o.status = st;
     o.verdict = v;
+    o.verdicts.fill(v);
     o.score = score;
     o.position.settled = o.attitude.settled = st == SampleStatus::kSettled;
     o.position.settling_time = score;
@@ -183,6 +240,57 @@ TEST(MonteCarlo, SummaryCountsAndBounds) {
   EXPECT_EQ(s.divergence_causes.at("attitude_limit"), 1);
   EXPECT_DOUBLE_EQ(s.violation_upper_bound, ClopperPearsonUpper(1, 3, 0.95));
   EXPECT_DOUBLE_EQ(s.violation_upper_bound_conservative, ClopperPearsonUpper(2, 4, 0.95));
+}
+
+// Per bound: counts, Clopper–Pearson bounds and from which initial error on the bound is violated.
+TEST(MonteCarlo, SummaryPerBound) {
+  VerifyOptions opt = SmallOptions(1);
+  opt.bound = BoundKind::kTight;
+  const VerifyProblem p = VerifyProblem::Make(Regulation(2.0), opt);
+  std::vector<SampleOutcome> outs;
+  // (initial error, verdict printed, corrected, tight)
+  const std::tuple<double, Verdict, Verdict, Verdict> rows[] = {
+      {0.1, Verdict::kHolds, Verdict::kHolds, Verdict::kHolds},
+      {0.9, Verdict::kHolds, Verdict::kHolds, Verdict::kViolation},
+      {0.4, Verdict::kHolds, Verdict::kHolds, Verdict::kViolation},
+      {2.0, Verdict::kViolation, Verdict::kInconclusive, Verdict::kViolation},
+      {0.3, Verdict::kHolds, Verdict::kHolds, Verdict::kHolds}};
+  for (const auto& [e, vp, vc, vt] : rows) {
+    SampleOutcome o;
+    o.index = static_cast<long long>(outs.size());
+    o.initial_position_error = e;
+    o.verdicts = {vp, vc, vt};
+    o.position.verdicts = o.verdicts;
+    o.verdict = vt;
+    outs.push_back(o);
+  }
+  const VerifySummary s = Summarize(p, outs);
+  const BoundSummary& printed = s.by_bound[static_cast<size_t>(BoundKind::kPrinted)];
+  const BoundSummary& corrected = s.by_bound[static_cast<size_t>(BoundKind::kCorrected)];
+  const BoundSummary& tight = s.by_bound[static_cast<size_t>(BoundKind::kTight)];
+  EXPECT_EQ(printed.violations, 1);
+  EXPECT_EQ(printed.position_violations, 1);
+  EXPECT_EQ(*printed.first_violation_initial_error, 2.0);
+  EXPECT_EQ(printed.samples_from_first_violation, 1);
+  EXPECT_FALSE(corrected.first_violation_initial_error.has_value());
+  EXPECT_EQ(corrected.inconclusive, 1);
+  EXPECT_DOUBLE_EQ(corrected.violation_upper_bound, ClopperPearsonUpper(0, 4, 0.95));
+  EXPECT_EQ(tight.violations, 3);
+  EXPECT_EQ(*tight.first_violation_initial_error, 0.4);
+  EXPECT_EQ(tight.first_violation, 2);
+  EXPECT_EQ(tight.samples_from_first_violation, 3);  // 0.4, 0.9, 2.0
+  EXPECT_DOUBLE_EQ(tight.violation_upper_bound, ClopperPearsonUpper(3, 5, 0.95));
+  EXPECT_EQ(tight.position_s, p.bounds.position.T_star);
+  // The summary line follows options.bound.
+  EXPECT_EQ(s.bound, BoundKind::kTight);
+  EXPECT_EQ(s.violations, 3);
+  EXPECT_DOUBLE_EQ(s.violation_upper_bound, tight.violation_upper_bound);
+  const nlohmann::json j = ReportToJson(p, outs, s, nullptr, nullptr);
+  EXPECT_EQ(j["bound"], "tight");
+  EXPECT_EQ(j["by_bound"]["tight"]["first_violation_initial_error"], 0.4);
+  EXPECT_EQ(j["by_bound"]["tight"]["first_violation_sample"], 2);
+  EXPECT_TRUE(j["by_bound"]["corrected"]["first_violation_initial_error"].is_null());
+  EXPECT_EQ(j["violations"], 3);
 }
 
 TEST(VerifyProblem, RejectsSamplesBeyondTheDivergenceAngle) {

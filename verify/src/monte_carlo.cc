@@ -124,11 +124,18 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
   o.attitude.settled = !r.diverged() && m.attitude_settled && sim.t_end - m.settling_time_attitude >= dwell;
   o.position.settling_time = o.position.settled ? m.settling_time_position - sim.t_start : 0.0;
   o.attitude.settling_time = o.attitude.settled ? m.settling_time_attitude - sim.t_start : 0.0;
-  o.position.verdict = SubsystemVerdict(r, o.position.settled, o.position.settling_time,
-                                        p.bounds.position.T_max, p.horizon, st.diverged_is_violation);
-  o.attitude.verdict = SubsystemVerdict(r, o.attitude.settled, o.attitude.settling_time,
-                                        p.bounds.attitude.T_max, p.horizon, st.diverged_is_violation);
-  o.verdict = Combine(o.position.verdict, o.attitude.verdict);
+  for (BoundKind b : kBoundKinds) {
+    const auto k = static_cast<size_t>(b);
+    o.position.verdicts[k] = SubsystemVerdict(r, o.position.settled, o.position.settling_time,
+                                              p.bounds.position.Time(b), p.horizon, st.diverged_is_violation);
+    o.attitude.verdicts[k] = SubsystemVerdict(r, o.attitude.settled, o.attitude.settling_time,
+                                              p.bounds.attitude.Time(b), p.horizon, st.diverged_is_violation);
+    o.verdicts[k] = Combine(o.position.verdicts[k], o.attitude.verdicts[k]);
+  }
+  const auto selected = static_cast<size_t>(p.options.bound);
+  o.position.verdict = o.position.verdicts[selected];
+  o.attitude.verdict = o.attitude.verdicts[selected];
+  o.verdict = o.verdicts[selected];
   if (r.diverged()) {
     o.status = SampleStatus::kDiverged;
     o.diverged_at = r.diverged_at;
@@ -137,7 +144,12 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
     o.score = p.horizon + 3.0 + (sim.t_end - r.diverged_at) / p.horizon;
   } else if (o.position.settled && o.attitude.settled) {
     o.status = SampleStatus::kSettled;
-    o.score = std::max(o.position.settling_time, o.attitude.settling_time);
+    // Each settling time against its own subsystem's bound, in seconds of the tighter one: the
+    // falsifier climbs toward a violation of the selected bound, and with equal bounds this is
+    // max(t_s,pos, t_s,att) whatever the bound. ≤ h since T_min/T_s ≤ 1.
+    const double tp = p.bounds.position.Time(p.options.bound), ta = p.bounds.attitude.Time(p.options.bound);
+    const double t_min = std::min(tp, ta);
+    o.score = std::max(o.position.settling_time * (t_min / tp), o.attitude.settling_time * (t_min / ta));
   } else {
     o.status = SampleStatus::kNotSettled;
     // Graded inside its band by how far the run strayed, so that the falsifier climbs toward
@@ -183,6 +195,7 @@ std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long 
 
 VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes) {
   VerifySummary s;
+  s.bound = p.options.bound;
   s.samples = static_cast<long long>(outcomes.size());
   s.confidence = p.options.statistics.confidence;
   s.epsilon = p.options.statistics.epsilon;
@@ -200,10 +213,26 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
         ++s.divergence_causes[CauseName(o.cause)];
         break;
     }
-    switch (o.verdict) {
-      case Verdict::kHolds: ++s.holds; break;
-      case Verdict::kViolation: ++s.violations; break;
-      case Verdict::kInconclusive: ++s.inconclusive; break;
+    for (BoundKind kind : kBoundKinds) {
+      const auto k = static_cast<size_t>(kind);
+      BoundSummary& b = s.by_bound[k];
+      switch (o.verdicts[k]) {
+        case Verdict::kHolds: ++b.holds; break;
+        case Verdict::kViolation: ++b.violations; break;
+        case Verdict::kInconclusive: ++b.inconclusive; break;
+      }
+      if (o.position.verdicts[k] == Verdict::kViolation) ++b.position_violations;
+      if (o.attitude.verdicts[k] == Verdict::kViolation) ++b.attitude_violations;
+      if (o.verdicts[k] == Verdict::kViolation) {
+        // strict: of equal errors the first (lowest index) names the threshold
+        if (!b.first_violation_initial_error || o.initial_position_error < *b.first_violation_initial_error) {
+          b.first_violation_initial_error = o.initial_position_error;
+          b.first_violation = static_cast<long long>(i);
+        }
+        if (o.shell >= 0 && (b.first_violation_shell < 0 || o.shell < b.first_violation_shell)) {
+          b.first_violation_shell = o.shell;
+        }
+      }
     }
     const std::pair<const SubsystemOutcome*, SubsystemSummary*> subs[] = {{&o.position, &s.position},
                                                                            {&o.attitude, &s.attitude}};
@@ -224,10 +253,29 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
   s.settling = Describe(std::move(both));
   s.position.settling = Describe(std::move(pos));
   s.attitude.settling = Describe(std::move(att));
-  s.violation_upper_bound = ClopperPearsonUpper(s.violations, s.samples - s.inconclusive, s.confidence);
-  s.violation_lower_bound = ClopperPearsonLower(s.violations, s.samples - s.inconclusive, s.confidence);
-  s.violation_upper_bound_conservative =
-      ClopperPearsonUpper(s.violations + s.inconclusive, s.samples, s.confidence);
+  for (BoundKind kind : kBoundKinds) {
+    BoundSummary& b = s.by_bound[static_cast<size_t>(kind)];
+    b.kind = kind;
+    b.position_s = p.bounds.position.Time(kind);
+    b.attitude_s = p.bounds.attitude.Time(kind);
+    b.violation_upper_bound = ClopperPearsonUpper(b.violations, s.samples - b.inconclusive, s.confidence);
+    b.violation_lower_bound = ClopperPearsonLower(b.violations, s.samples - b.inconclusive, s.confidence);
+    b.violation_upper_bound_conservative =
+        ClopperPearsonUpper(b.violations + b.inconclusive, s.samples, s.confidence);
+    if (b.first_violation_initial_error) {
+      for (const SampleOutcome& o : outcomes) {
+        if (o.initial_position_error >= *b.first_violation_initial_error) ++b.samples_from_first_violation;
+      }
+    }
+  }
+  // The summary counts are those of the selected bound.
+  const BoundSummary& sel = s.by_bound[static_cast<size_t>(s.bound)];
+  s.holds = sel.holds;
+  s.violations = sel.violations;
+  s.inconclusive = sel.inconclusive;
+  s.violation_upper_bound = sel.violation_upper_bound;
+  s.violation_lower_bound = sel.violation_lower_bound;
+  s.violation_upper_bound_conservative = sel.violation_upper_bound_conservative;
   s.samples_needed = SamplesForZeroViolations(s.epsilon, s.confidence);
   return s;
 }

@@ -8,10 +8,37 @@
 namespace ftq::verify {
 namespace {
 
+/// {"printed": "holds", "corrected": ..., "tight": ...}.
+nlohmann::json VerdictsToJson(const BoundVerdicts& v) {
+  nlohmann::json j = nlohmann::json::object();
+  for (BoundKind b : kBoundKinds) j[BoundKindName(b)] = VerdictName(v[static_cast<size_t>(b)]);
+  return j;
+}
+
 nlohmann::json SubsystemOutcomeToJson(const SubsystemOutcome& s) {
   return {{"settled", s.settled},
           {"settling_time", s.settled ? nlohmann::json(s.settling_time) : nlohmann::json(nullptr)},
-          {"verdict", VerdictName(s.verdict)}};
+          {"verdict", VerdictName(s.verdict)},
+          {"verdicts", VerdictsToJson(s.verdicts)}};
+}
+
+nlohmann::json BoundSummaryToJson(const BoundSummary& b, const std::vector<SampleOutcome>& outcomes) {
+  const auto opt = [](bool has, auto v) { return has ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  const bool any = b.first_violation_initial_error.has_value();
+  return {{"position_s", b.position_s},
+          {"attitude_s", b.attitude_s},
+          {"holds", b.holds},
+          {"violations", b.violations},
+          {"inconclusive", b.inconclusive},
+          {"position_violations", b.position_violations},
+          {"attitude_violations", b.attitude_violations},
+          {"violation_upper_bound", b.violation_upper_bound},
+          {"violation_upper_bound_conservative", b.violation_upper_bound_conservative},
+          {"violation_lower_bound", b.violation_lower_bound},
+          {"first_violation_initial_error", opt(any, b.first_violation_initial_error.value_or(0.0))},
+          {"first_violation_sample", opt(any, any ? outcomes[b.first_violation].index : 0)},
+          {"first_violation_shell", opt(b.first_violation_shell >= 0, b.first_violation_shell)},
+          {"samples_from_first_violation", opt(any, b.samples_from_first_violation)}};
 }
 
 nlohmann::json SubsystemSummaryToJson(const SubsystemSummary& s) {
@@ -55,6 +82,7 @@ nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
       {"position", SubsystemOutcomeToJson(o.position)},
       {"attitude", SubsystemOutcomeToJson(o.attitude)},
       {"verdict", VerdictName(o.verdict)},
+      {"verdicts", VerdictsToJson(o.verdicts)},
       {"score", o.score},
       {"diverged_at", o.status == SampleStatus::kDiverged ? nlohmann::json(o.diverged_at) : nlohmann::json(nullptr)},
       {"cause", o.status == SampleStatus::kDiverged ? nlohmann::json(CauseName(o.cause)) : nlohmann::json(nullptr)},
@@ -109,9 +137,15 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
                             const LyapunovReport* lyapunov) {
   nlohmann::json causes = nlohmann::json::object();
   for (const auto& [name, count] : s.divergence_causes) causes[name] = count;
+  nlohmann::json by_bound = nlohmann::json::object();
+  for (BoundKind b : kBoundKinds) {
+    by_bound[BoundKindName(b)] = BoundSummaryToJson(s.by_bound[static_cast<size_t>(b)], outcomes);
+  }
   nlohmann::json j = {
       {"T_max", std::max(p.bounds.position.T_max, p.bounds.attitude.T_max)},
       {"bounds", FixedTimeBoundsToJson(p.bounds)},
+      {"bound", BoundKindName(s.bound)},
+      {"by_bound", by_bound},
       {"horizon", p.horizon},
       {"resolution", p.scenario.simulation.dt},
       {"tolerances", {{"position", p.options.settling.position}, {"attitude", p.options.settling.attitude}}},

@@ -1,24 +1,29 @@
-// Monte-Carlo verification of the fixed-time claim (issue 5, items 3 and 4).
+// Monte-Carlo verification of the fixed-time claim (issue 5, items 3 and 4; issue 10).
 //
 // Every sample is the scenario with its initial plant state offset by SampleOffsets(seed, index),
 // simulated on the batched path (SimulateBatch) in chunks; the core measures the settling times of
 // SPEC §6 on the fly at every RK4 step (BatchProblem::settling), so nothing is recorded.
 //
-// Per subsystem s ∈ {position (ξ1, λ gains), attitude (Z1, ρ gains)} with T_s = T_max of Lemma 4 and
-// the horizon h = t_end − t_start, a sample's verdict is
+// Per subsystem s ∈ {position (ξ1, λ gains), attitude (Z1, ρ gains)}, for each bound B of SPEC §5a
+// (printed T_max, corrected T_max, T*; BoundKind) with T_s = B of that subsystem and the horizon
+// h = t_end − t_start, a sample's verdict against B is
 //   settled, t_s ≤ T_s                 → holds
 //   settled, t_s > T_s                 → violation
 //   not settled, h ≥ T_s               → violation (it should have settled within the horizon)
 //   not settled, h < T_s               → inconclusive (the horizon cannot decide)
 //   diverged                           → violation (or inconclusive with diverged_is_violation off)
 // and the sample's verdict is a violation if either subsystem's is, else inconclusive if either
-// subsystem's is, else holds. Settling times are relative to t_start. With settling.min_dwell > 0 a
-// subsystem whose t_s lies less than min_dwell before t_end counts as not settled.
+// subsystem's is, else holds. `verdict` is the verdict against options.bound (default printed), the
+// one that drives the summary line and the falsifier; `verdicts` holds all three. Settling times are
+// relative to t_start. With settling.min_dwell > 0 a subsystem whose t_s lies less than min_dwell
+// before t_end counts as not settled.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <functional>
+#include <optional>
 #include <type_traits>
 #include <map>
 #include <string>
@@ -39,10 +44,14 @@ enum class Verdict { kHolds, kViolation, kInconclusive };
 const char* StatusName(SampleStatus s);   ///< "settled", "not_settled", "diverged"
 const char* VerdictName(Verdict v);       ///< "holds", "violation", "inconclusive"
 
+/// One verdict per bound, indexed by BoundKind (printed, corrected, tight).
+using BoundVerdicts = std::array<Verdict, kBoundKinds.size()>;
+
 struct SubsystemOutcome {
   bool settled = false;
   double settling_time = 0.0;  ///< t_s − t_start [s], meaningful when settled
-  Verdict verdict = Verdict::kHolds;
+  Verdict verdict = Verdict::kHolds;  ///< against options.bound
+  BoundVerdicts verdicts{};           ///< against each bound
 };
 
 struct SampleOutcome {
@@ -56,8 +65,12 @@ struct SampleOutcome {
   DivergenceCause cause = DivergenceCause::kNone;
   double cause_value = 0.0;
   SubsystemOutcome position, attitude;
-  Verdict verdict = Verdict::kHolds;
-  /// Badness, larger is worse, finite: settled → max(t_s,pos, t_s,att) ∈ [0, h];
+  Verdict verdict = Verdict::kHolds;  ///< against options.bound
+  BoundVerdicts verdicts{};           ///< against each bound
+  /// Badness, larger is worse, finite: settled → max_s t_s,s · T_min / T_s ∈ [0, h], T_s the
+  /// subsystem's selected bound (options.bound) and T_min the smaller of the two: the settling time
+  /// measured against its own bound (max(t_s,pos, t_s,att) when both subsystems share the bound, as
+  /// for Table 1 gains);
   /// not settled → h + (number of unsettled subsystems) + 0.999 max‖ξ1‖/max_position_error
   ///   ∈ [h + 1, h + 3) (graded by how far the run strayed, a slope for the falsifier);
   /// diverged → h + 3 + (t_end − t_div)/h ∈ [h + 3, h + 4] (earlier is worse).
@@ -103,18 +116,41 @@ std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long 
                                               const ProgressFn& progress = {});
 static_assert(std::is_trivially_copyable_v<SampleOutcome>, "outcomes are gathered across ranks as bytes");
 
+/// The verdicts against one bound, over all samples.
+struct BoundSummary {
+  BoundKind kind = BoundKind::kPrinted;
+  double position_s = 0.0, attitude_s = 0.0;  ///< the bound of each subsystem [s]
+  long long holds = 0, violations = 0, inconclusive = 0;
+  long long position_violations = 0, attitude_violations = 0;
+  /// Clopper–Pearson bounds on P(violation) as in VerifySummary.
+  double violation_upper_bound = 1.0, violation_upper_bound_conservative = 1.0;
+  double violation_lower_bound = 0.0;
+  /// From which initial error on the bound is violated: the smallest ‖ξ1(t_start)‖ of a violating
+  /// sample (and that sample's position in the outcome list); empty when none violates.
+  std::optional<double> first_violation_initial_error;
+  long long first_violation = -1;
+  /// The smallest shell with a violation (shell mode), −1 when none or in box mode.
+  int first_violation_shell = -1;
+  /// Samples with ‖ξ1(0)‖ ≥ first_violation_initial_error; every violation is among them, so
+  /// violations / samples_from_first_violation is the violated fraction from that error on.
+  long long samples_from_first_violation = 0;
+};
+
 struct SubsystemSummary {
-  double T_max = 0.0;
-  long long settled = 0, not_settled = 0, violations = 0, inconclusive = 0;
+  double T_max = 0.0;  ///< the printed T_max (SPEC §5)
+  long long settled = 0, not_settled = 0;
+  long long violations = 0, inconclusive = 0;  ///< against options.bound
   Stats settling;  ///< over the samples whose subsystem settled
 };
 
 struct VerifySummary {
+  BoundKind bound = BoundKind::kPrinted;  ///< the bound of holds, violations, ... below
+  std::array<BoundSummary, kBoundKinds.size()> by_bound;  ///< indexed by BoundKind
   long long samples = 0;
   long long settled = 0;      ///< both subsystems settled
   long long not_settled = 0;  ///< ran to t_end, some subsystem not settled
   long long diverged = 0;
-  long long holds = 0, violations = 0, inconclusive = 0;
+  long long holds = 0, violations = 0, inconclusive = 0;  ///< against `bound`
   Stats settling;  ///< max(t_s,pos, t_s,att) over the settled samples
   SubsystemSummary position, attitude;
   double confidence = 0.95;

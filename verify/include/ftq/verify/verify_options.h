@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ftq/fixed_time_bound.h"
 #include "ftq/verify/sampling.h"
 
 namespace ftq::verify {
@@ -55,6 +56,10 @@ struct VerifyOptions {
   long long samples = 1000;  ///< Monte-Carlo samples N, ≥ 1
   long long seed = 1;        ///< seed of every sample's stream, ≥ 0
   double eta = 0.5;          ///< Lemma 4's η in T_max, 0 < η < 1
+  /// The bound (SPEC §5a) that drives `verdict`, the summary counts and the falsifier's objective:
+  /// printed (Lemma 4 as printed, the paper's claim), corrected or tight (T*). Verdicts against all
+  /// three are reported whichever it is.
+  BoundKind bound = BoundKind::kPrinted;
   long long chunk = 1024;    ///< instances per SimulateBatch call (memory and progress), ≥ 1
   int threads = 0;           ///< worker threads, 0 = all cores; results do not depend on it
   SamplingOptions sampling;
@@ -74,6 +79,7 @@ template <class V, class O> void VisitVerifyOptions(V& v, O& o) {
   v.Field("samples", o.samples);
   v.Field("seed", o.seed);
   v.Field("eta", o.eta);
+  v.Enum("bound", o.bound, kBoundKindNames);
   v.Field("chunk", o.chunk);
   v.Field("threads", o.threads);
   v.Section("sampling", [&](V& c) {
