@@ -8,3 +8,8 @@ foreach(topic rhs step workload)
   target_link_libraries(${topic}_bench PRIVATE ftq::core benchmark::benchmark)
 endforeach()
 target_link_libraries(step_bench PRIVATE Boost::headers)
+
+# The front ends (tuning, Monte-Carlo study, verification) on the shipped input files.
+add_executable(frontend_bench frontend_bench.cc)
+target_link_libraries(frontend_bench PRIVATE ftq::tuning ftq::verify benchmark::benchmark)
+target_compile_definitions(frontend_bench PRIVATE FTQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

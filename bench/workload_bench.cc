@@ -1,12 +1,10 @@
-// The workloads the project runs, as plain SimulateBatch calls of the same shape (the tuning and
-// verify libraries build exactly such batches; they are not linked here so that the benchmark
-// measures the simulator alone):
+// The workloads the project runs, as plain SimulateBatch calls of the same shape (the verify
+// library builds exactly such batches; it is not linked here so that the benchmark measures the
+// simulator alone; bench/frontend_bench.cc runs the front ends themselves, tuning included):
 //   BM_PaperFlight        the workload that counts: the paper scenario, N = 4096 distinct
 //                         initial states, dt = 1 ms, metrics on, no recording. Per iteration the
 //                         first 5 s (20.5 M instance-steps); BM_PaperFlightFull runs the whole
 //                         50-s flight once (204.8 M instance-steps).
-//   BM_TuningEvaluation   one cost evaluation of one candidate: a scenario set of 16 (4 trajectories
-//                         × 4 initial offsets), 20 s each.
 //   BM_VerifySampleBatch  one chunk of Monte-Carlo verification: 1024 regulation samples (hover
 //                         set-point, random initial position, velocity and attitude errors), 2 s.
 // Items are instance-steps; real time (TBB workers do the work).
@@ -30,21 +28,6 @@ BENCHMARK(BM_PaperFlight)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->Us
 void BM_PaperFlightFull(benchmark::State& state) { Fly(state, PaperProblem(4096, 50.0)); }
 BENCHMARK(BM_PaperFlightFull)->ArgName("threads")->Arg(2)->Iterations(1)->UseRealTime()
     ->Unit(benchmark::kSecond);
-
-BatchProblem TuningProblem() {
-  BatchProblem pb = PaperProblem(16, 20.0);
-  TrajectorySpec hover, helix, eight;
-  hover.type = TrajectoryType::kSetpoint;
-  hover.position = {0.0, 0.0, 1.0};
-  helix.type = TrajectoryType::kHelix;
-  eight.type = TrajectoryType::kFigureEight;
-  pb.trajectories = {pb.trajectories[0], hover, helix, eight};
-  for (int i = 0; i < 16; ++i) pb.instances[i].trajectory = i % 4;
-  return pb;
-}
-void BM_TuningEvaluation(benchmark::State& state) { Fly(state, TuningProblem()); }
-BENCHMARK(BM_TuningEvaluation)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
 
 BatchProblem VerifyProblem() {
   BatchProblem pb = PaperProblem(1024, 2.0);
