@@ -12,6 +12,7 @@ add_library(ftq_core
   src/output_files.cc
   src/statistics.cc
   src/monte_carlo.cc
+  src/result_record.cc
 )
 add_library(ftq::core ALIAS ftq_core)
 target_include_directories(ftq_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "ftq/verify/montecarlo.h"
 #include "ftq/verify/study.h"
+#include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 #include "ftq/yaml_fields.h"
 #include "mpi_shard.h"
@@ -37,17 +38,6 @@ struct MontecarloArgs {
   bool force = false;
 };
 
-/// A shell word: as is when it is plain, else in single quotes.
-std::string ShellWord(const std::string& s) {
-  const bool plain = !s.empty() && s.find_first_not_of(
-                                       "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                       "0123456789-_./=:,+") == std::string::npos;
-  if (plain) return s;
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 /// The command line that replays one sample, minus " --replay I --out DIR": everything that
 /// determines a sample and nothing that differs between equivalent runs.
 std::string ReplayPrefix(const MontecarloArgs& a, std::uint64_t seed) {
@@ -70,7 +60,9 @@ void WriteSamplesCsv(OutputDir& out, const Sampler& sampler,
     std::vector<std::string> cells{std::to_string(i), r.diverged() ? "diverged" : "ok",
                                    robustness::Succeeded(r, sampler.study().success) ? "1" : "0",
                                    CauseName(r.cause)};
-    for (double x : robustness::SamplesCsvNumbers(sampler, i, r)) cells.push_back(FormatDouble(x));
+    for (const auto& x : robustness::SamplesCsvNumbers(sampler, i, r)) {
+      cells.push_back(x ? FormatDouble(*x) : std::string());
+    }
     csv.Row(cells);
   }
   csv.Commit();
@@ -84,7 +76,8 @@ int RunReplay(const MontecarloArgs& a, const Sampler& sampler, long long index) 
   opts.threads = a.threads;
   const BatchResult res = SimulateBatch(pb, opts);
   const InstanceResult& r = res.instances[0];
-  nlohmann::json summary = robustness::SampleJson(sampler, index, r);
+  nlohmann::json summary = robustness::SampleJson(sampler, index, r, ReplayPrefix(a, sampler.study().seed));
+  summary["format"] = "ftquad-montecarlo-sample/2";
   summary["study"] = {{"file", sampler.study().file}, {"seed", sampler.study().seed}};
   const auto out = OpenOutputDir(a.out, a.force, {"summary.json", "trajectory.csv"});
   out->RecordInput(a.scenario);
@@ -95,7 +88,7 @@ int RunReplay(const MontecarloArgs& a, const Sampler& sampler, long long index) 
   csv.Commit();
   out->Finish();
   std::cout << "sample " << index << ": " << summary["status"].get<std::string>();
-  if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << summary["cause_text"].get<std::string>();
+  if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, sampler.nominal().simulation);
   std::cout << "\nmax position error " << r.metrics.max_position << " m, rms "
             << r.metrics.rms_position << " m\nwrote " << a.out << "/summary.json and " << a.out
             << "/trajectory.csv\n";

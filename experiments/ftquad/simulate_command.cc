@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 #include "ftq/simulate.h"
 #include "ftq/yaml_fields.h"
@@ -30,13 +31,11 @@ int RunSimulate(const SimulateArgs& a) {
     out->RecordInput(a.scenario);
     const BatchResult res = SimulateBatch(ProblemFromScenario(s, /*record=*/true));
     const InstanceResult& r = res.instances[0];
-    nlohmann::json summary;
-    summary["status"] = r.diverged() ? "diverged" : "ok";
-    summary["diverged_at"] = r.diverged() ? nlohmann::json(r.diverged_at) : nlohmann::json(nullptr);
-    summary["cause"] = r.diverged() ? nlohmann::json(DescribeCause(r, s.simulation))
-                                    : nlohmann::json(nullptr);
-    summary["cause_code"] = CauseName(r.cause);
-    summary["metrics"] = MetricsToJson(r.metrics);
+    std::string replay = "ftquad simulate";
+    if (!a.scenario.empty()) replay += " --scenario " + ShellWord(a.scenario);
+    for (const std::string& o : a.overrides) replay += " --set " + ShellWord(o);
+    nlohmann::json summary = ResultRecordJson(r, s.simulation, {replay + " --out DIR", {}, {}});
+    summary["format"] = "ftquad-simulate-summary/2";
     summary["final_state"] = r.final_state;
     summary["scenario"] = ScenarioToJson(s);
     out->WriteJson("summary.json", summary);

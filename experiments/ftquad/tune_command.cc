@@ -99,6 +99,7 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
   start.gains = r.initial_gains;
   const long long steps = base.simulation.steps();
   json report{
+      {"format", "ftquad-tune-report/1"},
       {"algorithm", algorithm},
       {"stages", stages},
       {"evaluations", r.evaluations},
@@ -126,11 +127,6 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
       {"instances", r.instances},
       {"steps_per_instance", steps},
       {"instance_steps", r.instance_steps},
-      {"simulation_s", r.simulation_s},
-      {"instance_steps_per_s", r.simulation_s > 0 ? r.instance_steps / r.simulation_s : 0.0},
-      {"evaluations_per_s", r.run_s > 0 ? r.simulated / r.run_s : 0.0},
-      {"run_s", r.run_s},
-      {"elapsed_s", r.elapsed_s},
       {"stop_reason", r.stop_reason},
       {"interrupted", r.interrupted},
       {"scenario_file", a.scenario.empty() ? json(nullptr) : json(a.scenario)},
@@ -152,6 +148,15 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
   return report;
 }
 
+/// run.json: the timings of this run (report.json holds none, docs/outputs.md).
+nlohmann::json RunJson(const tuning::TuneResult& r) {
+  return {{"simulation_s", r.simulation_s},
+          {"instance_steps_per_s", r.simulation_s > 0 ? r.instance_steps / r.simulation_s : 0.0},
+          {"evaluations_per_s", r.run_s > 0 ? r.simulated / r.run_s : 0.0},
+          {"run_s", r.run_s},
+          {"elapsed_s", r.elapsed_s}};
+}
+
 int RunTune(const TuneArgs& a) {
   Scenario base;
   tuning::TuningSpec spec;
@@ -169,7 +174,7 @@ int RunTune(const TuneArgs& a) {
     // The lock is held for the whole run: a second tune on this --out would corrupt the journal.
     dir = OpenOutputDir(a.out, a.force,
                         {"history.csv", "residuals.bin", "tuning_setup.json", "best.yaml",
-                         "report.json", "convergence.png"},
+                         "report.json", "run.json", "convergence.png"},
                         a.resume, /*can_resume=*/true);
     dir->RecordInput(a.scenario);
     dir->RecordInput(a.tuning);
@@ -213,6 +218,7 @@ int RunTune(const TuneArgs& a) {
                   " by ftquad tune --tuning " + a.tuning + ": cost " + FormatDouble(result.best.result.cost) +
                   " (start " + FormatDouble(result.initial.result.cost) + ")\n" + ScenarioToYaml(tuned));
     dir->WriteJson("report.json", Report(a, base, spec, result));
+    dir->WriteJson("run.json", RunJson(result));
     for (const char* journal : {"history.csv", "residuals.bin", "tuning_setup.json"}) {
       if (std::filesystem::exists(*dir / journal)) dir->RecordExisting(journal);
     }

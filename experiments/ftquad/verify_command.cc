@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 #include "ftq/verify/falsify.h"
 #include "ftq/verify/lyapunov.h"
@@ -111,11 +112,11 @@ int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
   const BatchResult res = SimulateBatch(pb, BatchOptions{p.options.threads});
   const SampleOutcome o = verify::Classify(p, res.instances[0], d, index, stream);
   nlohmann::json j = verify::OutcomeToJson(p, o);
+  j["format"] = "ftquad-verify-sample/2";
   j["T_max"] = {{"position", p.bounds.position.T_max}, {"attitude", p.bounds.attitude.T_max}};
   j["T_max_corrected"] = {{"position", p.bounds.position.T_max_corrected},
                           {"attitude", p.bounds.attitude.T_max_corrected}};
   j["T_star"] = {{"position", p.bounds.position.T_star}, {"attitude", p.bounds.attitude.T_star}};
-  j["metrics"] = MetricsToJson(res.instances[0].metrics);
   out.WriteJson("sample.json", j);
   CsvWriter csv(out, "trajectory.csv", kRecordHeader);
   for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
@@ -194,6 +195,25 @@ int RunVerify(const VerifyArgs& a) {
                            : LoadScenario(a.scenario, a.overrides);
     const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, FlagOverrides(a));
     p = VerifyProblem::Make(s, o);
+    p.replay_prefix = "ftquad verify";
+    p.simulate_prefix = "ftquad simulate";
+    if (!a.scenario.empty()) {
+      p.replay_prefix += " --scenario " + ShellWord(a.scenario);
+      p.simulate_prefix += " --scenario " + ShellWord(a.scenario);
+    } else {  // the built-in regulation scenario, spelled as overrides of simulate's default
+      p.simulate_prefix +=
+          " --set name=regulation --set trajectory.type=setpoint --set 'trajectory.position=[0,0,0]'"
+          " --set simulation.t_end=20";
+    }
+    if (!a.config.empty()) p.replay_prefix += " --config " + ShellWord(a.config);
+    for (const std::string& set : a.overrides) {
+      p.replay_prefix += " --set " + ShellWord(set);
+      p.simulate_prefix += " --set " + ShellWord(set);
+    }
+    for (const std::string& opt : FlagOverrides(a)) {
+      // the thread count changes no sample: equivalent runs print the same replay
+      if (opt.rfind("threads=", 0) != 0) p.replay_prefix += " --option " + ShellWord(opt);
+    }
   } catch (const ConfigError& e) {
     if (root) std::cerr << "ftquad verify: " << e.what() << '\n';
     return kExitBadInput;

@@ -83,7 +83,7 @@ if lit["status"] == "diverged":
     before = [r for r in lit_rows if 19.9 <= r["t"] <= 20.0]
     after = [r for r in lit_rows if 20.0 < r["t"] <= t]
     max_pitch = max(abs(r["thetad"]) for r in after) if after else float("nan")
-    print(f"status **diverged** at t = {t:.3f} s: {lit['cause']}.\n")
+    print(f"status **diverged** at t = {t:.3f} s: {lit['cause_text']}.\n")
     same = max(abs(a[k] - b[k]) for a, b in zip(lit_rows, safe_rows) if a["t"] < 20
                for k in ("x", "y", "z", "phi", "theta"))
     print(f"""Why: until 20 s both configurations fly the same climb (the safeguard is inactive there: largest

@@ -149,7 +149,7 @@ def main(out, published):
             at = f" at {fmt(w['diverged_at'])} s" if w["status"] == "diverged" else ""
             draws = ", ".join(f"{k} {v:+.3g}" for k, v in w["draws"].items())
             p(f"- sample {w['index']}: {w['status']}{at}: {what}; draws {draws}  ")
-            p(f"  `{w['replay']}`")
+            p(f"  `{w['replay']['command']}`")
         p()
 
     # ---- timing ----
@@ -226,7 +226,7 @@ def main(out, published):
                 continue
             sm = load(path)
             status = sm["status"] if sm["status"] == "ok" else \
-                f"diverged at {fmt(sm['diverged_at'])} s: {sm['cause']}".replace("|", "\\|")
+                f"diverged at {fmt(sm['diverged_at'])} s: {sm['cause_text']}".replace("|", "\\|")
             p(f"| {label} | {status} | {fmt(sm['metrics']['rms_position_error'])} | "
               f"{fmt(sm['metrics']['max_position_error'])} |")
         p()

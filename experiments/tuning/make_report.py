@@ -10,7 +10,14 @@ import sys
 
 
 def load(*parts):
-    return json.load(open(os.path.join(*parts)))
+    """A JSON file; a report.json is merged with the timings of the run.json beside it (reports
+    hold no wall time since format ftquad-tune-report/1)."""
+    path = os.path.join(*parts)
+    data = json.load(open(path))
+    run = os.path.join(os.path.dirname(path), "run.json")
+    if os.path.basename(path) == "report.json" and os.path.exists(run):
+        data = {**json.load(open(run)), **data}
+    return data
 
 
 def g(x, digits=4):

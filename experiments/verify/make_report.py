@@ -119,7 +119,7 @@ def box_section(label, data):
            ]
     w = rep["worst"]
     if w:
-        out.append(f"- worst sample: index {w['index']} ({w['status']}, score {g(w['score'])}), "
+        out.append(f"- worst sample: index {w['index']} ({w['settling_status']}, score {g(w['score'])}), "
                    f"|ξ1(0)| = {g(w['initial_position_error'])} m; replay: "
                    f"`ftquad verify ... --replay {w['index']} --out DIR` or `ftquad simulate --scenario "
                    f"out/<case>/worst_scenario.yaml`.")
@@ -128,7 +128,7 @@ def box_section(label, data):
         best = f["worst"]
         out.append(f"- falsification ({f['algorithm']} over {len(f['dimensions'])} offsets, {f['simulations']} "
                    f"simulations from the {len(f['runs'])} worst samples): worst score {g(best['score'])} "
-                   f"({best['status']}) against the Monte-Carlo worst {g(w['score'])}.")
+                   f"({best['settling_status']}) against the Monte-Carlo worst {g(w['score'])}.")
     ly = rep.get("lyapunov")
     if ly and ly["ran"]:
         for sub in ["position", "attitude"]:

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ftq/monte_carlo.h"
+#include "ftq/result_record.h"
 
 namespace ftq {
 namespace {
@@ -155,6 +156,42 @@ TEST(MonteCarloEngine, DrawsFollowTheDeclaredOrderAndStreams) {
   ASSERT_TRUE(in.controller_model.has_value());  // nominal controller model by default
   EXPECT_EQ(in.controller_model->mass, m.nominal.plant.mass);
   EXPECT_EQ(in.plant.mass, m.nominal.plant.mass * (1.0 + deltas[0]));
+}
+
+// One result record for every output: status, diverged_at, cause code and sentence, metrics with
+// null settling times where nothing settled (SPEC §6), replay.
+TEST(ResultRecord, OneShapeForOkAndDivergedRuns) {
+  InstanceResult ok;
+  ok.metrics.position_settled = false;
+  ok.metrics.settling_time_position = 3.0;
+  ok.metrics.attitude_settled = true;
+  ok.metrics.settling_time_attitude = 1.5;
+  const nlohmann::json a = ResultRecordJson(ok, SimOptions{}, {"ftquad simulate --out DIR", {}, {}});
+  EXPECT_EQ(a["status"], "ok");
+  EXPECT_TRUE(a["diverged_at"].is_null());
+  EXPECT_TRUE(a["cause"].is_null());
+  EXPECT_TRUE(a["cause_text"].is_null());
+  EXPECT_TRUE(a["metrics"]["settling_time_position"].is_null());
+  EXPECT_EQ(a["metrics"]["settling_time_attitude"], 1.5);
+  EXPECT_EQ(a["replay"]["command"], "ftquad simulate --out DIR");
+  EXPECT_TRUE(a["replay"]["seed"].is_null());
+  InstanceResult div;
+  div.status = Status::kDiverged;
+  div.diverged_at = 2.5;
+  div.cause = DivergenceCause::kAttitudeLimit;
+  div.cause_value = 89.5;
+  div.metrics.position_settled = div.metrics.attitude_settled = false;
+  const nlohmann::json b = ResultRecordJson(div, SimOptions{}, {"x", 7, 3});
+  EXPECT_EQ(b["status"], "diverged");
+  EXPECT_EQ(b["diverged_at"], 2.5);
+  EXPECT_EQ(b["cause"], "attitude_limit");
+  EXPECT_EQ(b["cause_text"], DescribeCause(div, SimOptions{}));
+  EXPECT_EQ(b["replay"]["seed"], 7);
+  EXPECT_EQ(b["replay"]["index"], 3);
+  std::vector<std::string> ka, kb;
+  for (const auto& [k, v] : a.items()) ka.push_back(k);
+  for (const auto& [k, v] : b.items()) kb.push_back(k);
+  EXPECT_EQ(ka, kb);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ check "paper: no NaN" no_nan "$work/paper/summary.json" "$work/paper/trajectory.
 check "literal: exit 0" test $? -eq 0
 check "literal: status diverged" test "$(json "$work/literal/summary.json" "d['status']")" = diverged
 check "literal: near the 20 s corner" test "$(json "$work/literal/summary.json" "20 <= d['diverged_at'] <= 21")" = True
-check "literal: cause given" test -n "$(json "$work/literal/summary.json" "d['cause'] or ''")"
+check "literal: cause given" test -n "$(json "$work/literal/summary.json" "d['cause_text'] or ''")"
 check "literal: no NaN" no_nan "$work/literal/summary.json" "$work/literal/trajectory.csv"
 
 # 3. --set overrides, and bad input exits 2 with file:line on stderr

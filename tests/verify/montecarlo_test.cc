@@ -213,8 +213,13 @@ TEST(StudyReport, CountsOrdersAndRanks) {
   EXPECT_TRUE(j["sensitivity"]["rho"]["max_position_error"]["drag_coefficient"].is_null());
   EXPECT_EQ(j["sensitivity"]["top"]["max_position_error"][0]["parameter"], "mass");
   EXPECT_EQ(j["worst"][0]["index"], 9);
-  EXPECT_EQ(j["worst"][0]["replay"],
+  EXPECT_EQ(j["worst"][0]["replay"]["command"],
             "ftquad montecarlo --study t.yaml --seed 3 --replay 9 --out replay-9");
+  EXPECT_EQ(j["worst"][0]["replay"]["seed"], s.study().seed);
+  EXPECT_EQ(j["worst"][0]["replay"]["index"], 9);
+  EXPECT_EQ(j["worst"][0]["status"], "diverged");
+  EXPECT_TRUE(j["worst"][0]["cause"].is_string());
+  EXPECT_TRUE(j["worst"][0]["cause_text"].is_string());
   EXPECT_EQ(j["worst"][3]["truth_plant"]["mass"],
             nominal.plant.mass * (1 + s.Draw(heaviest)[0]));
   const double rate = j["success_rate"];
@@ -241,7 +246,7 @@ TEST(StudyReport, SuccessCriteriaRequireSettlingWhenAsked) {
 TEST(StudyReport, CsvRowsFollowTheHeader) {
   const Sampler s = SamplerFor("uncertain:\n  inertia: {relative: 0.1}\n", ShortPaperFlight());
   const std::vector<std::string> h = SamplesCsvHeader(s);
-  const std::vector<double> row = SamplesCsvNumbers(s, 3, Completed(0.7, 0.2));
+  const std::vector<std::optional<double>> row = SamplesCsvNumbers(s, 3, Completed(0.7, 0.2));
   ASSERT_EQ(h.size(), 4 + row.size());  // index, status, success, cause are text
   EXPECT_EQ(h[4], "diverged_at");
   EXPECT_EQ(h[5], "inertia_x");

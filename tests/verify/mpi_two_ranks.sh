@@ -36,7 +36,7 @@ done
 grep -q '"ranks": 2' "$work/two/run.json" || { echo "run.json does not say 2 ranks"; status=1; }
 test "$(wc -l <"$work/one/samples.csv")" -eq 38 || { echo "samples.csv is not 37 rows"; status=1; }
 # the worst sample's replay line in report.json reproduces its row of samples.csv
-replay=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["worst"][0]["replay"])' \
+replay=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["worst"][0]["replay"]["command"])' \
   "$work/one/report.json")
 (cd "$work" && eval "\"$ftquad\" ${replay#ftquad } --threads 1" >"$work/replay.log")
 index=${replay##*--replay }
@@ -45,7 +45,8 @@ python3 - "$work/one/samples.csv" "$work/replay-$index/summary.json" "$index" <<
 import csv, json, sys
 row = list(csv.DictReader(open(sys.argv[1])))[int(sys.argv[3])]
 s = json.load(open(sys.argv[2]))
-bad = [k for k, v in s["metrics"].items() if k in row and float(row[k]) != float(v)]
+bad = [k for k, v in s["metrics"].items()
+       if k in row and (row[k] != "" if v is None else float(row[k]) != float(v))]
 bad += [] if row["status"] == s["status"] else ["status"]
 print(("replay of sample %s differs in %s" % (sys.argv[3], bad)) if bad
       else "replay of sample %s reproduces its row" % sys.argv[3])

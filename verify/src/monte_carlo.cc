@@ -119,6 +119,7 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
   o.initial_position_error = std::sqrt(e2);
 
   const Metrics& m = r.metrics;
+  o.metrics = m;
   const double dwell = p.options.settling.min_dwell;
   o.position.settled = !r.diverged() && m.position_settled && sim.t_end - m.settling_time_position >= dwell;
   o.attitude.settled = !r.diverged() && m.attitude_settled && sim.t_end - m.settling_time_attitude >= dwell;

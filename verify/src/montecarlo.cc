@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "ftq/json_fields.h"
+#include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 
 namespace ftq::robustness {
@@ -142,23 +143,18 @@ Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& res
   return s;
 }
 
-nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r) {
+nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r,
+                          const std::string& replay_prefix) {
   const std::vector<double> d = sampler.Draw(static_cast<std::uint64_t>(index));
   nlohmann::json draws = nlohmann::json::object();
   for (size_t c = 0; c < d.size(); ++c) draws[sampler.columns()[c].name] = d[c];
   const Instance in = sampler.MakeInstance(static_cast<std::uint64_t>(index));
-  nlohmann::json j;
+  const std::string i = std::to_string(index);
+  nlohmann::json j = ResultRecordJson(
+      r, sampler.nominal().simulation,
+      {replay_prefix + " --replay " + i + " --out replay-" + i, sampler.study().seed, index});
   j["index"] = index;
-  j["status"] = r.diverged() ? "diverged" : "ok";
   j["success"] = Succeeded(r, sampler.study().success);
-  j["cause"] = CauseName(r.cause);
-  j["cause_text"] = DescribeCause(r, sampler.nominal().simulation);
-  j["diverged_at"] = r.diverged() ? nlohmann::json(r.diverged_at) : nlohmann::json(nullptr);
-  nlohmann::json metrics = nlohmann::json::object();
-  for (const MetricDef& m : MetricTable()) metrics[m.name] = r.metrics.*m.value;
-  metrics["position_settled"] = r.metrics.position_settled;
-  metrics["attitude_settled"] = r.metrics.attitude_settled;
-  j["metrics"] = metrics;
   j["draws"] = draws;
   j["truth_plant"] = PlantJson(in.plant);
   return j;
@@ -169,7 +165,7 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
   const Study& st = sampler.study();
   const auto& cols = sampler.columns();
   nlohmann::json j;
-  j["format"] = "ftquad-montecarlo-report/1";
+  j["format"] = "ftquad-montecarlo-report/2";
 
   nlohmann::json params = nlohmann::json::array();
   for (const ParameterColumn& c : cols) {
@@ -252,12 +248,7 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
   j["sensitivity"] = sens;
 
   nlohmann::json worst = nlohmann::json::array();
-  for (long long i : s.worst) {
-    nlohmann::json w = SampleJson(sampler, i, results[i]);
-    w["replay"] = replay_prefix + " --replay " + std::to_string(i) + " --out replay-" +
-                  std::to_string(i);
-    worst.push_back(w);
-  }
+  for (long long i : s.worst) worst.push_back(SampleJson(sampler, i, results[i], replay_prefix));
   j["worst"] = worst;
   return j;
 }
@@ -271,12 +262,15 @@ std::vector<std::string> SamplesCsvHeader(const Sampler& sampler) {
   return h;
 }
 
-std::vector<double> SamplesCsvNumbers(const Sampler& sampler, long long index,
-                                      const InstanceResult& r) {
-  std::vector<double> v{r.diverged() ? r.diverged_at : 0.0};
+std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, long long index,
+                                                     const InstanceResult& r) {
+  std::vector<std::optional<double>> v{r.diverged() ? r.diverged_at : 0.0};
   const std::vector<double> d = sampler.Draw(static_cast<std::uint64_t>(index));
   v.insert(v.end(), d.begin(), d.end());
   for (const MetricDef& m : MetricTable()) v.push_back(r.metrics.*m.value);
+  const int pos = MetricIndex("settling_time_position"), att = MetricIndex("settling_time_attitude");
+  if (!r.metrics.position_settled) v[1 + d.size() + pos].reset();
+  if (!r.metrics.attitude_settled) v[1 + d.size() + att].reset();
   v.push_back(r.metrics.position_settled ? 1.0 : 0.0);
   v.push_back(r.metrics.attitude_settled ? 1.0 : 0.0);
   return v;

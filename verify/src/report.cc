@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 #include "ftq/verify/bound_report.h"
 
@@ -68,7 +69,25 @@ nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
   const InitialState s = ApplyOffsets(p.scenario.initial, o.offsets);
   nlohmann::json offsets = nlohmann::json::object();
   for (int i = 0; i < kOffsetDims; ++i) offsets[kOffsetNames[i]] = o.offsets[i];
-  nlohmann::json j = {
+  // the result record (ftq/result_record.h) of the run, then verify's own fields beside it
+  InstanceResult run;
+  run.status = o.status == SampleStatus::kDiverged ? Status::kDiverged : Status::kOk;
+  run.diverged_at = o.diverged_at;
+  run.cause = o.cause;
+  run.cause_value = o.cause_value;
+  run.metrics = o.metrics;
+  ReplayRecord replay;
+  if (o.index >= 0) {
+    const std::string i = std::to_string(o.index);
+    replay = {p.replay_prefix + " --replay " + i + " --out replay-" + i,
+              static_cast<std::uint64_t>(p.options.seed), o.index};
+  } else {
+    replay.command = p.simulate_prefix;
+    for (const std::string& set : ReplayOverrides(p, o.offsets)) replay.command += " --set " + ShellWord(set);
+    replay.command += " --out DIR";
+  }
+  nlohmann::json j = ResultRecordJson(run, p.scenario.simulation, replay);
+  const nlohmann::json own = {
       {"index", o.index >= 0 ? nlohmann::json(o.index) : nlohmann::json(nullptr)},
       {"shell", o.shell >= 0 ? nlohmann::json(o.shell) : nlohmann::json(nullptr)},
       {"offsets", offsets},
@@ -78,18 +97,17 @@ nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
         {"attitude", Vec(s.attitude)},
         {"body_rates", Vec(s.body_rates)}}},
       {"initial_position_error", o.initial_position_error},
-      {"status", StatusName(o.status)},
+      {"settling_status", StatusName(o.status)},
       {"position", SubsystemOutcomeToJson(o.position)},
       {"attitude", SubsystemOutcomeToJson(o.attitude)},
       {"verdict", VerdictName(o.verdict)},
       {"verdicts", VerdictsToJson(o.verdicts)},
       {"score", o.score},
-      {"diverged_at", o.status == SampleStatus::kDiverged ? nlohmann::json(o.diverged_at) : nlohmann::json(nullptr)},
-      {"cause", o.status == SampleStatus::kDiverged ? nlohmann::json(CauseName(o.cause)) : nlohmann::json(nullptr)},
       {"cause_value", o.status == SampleStatus::kDiverged ? nlohmann::json(o.cause_value) : nlohmann::json(nullptr)},
       {"replay_set", ReplayOverrides(p, o.offsets)},
       {"noise_stream", o.stream},
   };
+  j.update(own);
   if (o.index >= 0) {
     j["replay_sample"] = {{"seed", p.options.seed},
                           {"index", o.index},
@@ -141,7 +159,11 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
   for (BoundKind b : kBoundKinds) {
     by_bound[BoundKindName(b)] = BoundSummaryToJson(s.by_bound[static_cast<size_t>(b)], outcomes);
   }
+  // report.json holds nothing that depends on how the run was spread (threads: run.json)
+  nlohmann::json options = VerifyOptionsToJson(p.options);
+  options.erase("threads");
   nlohmann::json j = {
+      {"format", "ftquad-verify-report/2"},
       {"T_max", std::max(p.bounds.position.T_max, p.bounds.attitude.T_max)},
       {"bounds", FixedTimeBoundsToJson(p.bounds)},
       {"bound", BoundKindName(s.bound)},
@@ -169,7 +191,7 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
       {"worst", s.worst >= 0 ? OutcomeToJson(p, outcomes[s.worst]) : nlohmann::json(nullptr)},
       {"falsification", falsification ? FalsificationToJson(p, *falsification) : nlohmann::json(nullptr)},
       {"lyapunov", lyapunov ? LyapunovReportToJson(*lyapunov) : nlohmann::json(nullptr)},
-      {"options", VerifyOptionsToJson(p.options)},
+      {"options", options},
       {"scenario", ScenarioToJson(p.scenario)},
   };
   return j;

@@ -67,6 +67,7 @@ struct SampleOutcome {
   SubsystemOutcome position, attitude;
   Verdict verdict = Verdict::kHolds;  ///< against options.bound
   BoundVerdicts verdicts{};           ///< against each bound
+  Metrics metrics;                    ///< of the run (for the result record)
   /// Badness, larger is worse, finite: settled → max_s t_s,s · T_min / T_s ∈ [0, h], T_s the
   /// subsystem's selected bound (options.bound) and T_min the smaller of the two: the settling time
   /// measured against its own bound (max(t_s,pos, t_s,att) when both subsystems share the bound, as
@@ -86,6 +87,11 @@ struct VerifyProblem {
   double horizon = 0.0;  ///< t_end − t_start [s]
   /// The engine's model: the scenario, the initial-state sampling, seed, settling tolerances, chunk.
   MonteCarloModel model;
+  /// Command lines of the replay records: `replay_prefix` + " --replay I --out replay-I" rebuilds
+  /// sample I; `simulate_prefix` + " --set initial.…" any other outcome (the falsifier's). The
+  /// command sets them; they must not hold anything that differs between equivalent runs.
+  std::string replay_prefix = "ftquad verify";
+  std::string simulate_prefix = "ftquad simulate";
   /// Validates both, computes the bounds; throws FieldError (options or scenario paths) when a
   /// sample could start beyond the divergence angle.
   static VerifyProblem Make(const Scenario& scenario, const VerifyOptions& options);

@@ -67,14 +67,16 @@ std::vector<long long> Worst(const Sampler& sampler, const std::vector<InstanceR
 nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
                           const Summary& summary, const std::string& replay_prefix);
 
-/// The JSON of one sample: status, cause, metrics, draws and the truth model.
-nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r);
+/// The JSON of one sample: the result record (ftq/result_record.h; replay = replay_prefix +
+/// " --replay I --out replay-I", seed, index), `index`, `success`, `draws` and `truth_plant`.
+nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r,
+                          const std::string& replay_prefix);
 
 /// samples.csv: the header, and the numeric cells of one row in header order after the four text
 /// columns (index, status, success, cause): diverged_at, δ of every column, every metric, the two
-/// settled flags (0/1).
+/// settled flags (0/1). A settling time of an error that did not settle is empty (SPEC §6).
 std::vector<std::string> SamplesCsvHeader(const Sampler& sampler);
-std::vector<double> SamplesCsvNumbers(const Sampler& sampler, long long index,
+std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, long long index,
                                       const InstanceResult& r);
 
 }  // namespace ftq::robustness
