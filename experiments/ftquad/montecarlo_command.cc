@@ -5,7 +5,10 @@
 // uncertain parameters and disturbances, their success rate, metric distributions, divergence
 // causes, worst samples and sensitivities. Under `mpirun -n K` the samples are sharded across the
 // ranks (mpi_shard.h) and rank 0 writes the same bytes a single process writes.
+#include <atomic>
 #include <chrono>
+#include <csignal>
+#include <fstream>
 #include <ctime>
 #include <iostream>
 #include <memory>
@@ -36,6 +39,7 @@ struct MontecarloArgs {
   std::optional<long long> replay;
   bool no_plots = false;
   bool force = false;
+  bool resume = false;
 };
 
 /// The command line that replays one sample, minus " --replay I --out DIR": everything that
@@ -48,15 +52,13 @@ std::string ReplayPrefix(const MontecarloArgs& a, std::uint64_t seed) {
   return s;
 }
 
-void WriteSamplesCsv(OutputDir& out, const Sampler& sampler,
-                     const std::vector<InstanceResult>& results) {
+void WriteSamplesCsv(OutputDir& out, const Sampler& sampler, const robustness::ResultStore& results) {
   std::string header;
   for (const std::string& h : robustness::SamplesCsvHeader(sampler)) {
     header += (header.empty() ? "" : ",") + h;
   }
   CsvWriter csv(out, "samples.csv", header);
-  for (long long i = 0; i < static_cast<long long>(results.size()); ++i) {
-    const InstanceResult& r = results[i];
+  results.ForEach([&](long long i, const InstanceResult& r) {
     std::vector<std::string> cells{std::to_string(i), r.diverged() ? "diverged" : "ok",
                                    robustness::Succeeded(r, sampler.study().success) ? "1" : "0",
                                    CauseName(r.cause)};
@@ -64,8 +66,87 @@ void WriteSamplesCsv(OutputDir& out, const Sampler& sampler,
       cells.push_back(x ? FormatDouble(*x) : std::string());
     }
     csv.Row(cells);
-  }
+  });
   csv.Commit();
+}
+
+std::atomic<bool> g_interrupt{false};
+extern "C" void OnMontecarloInterrupt(int) { g_interrupt.store(true); }
+
+constexpr const char* kCheckpoint = "samples.ckpt";
+constexpr size_t kRecordBytes = sizeof(InstanceResult);
+
+/// The checkpoint's first line: everything that determines the samples (inputs by content), so
+/// that --resume continues only the same study.
+std::string CheckpointHeader(const MontecarloArgs& a, const Sampler& sampler) {
+  Sha256 scenario;
+  scenario.Update(ScenarioToJson(sampler.nominal()).dump());
+  const nlohmann::json h = {{"format", "ftquad-montecarlo-checkpoint/1"},
+                            {"record_bytes", kRecordBytes},
+                            {"samples", sampler.study().samples},
+                            {"replay", ReplayPrefix(a, sampler.study().seed)},
+                            {"scenario_sha256", scenario.HexDigest()},
+                            {"study_sha256", HashFile(a.study, a.study).sha256}};
+  return h.dump();
+}
+
+/// The results streamed to DIR/samples.ckpt (after the header line, the bytes of each
+/// InstanceResult in index order), read back in blocks: the reduction never holds them all.
+class CheckpointStore : public robustness::ResultStore {
+ public:
+  CheckpointStore(std::filesystem::path path, std::uint64_t offset, long long n)
+      : path_(std::move(path)), offset_(offset), n_(n) {}
+  long long size() const override { return n_; }
+  InstanceResult At(long long i) const override {
+    InstanceResult r;
+    Read(i, 1, &r);
+    return r;
+  }
+  void ForEach(const std::function<void(long long, const InstanceResult&)>& f) const override {
+    constexpr long long kBlock = 4096;
+    std::vector<InstanceResult> block;
+    for (long long first = 0; first < n_; first += kBlock) {
+      block.resize(static_cast<size_t>(std::min(kBlock, n_ - first)));
+      Read(first, static_cast<long long>(block.size()), block.data());
+      for (size_t k = 0; k < block.size(); ++k) f(first + static_cast<long long>(k), block[k]);
+    }
+  }
+
+ private:
+  void Read(long long first, long long count, InstanceResult* out) const {
+    std::ifstream in(path_, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(offset_ + static_cast<std::uint64_t>(first) * kRecordBytes));
+    in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(count * kRecordBytes));
+    if (!in) throw OutputError(path_, "cannot read records " + std::to_string(first) + ".." +
+                                          std::to_string(first + count) + " back");
+  }
+  std::filesystem::path path_;
+  std::uint64_t offset_;
+  long long n_;
+};
+
+/// --resume: the number of complete records of a checkpoint with this header (a torn last record
+/// is cut off); throws ConfigError when there is none or it belongs to another study.
+long long ResumePoint(const std::filesystem::path& path, const std::string& header) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw ConfigError(path.string(), "--resume",
+                      "--resume: nothing to continue in " + path.parent_path().string() + " (no " +
+                          path.filename().string() + ": the run finished or never started)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  if (line != header) {
+    throw ConfigError(path.string(), "--resume",
+                      path.string() + " belongs to another study (its inputs, seed or --samples "
+                                      "differ); use --force to start over");
+  }
+  const std::uint64_t size = std::filesystem::file_size(path);
+  const std::uint64_t body = size - (header.size() + 1);
+  const long long done = static_cast<long long>(body / kRecordBytes);
+  std::filesystem::resize_file(path, header.size() + 1 + static_cast<std::uint64_t>(done) * kRecordBytes);
+  return done;
 }
 
 /// --replay I: sample I alone, with its trajectory recorded.
@@ -158,62 +239,129 @@ int RunMontecarlo(const MontecarloArgs& a) {
   }
 
   std::unique_ptr<OutputDir> out;
+  std::unique_ptr<AppendFile> checkpoint;
+  const std::string header = CheckpointHeader(a, *sampler);
+  long long done = 0;
   int ready = kExitOk;
   if (world->root()) {
     try {
       out = OpenOutputDir(a.out, a.force,
-                          {"report.json", "samples.csv", "run.json", "histograms.png", "sensitivity.png"});
+                          {"report.json", "samples.csv", "run.json", "histograms.png", "sensitivity.png",
+                           kCheckpoint},
+                          a.resume, /*can_resume=*/true);
       out->RecordInput(a.scenario);
       out->RecordInput(a.study);
+      const long long resumed = a.resume ? ResumePoint(*out / kCheckpoint, header) : -1;
+      done = std::max(0LL, resumed);
+      checkpoint = std::make_unique<AppendFile>(*out / kCheckpoint, /*truncate=*/resumed < 0);
+      if (resumed < 0) checkpoint->Line(header);
+      if (resumed >= 0) std::cerr << "montecarlo: resuming after " << done << " samples\n";
+      checkpoint->Flush();
+    } catch (const ConfigError& e) {
+      std::cerr << "ftquad montecarlo: " << e.what() << '\n';
+      ready = kExitBadInput;
     } catch (const std::exception& e) {
       std::cerr << "ftquad montecarlo: " << e.what() << '\n';
       ready = kExitFailure;
     }
   }
-  if (world->BroadcastFromRoot(ready) != kExitOk) return kExitFailure;
+  ready = world->BroadcastFromRoot(ready);
+  if (ready != kExitOk) return ready;
+  done = world->BroadcastFromRoot(done);
 
   const long long n = sampler->study().samples;
   const int threads = a.threads > 0 ? a.threads : world->DefaultThreads();
-  const IndexRange mine = world->Shard(n);
   std::optional<Progress> progress;
   if (world->root()) {
-    progress.emplace(world->size() > 1 ? "montecarlo (rank 0 of " + std::to_string(world->size()) + ")"
+    progress.emplace(world->size() > 1 ? "montecarlo (" + std::to_string(world->size()) + " ranks)"
                                        : std::string("montecarlo"),
-                     mine.size());
+                     n, done);
   }
+  // Rounds of one chunk per rank: every rank flies its part of the round, rank 0 gathers the
+  // round and appends it to the checkpoint. Rank 0 holds one round, never the whole study.
+  g_interrupt.store(false);
+  const auto previous = std::signal(SIGINT, OnMontecarloInterrupt);
+  const long long round = static_cast<long long>(world->size()) * sampler->study().chunk_size;
   const auto sim_start = std::chrono::steady_clock::now();
-  const auto all = ShardAndGather<InstanceResult>(*world, n, "montecarlo", [&](IndexRange r) {
-    robustness::RunOptions opts;
-    opts.threads = threads;
-    if (progress) opts.progress = [&](long long done) { progress->Update(done); };
-    return robustness::RunSamples(*sampler, r.begin, r.end, opts);
-  });
+  const long long first_done = done;
+  bool failed = false;
+  while (done < n) {
+    if (world->BroadcastFromRoot(g_interrupt.load() ? 1 : 0) != 0) break;
+    const long long last = std::min(n, done + round);
+    const IndexRange part = ShardRange(last - done, world->rank(), world->size());
+    std::vector<InstanceResult> local;
+    bool ok = true;
+    try {
+      robustness::RunOptions opts;
+      opts.threads = threads;
+      local = robustness::RunSamples(*sampler, done + part.begin, done + part.end, opts);
+    } catch (const std::exception& e) {
+      std::cerr << "ftquad montecarlo (rank " << world->rank() << "): " << e.what() << '\n';
+      ok = false;
+    }
+    if (!world->AllOk(ok)) {
+      failed = true;
+      break;
+    }
+    const std::vector<InstanceResult> gathered = world->GatherToRoot(std::move(local), last - done);
+    ok = true;
+    if (world->root()) {
+      try {
+        for (const InstanceResult& r : gathered) {
+          checkpoint->Write({reinterpret_cast<const char*>(&r), kRecordBytes});
+        }
+        checkpoint->Flush();
+      } catch (const std::exception& e) {
+        std::cerr << "ftquad montecarlo: " << e.what() << '\n';
+        ok = false;
+      }
+    }
+    if (world->BroadcastFromRoot(ok ? 1 : 0) == 0) {
+      failed = true;
+      break;
+    }
+    done = last;
+    if (progress) progress->Update(done);
+  }
+  std::signal(SIGINT, previous);
   if (progress) progress->Finish();
   const double sim_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
-  if (!all) return kExitFailure;
-  if (!world->root()) return kExitOk;
+  if (failed) return kExitFailure;
+  if (!world->root()) return done < n ? kExitFailure : kExitOk;
 
   try {
-    const robustness::Summary summary = robustness::Summarize(*sampler, *all);
+    checkpoint->Sync();
+    checkpoint.reset();
+    const CheckpointStore store(*out / kCheckpoint, header.size() + 1, done);
+    if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
+      WriteSamplesCsv(*out, *sampler, store);
+      std::cerr << "ftquad montecarlo: interrupted after " << done << " of " << n << " samples; "
+                << (*out / "samples.csv").string() << " holds them; continue with --resume\n";
+      return kExitFailure;
+    }
+    const robustness::Summary summary = robustness::Summarize(*sampler, store);
     const nlohmann::json report =
-        robustness::ReportJson(*sampler, *all, summary, ReplayPrefix(a, sampler->study().seed));
+        robustness::ReportJson(*sampler, store, summary, ReplayPrefix(a, sampler->study().seed));
     out->WriteJson("report.json", report);
-    WriteSamplesCsv(*out, *sampler, *all);
+    WriteSamplesCsv(*out, *sampler, store);
+    std::filesystem::remove(*out / kCheckpoint);
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const SimOptions& sim = sampler->nominal().simulation;
     // Timing lives apart from report.json, which must not depend on how the run was spread.
     out->WriteJson("run.json",
               {{"samples", n},
+               {"samples_this_run", n - first_done},
                {"ranks", world->size()},
                {"threads_per_rank", threads},
                {"simulation_wall_time_s", sim_s},
                {"total_wall_time_s", wall_s},
                {"rank0_cpu_time_s", static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC},
-               {"samples_per_second", sim_s > 0 ? n / sim_s : 0.0},
+               {"samples_per_second", sim_s > 0 ? (n - first_done) / sim_s : 0.0},
                {"instance_steps_per_second",
-                sim_s > 0 ? static_cast<double>(n) * static_cast<double>(sim.steps()) / sim_s : 0.0},
+                sim_s > 0 ? static_cast<double>(n - first_done) * static_cast<double>(sim.steps()) / sim_s
+                          : 0.0},
                {"flight_duration_s", sim.t_end - sim.t_start},
                {"dt_s", sim.dt}});
     if (!a.no_plots) {
@@ -251,6 +399,8 @@ void AddMontecarloCommand(CLI::App& app, Runner& run) {
                   "Replay sample I alone and write its summary.json and trajectory.csv");
   cmd->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
   AddForceFlag(cmd, args->force);
+  cmd->add_flag("--resume", args->resume,
+                "Continue the interrupted study in --out from its samples.ckpt (same bytes as one run)");
   cmd->callback([args, &run] { run = [args] { return RunMontecarlo(*args); }; });
 }
 

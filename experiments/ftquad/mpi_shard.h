@@ -134,6 +134,12 @@ class MpiWorld {
 #endif
     return value;
   }
+  long long BroadcastFromRoot(long long value) const {
+#if FTQ_WITH_MPI
+    if (size_ > 1) MPI_Bcast(&value, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+#endif
+    return value;
+  }
 
   /// Concatenates every rank's `local` (rank order) on rank 0; other ranks get an empty vector.
   /// `local` must have Shard(n).size() items. T is copied as bytes, so it must be trivially

@@ -139,26 +139,33 @@ bool RunPlotScript(OutputDir& dir, const std::string& script, const std::vector<
   return true;
 }
 
-Progress::Progress(std::string label, long long total)
-    : label_(std::move(label)), total_(total), enabled_(isatty(STDERR_FILENO) != 0),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+Progress::Progress(std::string label, long long total, long long already)
+    : label_(std::move(label)), total_(total), already_(already), tty_(isatty(STDERR_FILENO) != 0),
+      interval_s_(tty_ ? 0.2 : 10.0), start_(std::chrono::steady_clock::now()), last_(start_) {
+  if (!tty_) {
+    if (const char* v = std::getenv("FTQ_PROGRESS_INTERVAL")) {
+      char* end = nullptr;
+      const double s = std::strtod(v, &end);
+      if (end != v && s >= 0.0) interval_s_ = s;
+    }
+  }
+}
 
 void Progress::Update(long long done, const std::string& extra) {
-  if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - last_ < std::chrono::milliseconds(200) && done < total_) return;
+  if (std::chrono::duration<double>(now - last_).count() < interval_s_ && done < total_) return;
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0 ? done / elapsed : 0.0;
+  const double rate = elapsed > 0 ? (done - already_) / elapsed : 0.0;
   const double left = rate > 0 && total_ > done ? (total_ - done) / rate : 0.0;
   char buf[256];
-  std::snprintf(buf, sizeof(buf), "\r%s %lld/%lld  %.1f/s  %.0f s left  %s\033[K", label_.c_str(),
-                done, total_, rate, left, extra.c_str());
+  std::snprintf(buf, sizeof(buf), "%s%s %lld/%lld  %.1f/s  %.0f s left  %s%s", tty_ ? "\r" : "",
+                label_.c_str(), done, total_, rate, left, extra.c_str(), tty_ ? "\033[K" : "\n");
   std::cerr << buf << std::flush;
 }
 
 void Progress::Finish() {
-  if (enabled_) std::cerr << '\n';
+  if (tty_) std::cerr << '\n';
 }
 
 }  // namespace ftq::cli

@@ -65,10 +65,13 @@ bool RunPlotScript(OutputDir& dir, const std::string& script, const std::vector<
 /// Directory holding the plotting scripts (FTQ_PLOT_DIR, else the source tree path baked in).
 std::filesystem::path PlotDir();
 
-/// One progress line on stderr, rewritten in place, silent when stderr is not a terminal.
+/// Progress on stderr: on a terminal one line rewritten in place (every 0.2 s); otherwise (a batch
+/// system's log) a full line every FTQ_PROGRESS_INTERVAL seconds (default 10) and at the end, so
+/// that a long run and a hung one look different. Each line: done/total, rate, time left.
+/// `already` items were done before this process started (a resumed run): the rate leaves them out.
 class Progress {
  public:
-  Progress(std::string label, long long total);
+  Progress(std::string label, long long total, long long already = 0);
   /// done items so far; `extra` is appended (e.g. "best 1.23").
   void Update(long long done, const std::string& extra = "");
   void Finish();
@@ -76,7 +79,9 @@ class Progress {
  private:
   std::string label_;
   long long total_;
-  bool enabled_;
+  long long already_ = 0;
+  bool tty_;
+  double interval_s_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

@@ -23,3 +23,12 @@ if(FTQ_WITH_MPI AND TARGET ftquad)
   set_tests_properties(montecarlo.MpirunTwoRanksWriteTheBytesOfOneProcess PROPERTIES
                        SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
 endif()
+
+# Kill -9 and Ctrl-C mid-study, then --resume: the bytes of an uninterrupted run.
+if(TARGET ftquad)
+  add_test(NAME montecarlo.ResumeAfterAKillWritesTheBytesOfOneRun
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_resume.sh $<TARGET_FILE:ftquad>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_study.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_resume)
+  set_tests_properties(montecarlo.ResumeAfterAKillWritesTheBytesOfOneRun PROPERTIES TIMEOUT 300)
+endif()

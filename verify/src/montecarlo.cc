@@ -74,70 +74,88 @@ bool Succeeded(const InstanceResult& r, const SuccessCriteria& c) {
   return true;
 }
 
-std::vector<long long> Worst(const Sampler& sampler, const std::vector<InstanceResult>& results,
-                             int count) {
+std::vector<long long> Worst(const Sampler& sampler, const ResultStore& results, int count) {
   const Study& st = sampler.study();
   const auto metric = MetricTable()[st.worst_metric].value;
   // (class, key, index): class 0 diverged (key = divergence time, ascending), 1 failed, 2 succeeded
-  // (key = −metric, so that ascending order puts the largest first)
-  std::vector<std::tuple<int, double, long long>> keys;
-  keys.reserve(results.size());
-  for (long long i = 0; i < static_cast<long long>(results.size()); ++i) {
-    const InstanceResult& r = results[i];
-    if (r.diverged()) {
-      keys.emplace_back(0, r.diverged_at, i);
-    } else {
-      keys.emplace_back(Succeeded(r, st.success) ? 2 : 1, -(r.metrics.*metric), i);
+  // (key = −metric, so that ascending order puts the largest first); the `count` smallest kept in
+  // a max-heap, so memory does not grow with the number of samples
+  using Key = std::tuple<int, double, long long>;
+  const size_t k = static_cast<size_t>(std::max(count, 0));
+  std::vector<Key> heap;
+  results.ForEach([&](long long i, const InstanceResult& r) {
+    const Key key = r.diverged() ? Key{0, r.diverged_at, i}
+                                 : Key{Succeeded(r, st.success) ? 2 : 1, -(r.metrics.*metric), i};
+    if (heap.size() < k) {
+      heap.push_back(key);
+      std::push_heap(heap.begin(), heap.end());
+    } else if (k > 0 && key < heap.front()) {
+      std::pop_heap(heap.begin(), heap.end());
+      heap.back() = key;
+      std::push_heap(heap.begin(), heap.end());
     }
-  }
-  const size_t k = std::min(keys.size(), static_cast<size_t>(std::max(count, 0)));
-  std::partial_sort(keys.begin(), keys.begin() + k, keys.end());
+  });
+  std::sort_heap(heap.begin(), heap.end());
   std::vector<long long> out;
-  for (size_t i = 0; i < k; ++i) out.push_back(std::get<2>(keys[i]));
+  for (const Key& key : heap) out.push_back(std::get<2>(key));
   return out;
 }
 
 Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& results) {
+  return Summarize(sampler, VectorStore(results));
+}
+
+Summary Summarize(const Sampler& sampler, const ResultStore& results) {
   const Study& st = sampler.study();
   const auto& cols = sampler.columns();
   Summary s;
-  s.samples = static_cast<long long>(results.size());
-  std::vector<double> div_times;
-  std::vector<std::vector<double>> metric_values(kMetricCount);
-  std::vector<std::vector<double>> draws_completed(cols.size()), draws_all(cols.size());
-  std::vector<double> failure;
-  std::vector<double> d(cols.size());
-  for (long long i = 0; i < s.samples; ++i) {
-    const InstanceResult& r = results[i];
-    sampler.Draw(static_cast<std::uint64_t>(i), d.data());
+  s.samples = results.size();
+  // pass 1: counts, divergence times, the failure indicator
+  std::vector<double> div_times, failure;
+  failure.reserve(static_cast<size_t>(s.samples));
+  results.ForEach([&](long long, const InstanceResult& r) {
     const bool ok = Succeeded(r, st.success);
     s.succeeded += ok;
     failure.push_back(ok ? 0.0 : 1.0);
-    for (size_t c = 0; c < cols.size(); ++c) draws_all[c].push_back(d[c]);
     if (r.diverged()) {
       ++s.diverged;
       ++s.causes[static_cast<int>(r.cause)];
       div_times.push_back(r.diverged_at);
-      continue;
+      return;
     }
     ++s.completed;
     s.position_settled += r.metrics.position_settled;
     s.attitude_settled += r.metrics.attitude_settled;
-    for (int m = 0; m < kMetricCount; ++m) {
-      metric_values[m].push_back(r.metrics.*MetricTable()[m].value);
-    }
-    for (size_t c = 0; c < cols.size(); ++c) draws_completed[c].push_back(d[c]);
-  }
+  });
   s.divergence_time = Describe(std::move(div_times));
-  s.sensitivity.assign(kMetricCount + 1, std::vector<std::optional<double>>(cols.size()));
-  for (int m = 0; m < kMetricCount; ++m) {
-    for (size_t c = 0; c < cols.size(); ++c) {
-      s.sensitivity[m][c] = SpearmanCorrelation(draws_completed[c], metric_values[m]);
+  // one draw column at a time, recomputed from (seed, index): a pure function, cheap
+  std::vector<double> draws(cols.size());
+  auto draw_column = [&](size_t c, bool completed_only, const std::vector<char>* completed) {
+    std::vector<double> col;
+    for (long long i = 0; i < s.samples; ++i) {
+      if (completed_only && !(*completed)[static_cast<size_t>(i)]) continue;
+      sampler.Draw(static_cast<std::uint64_t>(i), draws.data());
+      col.push_back(draws[c]);
     }
-    s.metrics[m] = Describe(std::move(metric_values[m]));
-  }
+    return col;
+  };
+  s.sensitivity.assign(kMetricCount + 1, std::vector<std::optional<double>>(cols.size()));
   for (size_t c = 0; c < cols.size(); ++c) {
-    s.sensitivity[kMetricCount][c] = SpearmanCorrelation(draws_all[c], failure);
+    s.sensitivity[kMetricCount][c] = SpearmanCorrelation(draw_column(c, false, nullptr), failure);
+  }
+  failure = {};
+  std::vector<char> completed(static_cast<size_t>(s.samples));
+  results.ForEach([&](long long i, const InstanceResult& r) { completed[static_cast<size_t>(i)] = !r.diverged(); });
+  // one metric column at a time, over the completed samples
+  for (int m = 0; m < kMetricCount; ++m) {
+    std::vector<double> values;
+    results.ForEach([&](long long, const InstanceResult& r) {
+      if (!r.diverged()) values.push_back(r.metrics.*MetricTable()[m].value);
+    });
+    for (size_t c = 0; c < cols.size(); ++c) {
+      s.sensitivity[m][c] = SpearmanCorrelation(draw_column(c, true, &completed), values);
+    }
+    s.metrics[m] = Describe(std::move(values));
   }
   s.worst = Worst(sampler, results, st.worst_count);
   return s;
@@ -161,6 +179,11 @@ nlohmann::json SampleJson(const Sampler& sampler, long long index, const Instanc
 }
 
 nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
+                          const Summary& s, const std::string& replay_prefix) {
+  return ReportJson(sampler, VectorStore(results), s, replay_prefix);
+}
+
+nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
                           const Summary& s, const std::string& replay_prefix) {
   const Study& st = sampler.study();
   const auto& cols = sampler.columns();
@@ -248,7 +271,7 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
   j["sensitivity"] = sens;
 
   nlohmann::json worst = nlohmann::json::array();
-  for (long long i : s.worst) worst.push_back(SampleJson(sampler, i, results[i], replay_prefix));
+  for (long long i : s.worst) worst.push_back(SampleJson(sampler, i, results.At(i), replay_prefix));
   j["worst"] = worst;
   return j;
 }

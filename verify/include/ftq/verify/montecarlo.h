@@ -32,6 +32,33 @@ struct RunOptions {
 std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, long long end,
                                        const RunOptions& options = {});
 
+/// The per-sample results of a run, read in index order as often as the reduction needs: a
+/// vector, or (ftquad montecarlo) the checkpoint file on disk, so that the reduction never holds
+/// every result: it keeps at most a few doubles per sample (one metric column and one draw column
+/// at a time) and the worst samples.
+class ResultStore {
+ public:
+  virtual ~ResultStore() = default;
+  virtual long long size() const = 0;
+  virtual InstanceResult At(long long index) const = 0;
+  /// f(index, result) for every sample, in index order.
+  virtual void ForEach(const std::function<void(long long, const InstanceResult&)>& f) const = 0;
+};
+
+/// A ResultStore over results held in memory (results[i] is sample i).
+class VectorStore : public ResultStore {
+ public:
+  explicit VectorStore(const std::vector<InstanceResult>& results) : results_(results) {}
+  long long size() const override { return static_cast<long long>(results_.size()); }
+  InstanceResult At(long long index) const override { return results_[static_cast<size_t>(index)]; }
+  void ForEach(const std::function<void(long long, const InstanceResult&)>& f) const override {
+    for (size_t i = 0; i < results_.size(); ++i) f(static_cast<long long>(i), results_[i]);
+  }
+
+ private:
+  const std::vector<InstanceResult>& results_;
+};
+
 /// Did sample r meet Study::success (not diverged, every bound, the required settling)?
 bool Succeeded(const InstanceResult& r, const SuccessCriteria& c);
 
@@ -53,17 +80,19 @@ struct Summary {
 };
 
 /// The reduction of every sample's result. `results[i]` is sample i.
+Summary Summarize(const Sampler& sampler, const ResultStore& results);
 Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& results);
 
 /// Sample indices ordered worst first: diverged (earliest divergence first), then completed but
 /// failing the success criteria, then the rest, each of the last two by Study::worst_metric
 /// descending; ties by index. At most `count`.
-std::vector<long long> Worst(const Sampler& sampler, const std::vector<InstanceResult>& results,
-                             int count);
+std::vector<long long> Worst(const Sampler& sampler, const ResultStore& results, int count);
 
 /// report.json (docs/montecarlo-reference.md). `replay_prefix` is the command line that, with
 /// " --replay I --out DIR" appended, replays sample I; it must not contain anything that differs
 /// between equivalent runs (output directory, rank count), so that reports compare byte for byte.
+nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
+                          const Summary& summary, const std::string& replay_prefix);
 nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
                           const Summary& summary, const std::string& replay_prefix);
 
