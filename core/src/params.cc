@@ -73,14 +73,33 @@ void Gains::Validate(const std::string& p) const {
   for (const auto& [name, v] : vectors) {
     RequireAll(*v, p, name, Positive, {name, " > 0"});
   }
-  Require(mu > 1.0 && std::isfinite(mu), p, "mu", mu, {"mu > 1"});
-  Require(nu > 0.0 && nu < 1.0, p, "nu", nu, {"0 < nu < 1"});
-  // sig^(2ν−1) needs 2ν − 1 > 0 to vanish at 0 (otherwise the law is singular at the origin).
-  Require(nu > 0.5, p, "nu", nu, {"nu > 0.5 (the exponent 2nu-1 must be positive)"});
+  // μ = ν = 1 together is the linear ablation of SPEC §7 (simulation only; no T_max exists)
+  if (!linear_ablation()) {
+    Require(mu > 1.0 && std::isfinite(mu), p, "mu", mu, {"mu > 1 (or mu = nu = 1, the linear ablation)"});
+    Require(nu > 0.0 && nu < 1.0, p, "nu", nu, {"0 < nu < 1 (or mu = nu = 1, the linear ablation)"});
+    // sig^(2ν−1) needs 2ν − 1 > 0 to vanish at 0 (otherwise the law is singular at the origin).
+    Require(nu > 0.5, p, "nu", nu, {"nu > 0.5 (the exponent 2nu-1 must be positive)"});
+  }
   Require(Positive(eps1), p, "eps1", eps1, {"eps1 > 0"});
   Require(Positive(eps2), p, "eps2", eps2, {"eps2 > 0"});
   Require(Positive(a), p, "a", a, {"a > 0"});
   Require(Positive(a_tilde), p, "a_tilde", a_tilde, {"a_tilde > 0"});
+}
+
+void PidGains::Validate(const std::string& p) const {
+  RequireAll(kp_pos, p, "kp_pos", Positive, {"kp_pos > 0"});
+  RequireAll(kd_pos, p, "kd_pos", Positive, {"kd_pos > 0"});
+  RequireAll(ki_pos, p, "ki_pos", NonNegative, {"ki_pos >= 0"});
+  RequireAll(kp_att, p, "kp_att", Positive, {"kp_att > 0"});
+  RequireAll(kd_att, p, "kd_att", Positive, {"kd_att > 0"});
+  RequireAll(ki_att, p, "ki_att", NonNegative, {"ki_att >= 0"});
+}
+
+void Se3Gains::Validate(const std::string& p) const {
+  RequireAll(kx, p, "kx", Positive, {"kx > 0"});
+  RequireAll(kv, p, "kv", Positive, {"kv > 0"});
+  RequireAll(kr, p, "kr", Positive, {"kr > 0"});
+  RequireAll(komega, p, "komega", Positive, {"komega > 0"});
 }
 
 void ControllerOptions::Validate(const std::string& p) const {

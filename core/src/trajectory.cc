@@ -20,8 +20,10 @@ Desired Paper(double t) {
   } else if (t < 45.0) {
     d = {{10.0 + kR * std::cos(t), 11.0 + kR * std::sin(t), 20.0 - (t - 30.0)},
          {-kR * std::sin(t), kR * std::cos(t), -1.0},
-         0.0};
+         0.0,
+         {-kR * std::cos(t), -kR * std::sin(t), 0.0}};
   } else {
+    // Ẍ_d = 0 on the straight pieces (SPEC §7); the default member initialiser leaves it zero.
     // The printed z_d = −t is read as 50 − t: continuous at 45 s, on the ground at 50 s (SPEC §3).
     const double z = t <= 50.0 ? 50.0 - t : 0.0;
     const double vz = t <= 50.0 ? -1.0 : 0.0;
@@ -46,7 +48,8 @@ Desired EvaluateTrajectory(const TrajectorySpec& s, double t) {
       d = {{s.position[0] + r * std::cos(w * t), s.position[1] + r * std::sin(w * t),
             s.position[2] + s.climb_rate * t},
            {-r * w * std::sin(w * t), r * w * std::cos(w * t), s.climb_rate},
-           0.0};
+           0.0,
+           {-r * w * w * std::cos(w * t), -r * w * w * std::sin(w * t), 0.0}};
       break;
     }
     case TrajectoryType::kFigureEight: {
@@ -54,7 +57,8 @@ Desired EvaluateTrajectory(const TrajectorySpec& s, double t) {
       d = {{s.position[0] + r * std::sin(w * t), s.position[1] + 0.5 * r * std::sin(2 * w * t),
             s.position[2]},
            {r * w * std::cos(w * t), r * w * std::cos(2 * w * t), 0.0},
-           0.0};
+           0.0,
+           {-r * w * w * std::sin(w * t), -2.0 * r * w * w * std::sin(2 * w * t), 0.0}};
       break;
     }
   }

@@ -22,6 +22,12 @@ TEST(Trajectory, PaperPiecesSwitchAtExactTimes) {
   EXPECT_NEAR(EvaluateTrajectory(s, std::nextafter(45.0, 0.0)).p[2], EvaluateTrajectory(s, 45.0).p[2], 1e-12);
   EXPECT_DOUBLE_EQ(EvaluateTrajectory(s, 50.0).p[2], 0.0);
   EXPECT_DOUBLE_EQ(EvaluateTrajectory(s, 60.0).v[2], 0.0);
+  // Ẍ_d: zero on the straight pieces, the circle's centripetal term on the spiral
+  EXPECT_EQ(EvaluateTrajectory(s, 10.0).a[0], 0.0);
+  EXPECT_EQ(EvaluateTrajectory(s, 25.0).a[1], 0.0);
+  EXPECT_DOUBLE_EQ(EvaluateTrajectory(s, 33.0).a[0], -std::cos(33.0));
+  EXPECT_DOUBLE_EQ(EvaluateTrajectory(s, 33.0).a[1], -std::sin(33.0));
+  EXPECT_EQ(EvaluateTrajectory(s, 47.0).a[2], 0.0);
 }
 
 TEST(Trajectory, VelocityIsTheDerivativeOfPositionInsideEveryPiece) {
@@ -40,6 +46,8 @@ TEST(Trajectory, VelocityIsTheDerivativeOfPositionInsideEveryPiece) {
                     c = EvaluateTrajectory(*s, t);
       for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR((b.p[i] - a.p[i]) / (2 * kH), c.v[i], 1e-7) << "type " << int(s->type) << " t " << t;
+        // Ẍ_d (SPEC §7): central difference of Ẋ_d, truncation O(h²), rounding ~1e-16/1e-6
+        EXPECT_NEAR((b.v[i] - a.v[i]) / (2 * kH), c.a[i], 1e-7) << "type " << int(s->type) << " t " << t;
       }
     }
   }

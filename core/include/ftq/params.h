@@ -53,13 +53,49 @@ struct Gains {
   Vec3 lambda11{21, 21, 21}, lambda12{3, 3, 3}, lambda21{21, 21, 21}, lambda22{3, 3, 3};  ///< position, > 0
   Vec3 beta_att{7, 7, 7};  ///< attitude adaptation gains β (multiply the law, eq. 33), > 0
   Vec3 beta_pos{7, 7, 7};  ///< position adaptation gains β (eq. 45), > 0
-  double mu = 1.01;        ///< μ > 1
-  double nu = 0.99;        ///< 0 < ν < 1
+  double mu = 1.01;        ///< μ > 1, or μ = ν = 1 (linear ablation, simulation only: no T_max)
+  double nu = 0.99;        ///< 0.5 < ν < 1, or μ = ν = 1
   double eps1 = 0.1;       ///< ε1 > 0, switching radius of the attitude virtual control (eq. 19)
   double eps2 = 0.1;       ///< ε2 > 0, switching radius of the position virtual control (eq. 43)
   double a = 1.0;          ///< a > 0 (eqs. 28–33)
   double a_tilde = 1.0;    ///< ã > 0 (eqs. 44–45)
   void Validate(const std::string& prefix = "gains") const;
+  /// μ = ν = 1: sig^1 is linear and A(z) = −k2 z on both sides of ε (SPEC §7 ablation).
+  bool linear_ablation() const { return mu == 1.0 && nu == 1.0; }
+};
+
+/// Cascaded PID of SPEC §7 (`controller.type: pid`). Position gains per axis (x, y, z) act on the
+/// commanded acceleration Ũ = ẍ_d + K_p (x_d − p) + K_d (ẋ_d − v) + K_i ∫(x_d − p) dt; attitude
+/// gains per axis (φ, θ, ψ) on U_j = J_j [k_p,j (Θ_d,j − Θ_j) − k_d,j Ω_j + k_i,j ∫(Θ_d,j − Θ_j) dt].
+/// Defaults are provisional until the simulator flies this law (SPEC §7: they must fly the paper
+/// scenario to the end).
+struct PidGains {
+  Vec3 kp_pos{4, 4, 4};        ///< K_p [1/s²], > 0
+  Vec3 kd_pos{3, 3, 3};        ///< K_d [1/s], > 0
+  Vec3 ki_pos{0.5, 0.5, 0.5};  ///< K_i [1/s³], ≥ 0
+  Vec3 kp_att{400, 400, 100};  ///< k_p [1/s²], > 0
+  Vec3 kd_att{36, 36, 18};     ///< k_d [1/s], > 0
+  Vec3 ki_att{0, 0, 0};        ///< k_i [1/s³], ≥ 0
+  void Validate(const std::string& prefix = "pid") const;
+};
+
+/// Geometric tracking controller of Lee, Leok and McClamroch (CDC 2010), z up, SPEC §7
+/// (`controller.type: se3`). Per-axis (diagonal) gains: k_x, k_v per world axis (x, y, z), k_R, k_Ω
+/// per body axis. F = −k_x e_x − k_v e_v + m g e3 + m ẍ_d; (U2, U3, U4) = −k_R e_R − k_Ω Ω + Ω × JΩ.
+struct Se3Gains {
+  Vec3 kx{2, 2, 2};                 ///< k_x [N/m], > 0
+  Vec3 kv{1.5, 1.5, 1.5};           ///< k_v [N s/m], > 0
+  Vec3 kr{1.85, 1.85, 0.6};         ///< k_R [N m], > 0 (per unit of e_R)
+  Vec3 komega{0.17, 0.17, 0.11};    ///< k_Ω [N m s], > 0
+  void Validate(const std::string& prefix = "se3") const;
+};
+
+/// Which control law flies the vehicle (SPEC §7). Each has its own gain block: `gains` (ftbnn),
+/// `pid`, `se3`. One batch block flies one type (static dispatch).
+enum class ControllerType {
+  kFtbnn,  ///< the paper's fixed-time adaptive neural backstepping law, SPEC §4
+  kPid,    ///< cascaded PID, SPEC §7
+  kSe3,    ///< geometric SE(3) tracking (Lee, Leok, McClamroch 2010), SPEC §7
 };
 
 enum class Switching {
@@ -145,7 +181,7 @@ struct DisturbanceParams {
 struct Scenario {
   std::string name = "paper";
   PlantParams plant;
-  Gains gains;
+  Gains gains;       ///< ftbnn gains (SPEC §4)
   ControllerOptions controller;
   TrajectorySpec trajectory;
   InitialState initial;
@@ -165,6 +201,7 @@ long long ControlEvery(const ControllerOptions& c, const SimOptions& s);
 // Enum names are listed once here.
 
 inline constexpr std::array<const char*, 2> kGyroNames{"signed", "paper"};
+inline constexpr std::array<const char*, 3> kControllerTypeNames{"ftbnn", "pid", "se3"};
 inline constexpr std::array<const char*, 2> kSwitchingNames{"component", "norm"};
 inline constexpr std::array<const char*, 4> kTrajectoryNames{"paper", "setpoint", "helix",
                                                              "figure_eight"};
@@ -202,6 +239,22 @@ template <class V, class G> void VisitGains(V& v, G& g) {
   v.Field("eps2", g.eps2);
   v.Field("a", g.a);
   v.Field("a_tilde", g.a_tilde);
+}
+
+template <class V, class G> void VisitPidGains(V& v, G& g) {
+  v.Field("kp_pos", g.kp_pos);
+  v.Field("kd_pos", g.kd_pos);
+  v.Field("ki_pos", g.ki_pos);
+  v.Field("kp_att", g.kp_att);
+  v.Field("kd_att", g.kd_att);
+  v.Field("ki_att", g.ki_att);
+}
+
+template <class V, class G> void VisitSe3Gains(V& v, G& g) {
+  v.Field("kx", g.kx);
+  v.Field("kv", g.kv);
+  v.Field("kr", g.kr);
+  v.Field("komega", g.komega);
 }
 
 template <class V, class C> void VisitController(V& v, C& c) {

@@ -5,14 +5,15 @@
 
 namespace ftq {
 
-/// Desired position, velocity and yaw at one instant.
+/// Desired position, its first two derivatives and yaw at one instant.
 struct Desired {
-  double p[3];  ///< X_d [m]
-  double v[3];  ///< Ẋ_d [m/s]
-  double yaw;   ///< ψ_d [rad]
+  double p[3];    ///< X_d [m]
+  double v[3];    ///< Ẋ_d [m/s]
+  double yaw;     ///< ψ_d [rad]
+  double a[3]{};  ///< Ẍ_d [m/s²], analytic inside each piece (SPEC §7: the pid and se3 feed-forward)
 };
 
-/// X_d(t), Ẋ_d(t). For the paper trajectory, t < 20 s belongs to the first piece and t = 20 s to the
+/// X_d(t), Ẋ_d(t), Ẍ_d(t). For the paper trajectory, t < 20 s belongs to the first piece and t = 20 s to the
 /// second (SPEC §4: pieces switch at exact times); after 50 s the vehicle holds the landing point.
 Desired EvaluateTrajectory(const TrajectorySpec& spec, double t);
 
