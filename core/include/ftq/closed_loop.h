@@ -182,6 +182,42 @@ struct AttitudeTrig {
   }
 };
 
+/// Thrust-direction safeguard of SPEC §4 on a commanded acceleration Ũ (world frame, gravity not
+/// included): raises Ũz so that Ũz + g ≥ κ g, then scales (Ũx, Ũy) so that the tilt ≤ tilt_max.
+/// Returns Ũz + g; ut[0], ut[1] are scaled in place. Off (k.safeguard = 0): Ũz + g unchanged.
+template <class T, class P>
+inline T ThrustSafeguard(const KernelParams<P>& k, T* ut) {
+  const auto guard = IsSet(k.safeguard);
+  T uz_g = ut[2] + k.gravity;
+  uz_g = Select(guard, Max(uz_g, T(k.kappa_g)), uz_g);
+  const T horiz = Sqrt(ut[0] * ut[0] + ut[1] * ut[1]);
+  const T horiz_max = uz_g * k.tan_tilt_max;
+  const T scale = Select(guard && (horiz > horiz_max), horiz_max / horiz, T(1.0));
+  ut[0] = ut[0] * scale;
+  ut[1] = ut[1] * scale;
+  return uz_g;
+}
+
+/// The safeguard, then eq. (3): U1 = m ‖(Ũx, Ũy, Ũz + g)‖, φ_d = asin(m(Ũx sψd − Ũy cψd)/U1),
+/// θ_d = atan((Ũx cψd + Ũy sψd)/(Ũz + g)), ψ_d = yaw. Writes out.u[0], out.att_d, out.asin_ok.
+template <class T, class P>
+inline void ThrustAndDesiredAngles(const KernelParams<P>& k, T* ut, const T& yaw,
+                                   ControlOutput<T>& out) {
+  const T uz_g = ThrustSafeguard(k, ut);
+  T spsi_d, cpsi_d;
+  SinCos(yaw, spsi_d, cpsi_d);
+  const T u1 = k.model_mass * Sqrt(ut[0] * ut[0] + ut[1] * ut[1] + uz_g * uz_g);
+  T sin_arg = k.model_mass * (ut[0] * spsi_d - ut[1] * cpsi_d) / u1;
+  // |arg| ≤ 1 by construction; allow rounding excess only. NaN (U1 = 0) fails the test too.
+  constexpr double kAsinRounding = 1e-12;
+  out.asin_ok = Select(Abs(sin_arg) <= 1.0 + kAsinRounding, T(1.0), T(0.0));
+  sin_arg = Min(Max(sin_arg, T(-1.0)), T(1.0));
+  out.att_d[0] = Asin(sin_arg);
+  out.att_d[1] = Atan((ut[0] * cpsi_d + ut[1] * spsi_d) / uz_g);
+  out.att_d[2] = yaw;
+  out.u[0] = u1;
+}
+
 /// Controller of SPEC §4: writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2) into dx[12..24).
 template <class Math, class T, class P>
 inline void EvaluateController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
@@ -215,26 +251,7 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
   }
 
   // ---- thrust-direction safeguard (SPEC §4), then eq. (3) ----
-  const auto guard = IsSet(k.safeguard);
-  T uz_g = ut[2] + k.gravity;
-  uz_g = Select(guard, Max(uz_g, T(k.kappa_g)), uz_g);
-  const T horiz = Sqrt(ut[0] * ut[0] + ut[1] * ut[1]);
-  const T horiz_max = uz_g * k.tan_tilt_max;
-  const T scale = Select(guard && (horiz > horiz_max), horiz_max / horiz, T(1.0));
-  ut[0] = ut[0] * scale;
-  ut[1] = ut[1] * scale;
-  T spsi_d, cpsi_d;
-  SinCos(d.yaw, spsi_d, cpsi_d);
-  const T u1 = k.model_mass * Sqrt(ut[0] * ut[0] + ut[1] * ut[1] + uz_g * uz_g);
-  T sin_arg = k.model_mass * (ut[0] * spsi_d - ut[1] * cpsi_d) / u1;
-  // |arg| ≤ 1 by construction; allow rounding excess only. NaN (U1 = 0) fails the test too.
-  constexpr double kAsinRounding = 1e-12;
-  out.asin_ok = Select(Abs(sin_arg) <= 1.0 + kAsinRounding, T(1.0), T(0.0));
-  sin_arg = Min(Max(sin_arg, T(-1.0)), T(1.0));
-  out.att_d[0] = Asin(sin_arg);
-  out.att_d[1] = Atan((ut[0] * cpsi_d + ut[1] * spsi_d) / uz_g);
-  out.att_d[2] = d.yaw;
-  out.u[0] = u1;
+  ThrustAndDesiredAngles(k, ut, d.yaw, out);
 
   // ---- attitude loop, eqs. (15)–(19), (31), (33) ----
   const T* att = x + kAtt;
