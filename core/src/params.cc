@@ -180,6 +180,8 @@ void Scenario::Validate() const {
   disturbances.Validate();
   plant.Validate();
   gains.Validate();
+  pid.Validate();
+  se3.Validate();
   controller.Validate();
   trajectory.Validate();
   initial.Validate();

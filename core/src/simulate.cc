@@ -10,6 +10,7 @@
 #include <sstream>
 #include <utility>
 
+#include "ftq/baselines.h"
 #include "ftq/counter_rng.h"
 #include "ftq/trajectory.h"
 
@@ -81,6 +82,7 @@ KernelParams<double> MakeKernelParams(const PlantParams& pl, const Gains& g,
   k.inv_2a = 1.0 / (2.0 * g.a);
   k.inv_2a_tilde = 1.0 / (2.0 * g.a_tilde);
   k.norm_switching = c.switching == Switching::kNorm ? 1.0 : 0.0;
+  k.network = c.network ? 1.0 : 0.0;
   k.safeguard = c.safeguard ? 1.0 : 0.0;
   k.kappa_g = c.kappa * pl.gravity;
   k.tan_tilt_max = std::tan(c.tilt_max);
@@ -275,13 +277,16 @@ struct BlockNoise {
   }
 };
 
-/// kLanesOf<T> instances flown together: parameters, state, the integrator's scratch, metric sums,
-/// and where their results go. Everything a noise-free step touches lives here (no allocation, no
-/// other per-instance memory), so sizeof(Block<T>) / lanes is the memory per instance.
-template <class T>
+/// kLanesOf<T> instances flown together by one control law `Law` (FtbnnLaw, PidLaw, Se3Law: the law
+/// is a compile-time choice, so the step has no dispatch): parameters, state, the integrator's
+/// scratch, metric sums, and where their results go. Everything a noise-free step touches lives
+/// here (no allocation, no other per-instance memory), so sizeof(Block) / lanes is the memory per
+/// instance.
+template <class T, class Law = FtbnnLaw>
 struct Block {
   static constexpr int L = kLanesOf<T>;
   KernelParams<T> k;
+  [[no_unique_address]] typename Law::template Params<T> g;  ///< the law's own gains (none for ftbnn)
   T x[kStateSize];        ///< state at t_k (initial state on entry, final state on exit)
   T x_other[kStateSize];  ///< state at t_{k−1} between steps; the RK4 stage state within a step
   T k_stage[kStateSize];  ///< derivative of the current RK4 stage
@@ -305,6 +310,7 @@ struct Block {
       for (int i = 0; i < 3; ++i) {
         d.p[i] = T(v.p[i]);
         d.v[i] = T(v.v[i]);
+        d.a[i] = T(v.a[i]);
       }
       d.yaw = T(v.yaw);
       return;
@@ -316,6 +322,7 @@ struct Block {
       for (int i = 0; i < 3; ++i) {
         LaneRef(d.p[i], l) = v.p[i];
         LaneRef(d.v[i], l) = v.v[i];
+        LaneRef(d.a[i], l) = v.a[i];
       }
       LaneRef(d.yaw, l) = v.yaw;
     }
@@ -338,8 +345,8 @@ ControlSchedule ScheduleOf(const ControllerOptions& c, const SimOptions& sim) {
   return s;
 }
 
-template <class Math, class T>
-void RunBlock(Block<T>& b, const SimOptions& sim, const ControlSchedule& control,
+template <class Math, class T, class Law>
+void RunBlock(Block<T, Law>& b, const SimOptions& sim, const ControlSchedule& control,
               const SettlingTolerances& settle) {
   using M = MaskOf<T>;
   constexpr int L = kLanesOf<T>;
@@ -372,10 +379,12 @@ void RunBlock(Block<T>& b, const SimOptions& sim, const ControlSchedule& control
   b.DesiredAt(t0, d);
   {
     const AttitudeTrig<T> tr(x + kAtt);
-    EvaluateController<Math>(b.k, x, tr, d, ks, out);  // noise-free: the filter's start value
-    for (int j = 0; j < 3; ++j) {
-      x[kZeta1 + j] = out.att_d[j];
-      x[kZeta2 + j] = T(0.0);
+    Law::template Evaluate<Math>(b.k, b.g, x, tr, d, ks, out);  // noise-free: the filter's start
+    if constexpr (Law::kCommandFilter) {
+      for (int j = 0; j < 3; ++j) {
+        x[kZeta1 + j] = out.att_d[j];
+        x[kZeta2 + j] = T(0.0);
+      }
     }
     for (int i = 0; i < 4; ++i) held[i] = out.u[i];
   }
@@ -387,13 +396,13 @@ void RunBlock(Block<T>& b, const SimOptions& sim, const ControlSchedule& control
     b.DesiredAt(t, d);
     if (exo != nullptr && step > 0) b.noise->Draw();
     if (!hold) {
-      EvaluateClosedLoop<Math>(b.k, x, d, exo, ks, out, applied);  // k1
+      EvaluateClosedLoop<Math, Law>(b.k, x, d, exo, ks, out, applied, b.g);  // k1
     } else {
       if (step % control.every == 0) {
         // Tick of the zero-order hold (SPEC §4): the controller reads the (measured) plant state,
         // computes U1..U4 and the derivatives of its own states, holds U for the period, and
         // advances its states by one forward-Euler step x_c ← x_c + T_c·ẋ_c(t_c).
-        EvaluateMeasuredController<Math>(b.k, x, AttitudeTrig<T>(x + kAtt), d, exo, ks, out);
+        EvaluateMeasuredController<Math, Law>(b.k, x, AttitudeTrig<T>(x + kAtt), d, exo, ks, out, b.g);
         for (int i = 0; i < 4; ++i) held[i] = out.u[i];
         for (int i = kVarthetaHat; i < kStateSize; ++i) x[i] = x[i] + control.period * ks[i];
       }
@@ -484,7 +493,7 @@ void RunBlock(Block<T>& b, const SimOptions& sim, const ControlSchedule& control
         EvaluateHeldPlant(b.k, xs, held, exo, ks, applied);
         return;
       }
-      EvaluateClosedLoop<Math>(b.k, xs, d, exo, ks, out, applied);
+      EvaluateClosedLoop<Math, Law>(b.k, xs, d, exo, ks, out, applied, b.g);
       stage_asin_ok = Min(stage_asin_ok, out.asin_ok);
     };
     stage_asin_ok = T(1.0);
@@ -518,16 +527,38 @@ void RunBlock(Block<T>& b, const SimOptions& sim, const ControlSchedule& control
   }
 }
 
-void LoadInitialState(const InitialState& s, double* x) {
+/// The initial closed-loop state; the controller states [12, 24) are the law's own (baselines.h):
+/// ϑ̂(0), θ̂(0) and the filter for ftbnn, zero integrators (and unused zeros) for the others.
+void LoadInitialState(const InitialState& s, ControllerType type, double* x) {
+  const bool ftbnn = type == ControllerType::kFtbnn;
   for (int i = 0; i < 3; ++i) {
     x[kPos + i] = s.position[i];
     x[kVel + i] = s.velocity[i];
     x[kAtt + i] = s.attitude[i];
     x[kRate + i] = s.body_rates[i];
-    x[kVarthetaHat + i] = s.vartheta_hat[i];
-    x[kThetaHat + i] = s.theta_hat[i];
+    x[kVarthetaHat + i] = ftbnn ? s.vartheta_hat[i] : 0.0;
+    x[kThetaHat + i] = ftbnn ? s.theta_hat[i] : 0.0;
     x[kZeta1 + i] = 0.0;  // set from Θ_d(t0) by RunBlock
     x[kZeta2 + i] = 0.0;
+  }
+}
+
+/// The law's own gains of one instance.
+template <class Law>
+typename Law::template Params<double> MakeLawParams(const Instance& in) {
+  typename Law::template Params<double> g{};
+  if constexpr (Law::kType == ControllerType::kPid) g = MakePidKernelParams(in.pid);
+  if constexpr (Law::kType == ControllerType::kSe3) g = MakeSe3KernelParams(in.se3);
+  return g;
+}
+
+/// Calls f(Law{}) for the law of `type`: the one dispatch, once per block (or reference run).
+template <class F>
+void WithLaw(ControllerType type, F&& f) {
+  switch (type) {
+    case ControllerType::kFtbnn: f(FtbnnLaw{}); return;
+    case ControllerType::kPid: f(PidLaw{}); return;
+    case ControllerType::kSe3: f(Se3Law{}); return;
   }
 }
 
@@ -540,6 +571,14 @@ void SetLane(KernelParams<Pack<L>>& dst, int lane, const KernelParams<double>& s
   const double* s = reinterpret_cast<const double*>(&src);
   Pack<L>* d = reinterpret_cast<Pack<L>*>(&dst);
   for (int i = 0; i < kKernelFields; ++i) d[i][lane] = s[i];
+}
+
+template <class Law, int L>
+void SetLane(typename Law::template Params<Pack<L>>& dst, int lane,
+             typename Law::template Params<double>& src) {
+  Law::ForEachField(dst, src, [lane](Pack<L>* d, const double* s) {
+    for (int i = 0; i < 3; ++i) d[i][lane] = s[i];
+  });
 }
 
 /// Block widths of the batched path: kLanes (two vector registers per operator, the faster per
@@ -564,49 +603,87 @@ bool UseWideBlocks(int n, int threads) {
 /// Instance memory of the batched path (issue 3: ≤ 2 KB per instance): the whole block — state,
 /// integrator scratch, parameters, metric sums, noise processes — per lane.
 static_assert(sizeof(Block<Pack<kLanes>>) <= 2048 * kLanes, "block state exceeds 2 KB per instance");
+static_assert(sizeof(Block<Pack<kLanes>, PidLaw>) <= 2048 * kLanes, "pid block exceeds 2 KB per instance");
+static_assert(sizeof(Block<Pack<kLanes>, Se3Law>) <= 2048 * kLanes, "se3 block exceeds 2 KB per instance");
+
+/// Fills block `b` with the instances order[first, first + active) and flies it.
+template <class Law, int L>
+void FlyBlock(const BatchProblem& pb, BatchResult& res, const std::vector<Recording*>& rec_of,
+              const std::vector<int>& order, int first, int active, const ControlSchedule& control) {
+  Block<Pack<L>, Law> b;
+  BlockNoise<Pack<L>> noise;  // touched only when some lane is noisy
+  b.active = active;
+  for (int l = 0; l < L; ++l) {
+    // padding lanes repeat the block's first instance and are never reported
+    const int idx = order[first + (l < b.active ? l : 0)];
+    const Instance& in = pb.instances[idx];
+    SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
+    auto g = MakeLawParams<Law>(in);
+    SetLane<Law, L>(b.g, l, g);
+    double x0[kStateSize];
+    LoadInitialState(in.initial, Law::kType, x0);
+    for (int i = 0; i < kStateSize; ++i) b.x[i][l] = x0[i];
+    const TrajectorySpec* spec = &pb.trajectories[in.trajectory];
+    int u = 0;
+    while (u < b.n_traj && b.traj[u] != spec) ++u;
+    if (u == b.n_traj) b.traj[b.n_traj++] = spec;
+    b.lane_traj[l] = u;
+    b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
+    b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
+    b.any_recording = b.any_recording || b.recording[l] != nullptr;
+    if (in.disturbances.any()) b.noise = &noise;
+  }
+  if (b.noise != nullptr) {
+    for (int l = 0; l < L; ++l) {
+      const Instance& in = pb.instances[order[first + (l < b.active ? l : 0)]];
+      noise.SetLane(l, in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
+    }
+    noise.Start();
+  }
+  RunBlock<FastMath>(b, pb.simulation, control, pb.settling);
+}
+
+/// One block of the batch: instances order[first, first + active), all of one controller type.
+struct BlockSpan {
+  ControllerType type;
+  int first, active;
+};
+
+/// Instances grouped by controller type (ftbnn, pid, se3; in index order within a type), cut into
+/// blocks of L. The grouping depends on the problem only, never on the thread count; a batch of
+/// one type keeps the index order, so its blocks are exactly those of a single-law batch.
+std::vector<BlockSpan> GroupBlocks(const BatchProblem& pb, int lanes, std::vector<int>& order) {
+  const int n = static_cast<int>(pb.instances.size());
+  order.clear();
+  std::vector<BlockSpan> blocks;
+  for (ControllerType type : {ControllerType::kFtbnn, ControllerType::kPid, ControllerType::kSe3}) {
+    const int start = static_cast<int>(order.size());
+    for (int i = 0; i < n; ++i) {
+      if (pb.instances[i].controller.type == type) order.push_back(i);
+    }
+    const int end = static_cast<int>(order.size());
+    for (int f = start; f < end; f += lanes) blocks.push_back({type, f, std::min(lanes, end - f)});
+  }
+  return blocks;
+}
 
 template <int L>
 void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recording*>& rec_of,
                const ControlSchedule& control, int threads) {
-  const int n = static_cast<int>(pb.instances.size());
-  const int n_blocks = (n + L - 1) / L;
+  std::vector<int> order;
+  const std::vector<BlockSpan> blocks = GroupBlocks(pb, L, order);
   auto run_blocks = [&](const tbb::blocked_range<int>& range) {
     for (int blk = range.begin(); blk != range.end(); ++blk) {
-      Block<Pack<L>> b;
-      BlockNoise<Pack<L>> noise;  // touched only when some lane is noisy
-      const int first = blk * L;
-      b.active = std::min(L, n - first);
-      for (int l = 0; l < L; ++l) {
-        // padding lanes repeat the block's first instance and are never reported
-        const int idx = first + (l < b.active ? l : 0);
-        const Instance& in = pb.instances[idx];
-        SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
-        double x0[kStateSize];
-        LoadInitialState(in.initial, x0);
-        for (int i = 0; i < kStateSize; ++i) b.x[i][l] = x0[i];
-        const TrajectorySpec* spec = &pb.trajectories[in.trajectory];
-        int u = 0;
-        while (u < b.n_traj && b.traj[u] != spec) ++u;
-        if (u == b.n_traj) b.traj[b.n_traj++] = spec;
-        b.lane_traj[l] = u;
-        b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
-        b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
-        b.any_recording = b.any_recording || b.recording[l] != nullptr;
-        if (in.disturbances.any()) b.noise = &noise;
-      }
-      if (b.noise != nullptr) {
-        for (int l = 0; l < L; ++l) {
-          const Instance& in = pb.instances[first + (l < b.active ? l : 0)];
-          noise.SetLane(l, in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
-        }
-        noise.Start();
-      }
-      RunBlock<FastMath>(b, pb.simulation, control, pb.settling);
+      const BlockSpan& s = blocks[blk];
+      WithLaw(s.type, [&](auto law) {
+        FlyBlock<decltype(law), L>(pb, res, rec_of, order, s.first, s.active, control);
+      });
     }
   };
   tbb::task_arena arena(threads);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, n_blocks, 1), run_blocks, tbb::simple_partitioner());
+    tbb::parallel_for(tbb::blocked_range<int>(0, static_cast<int>(blocks.size()), 1), run_blocks,
+                      tbb::simple_partitioner());
   });
 }
 
@@ -647,6 +724,8 @@ void BatchProblem::Validate() const {
                    [&](const std::string& p) { in.controller_model->Validate(p); });
     }
     ValidatePart("instances", i, "gains", [&](const std::string& p) { in.gains.Validate(p); });
+    ValidatePart("instances", i, "pid", [&](const std::string& p) { in.pid.Validate(p); });
+    ValidatePart("instances", i, "se3", [&](const std::string& p) { in.se3.Validate(p); });
     ValidatePart("instances", i, "controller",
                  [&](const std::string& p) { in.controller.Validate(p); });
     ValidatePart("instances", i, "initial", [&](const std::string& p) { in.initial.Validate(p); });
@@ -704,25 +783,18 @@ std::size_t BatchBytesPerInstance(bool with_noise) {
          kLanes;
 }
 
-InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
-                                 const SimOptions& sim, Recording* recording,
-                                 const SettlingTolerances& settling) {
-  sim.Validate();
-  in.plant.Validate();
-  if (in.controller_model) in.controller_model->Validate("controller_model");
-  in.gains.Validate();
-  in.controller.Validate();
-  in.initial.Validate();
-  in.disturbances.Validate();
-  traj.Validate();
-  InstanceResult result;
-  Block<double> b;
-  b.k = MakeKernelParams(in.plant, in.gains, in.controller, in.model());
-  LoadInitialState(in.initial, b.x);
+namespace {
+
+/// The reference path of one instance under law `Law` (b.k and b.g already set).
+template <class Law>
+void FlyReference(Block<double, Law>& b, const Instance& in, const TrajectorySpec& traj,
+                  const SimOptions& sim, Recording* recording, const SettlingTolerances& settling,
+                  InstanceResult* result) {
+  LoadInitialState(in.initial, Law::kType, b.x);
   b.active = 1;
   b.traj[0] = &traj;
   b.n_traj = 1;
-  b.result[0] = &result;
+  b.result[0] = result;
   if (recording != nullptr) {
     recording->rows.clear();
     recording->rows.reserve(sim.steps() / sim.record_every() + 1);
@@ -736,13 +808,41 @@ InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
     b.noise = &noise;
   }
   RunBlock<ReferenceMath>(b, sim, ScheduleOf(in.controller, sim), settling);
+}
+
+}  // namespace
+
+InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
+                                 const SimOptions& sim, Recording* recording,
+                                 const SettlingTolerances& settling) {
+  sim.Validate();
+  in.plant.Validate();
+  if (in.controller_model) in.controller_model->Validate("controller_model");
+  in.gains.Validate();
+  in.controller.Validate();
+  in.initial.Validate();
+  in.disturbances.Validate();
+  traj.Validate();
+  in.pid.Validate();
+  in.se3.Validate();
+  InstanceResult result;
+  WithLaw(in.controller.type, [&](auto law) {
+    using Law = decltype(law);
+    Block<double, Law> b;
+    b.k = MakeKernelParams(in.plant, in.gains, in.controller, in.model());
+    b.g = MakeLawParams<Law>(in);
+    FlyReference(b, in, traj, sim, recording, settling, &result);
+  });
   return result;
 }
+
 
 Instance InstanceFromScenario(const Scenario& s) {
   Instance in;
   in.plant = s.plant;
   in.gains = s.gains;
+  in.pid = s.pid;
+  in.se3 = s.se3;
   in.controller = s.controller;
   in.initial = s.initial;
   in.trajectory = 0;

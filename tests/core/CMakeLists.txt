@@ -2,6 +2,7 @@ add_executable(core_tests
   plant_test.cc
   controller_test.cc
   baselines_test.cc
+  controller_types_test.cc
   trajectory_test.cc
   integrator_test.cc
   batch_test.cc

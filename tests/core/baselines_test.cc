@@ -50,7 +50,7 @@ struct Case {
   ControllerOptions options;
   KernelParams<double> k;
   test::State x{}, dx{};
-  DesiredT<double> d{{0, 0, 0}, {0, 0, 0}, 0.0};
+  DesiredT<double> d{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0}};
   double acc[3] = {0, 0, 0};
   ControlOutput<double> out{};
   Case() { options.safeguard = false; Remake(); }
@@ -90,7 +90,7 @@ TEST(Pid, MatchesSpecSevenTermByTerm) {
     c.x[kPidPosIntegral + i] = ip[i];
     c.x[kPidAttIntegral + i] = ia[i];
   }
-  c.d = {{0.1, 0.2, 1.0}, {0.3, -0.1, 0.2}, -3.0};  // ψ_d = −3: the yaw error wraps
+  c.d = {{0.1, 0.2, 1.0}, {0.3, -0.1, 0.2}, -3.0, {}};  // ψ_d = −3: the yaw error wraps
   c.acc[0] = 0.4;
   c.acc[1] = -0.5;
   c.acc[2] = 0.6;
@@ -168,7 +168,7 @@ TEST(Se3, MatchesSpecSevenTermByTerm) {
     c.x[kAtt + i] = att[i];
     c.x[kRate + i] = w[i];
   }
-  c.d = {{0.1, 0.2, 1.5}, {0.3, -0.1, 0.2}, 0.8};
+  c.d = {{0.1, 0.2, 1.5}, {0.3, -0.1, 0.2}, 0.8, {}};
   c.acc[0] = 0.4;
   c.acc[1] = -0.5;
   c.acc[2] = 0.6;

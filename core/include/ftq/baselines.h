@@ -180,4 +180,39 @@ inline void EvaluateSe3(const KernelParams<P>& k, const Se3KernelParams<P>& g, c
   for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
 }
 
+/// The pid law as a policy of the block runner (see FtbnnLaw in closed_loop.h).
+struct PidLaw {
+  static constexpr ControllerType kType = ControllerType::kPid;
+  static constexpr bool kCommandFilter = false;
+  template <class P>
+  using Params = PidKernelParams<P>;
+  template <class A, class B, class F>
+  static void ForEachField(A& a, B& b, F&& f) {
+    ForEachPidField(a, b, f);
+  }
+  template <class Math, class T, class P>
+  static void Evaluate(const KernelParams<P>& k, const Params<P>& g, const T* x,
+                       const AttitudeTrig<T>&, const DesiredT<T>& d, T* dx, ControlOutput<T>& out) {
+    EvaluatePid(k, g, x, d, d.a, dx, out);
+  }
+};
+
+/// The se3 law as a policy of the block runner.
+struct Se3Law {
+  static constexpr ControllerType kType = ControllerType::kSe3;
+  static constexpr bool kCommandFilter = false;
+  template <class P>
+  using Params = Se3KernelParams<P>;
+  template <class A, class B, class F>
+  static void ForEachField(A& a, B& b, F&& f) {
+    ForEachSe3Field(a, b, f);
+  }
+  template <class Math, class T, class P>
+  static void Evaluate(const KernelParams<P>& k, const Params<P>& g, const T* x,
+                       const AttitudeTrig<T>& tr, const DesiredT<T>& d, T* dx,
+                       ControlOutput<T>& out) {
+    EvaluateSe3(k, g, x, tr, d, d.a, dx, out);
+  }
+};
+
 }  // namespace ftq

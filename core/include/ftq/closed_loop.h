@@ -59,6 +59,7 @@ struct KernelParams {
   P pos_beta1[3], pos_beta2[3];  ///< β̃1, β̃2 of eq. (43) per position axis
   P inv_2a, inv_2a_tilde;
   P norm_switching;  ///< flag
+  P network;         ///< flag: 0 = the `network: off` ablation (‖S‖² terms and ϑ̂, θ̂ dropped, SPEC §7)
   P safeguard;       ///< flag
   P kappa_g;         ///< κ g
   P tan_tilt_max;
@@ -74,6 +75,7 @@ KernelParams<double> MakeKernelParams(const PlantParams& plant, const Gains& gai
 template <class T>
 struct DesiredT {
   T p[3], v[3], yaw;
+  T a[3]{};  ///< Ẍ_d: the feed-forward of the pid and se3 laws (SPEC §7); ftbnn does not read it
 };
 
 /// What one evaluation of the controller produces besides the derivatives.
@@ -240,8 +242,8 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
     const T xi2 = vel[i] - alpha2;
     T s2_mu, s2_nu;
     Math::SigPair(xi2, k.exp_mu, k.exp_nu, s2_mu, s2_nu);
-    const T s_sq = Math::RbfNormSq(xi1, xi2);
-    const T vh = x[kVarthetaHat + i];
+    const T s_sq = Math::RbfNormSq(xi1, xi2) * k.network;  // network off: ‖S‖² = 0, ϑ̂ = 0 (SPEC §7)
+    const T vh = x[kVarthetaHat + i] * k.network;
     // eq. (44): Ũ_i
     ut[i] = -k.lambda21[i] * s2_mu - k.lambda22[i] * s2_nu - xi2 * k.inv_2a_tilde - xi1 -
             s_sq * xi2 * vh * k.inv_2a_tilde;
@@ -278,8 +280,8 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
     const T z2 = rate[j] - alpha1;
     T s2_mu, s2_nu;
     Math::SigPair(z2, k.exp_mu, k.exp_nu, s2_mu, s2_nu);
-    const T s_sq = Math::RbfNormSq(z1, z2);
-    const T th = x[kThetaHat + j];
+    const T s_sq = Math::RbfNormSq(z1, z2) * k.network;  // network off: ‖S‖² = 0, θ̂ = 0 (SPEC §7)
+    const T th = x[kThetaHat + j] * k.network;
     // eq. (31) with S̃1⁻¹ = J
     out.u[1 + j] = k.model_inertia[j] * (-k.rho21[j] * s2_mu - k.rho22[j] * s2_nu - z1 -
                                    s_sq * z2 * th * k.inv_2a - z2 * k.inv_2a);
@@ -291,6 +293,23 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
     dx[kZeta2 + j] = -k.filter_2s * zeta2[j] - k.filter_2s2 * (zeta1[j] - out.att_d[j]);
   }
 }
+
+/// The FTBNN law as a policy of the block runner (the baselines' policies are in baselines.h): one
+/// block flies one law, chosen at compile time. Its gains live in KernelParams, so Params is empty.
+struct FtbnnLaw {
+  static constexpr ControllerType kType = ControllerType::kFtbnn;
+  static constexpr bool kCommandFilter = true;  ///< ζ1 starts at Θ_d(t0)
+  template <class P>
+  struct Params {};
+  template <class A, class B, class F>
+  static void ForEachField(A&, B&, F&&) {}
+  template <class Math, class T, class P>
+  static void Evaluate(const KernelParams<P>& k, const Params<P>&, const T* x,
+                       const AttitudeTrig<T>& tr, const DesiredT<T>& d, T* dx,
+                       ControlOutput<T>& out) {
+    EvaluateController<Math>(k, x, tr, d, dx, out);
+  }
+};
 
 /// Rotor speeds squared from (U1..U4), eq. (46) with C_T, C_Q in the denominators (SPEC §2).
 template <class T, class P>
@@ -368,28 +387,31 @@ inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTr
 /// The controller as it acts on the plant: on the measured state x + noise when `exo` is set (the
 /// plant integrates the true x), else on x. Writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2)
 /// into dx[12..24); `tr` is the trigonometry of the true attitude x[6..9).
-template <class Math, class T, class P>
+/// `Law` is the control law (FtbnnLaw here, PidLaw / Se3Law of baselines.h) and `g` its gains.
+template <class Math, class Law = FtbnnLaw, class T, class P>
 inline void EvaluateMeasuredController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
                                        const DesiredT<T>& d, const Exogenous<T>* exo, T* dx,
-                                       ControlOutput<T>& out) {
+                                       ControlOutput<T>& out,
+                                       const typename Law::template Params<P>& g = {}) {
   if (exo == nullptr) {
-    EvaluateController<Math>(k, x, tr, d, dx, out);
+    Law::template Evaluate<Math>(k, g, x, tr, d, dx, out);
     return;
   }
   T xm[kStateSize];
   for (int i = 0; i < 12; ++i) xm[i] = x[i] + exo->noise[i];
   for (int i = 12; i < kStateSize; ++i) xm[i] = x[i];
-  EvaluateController<Math>(k, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
+  Law::template Evaluate<Math>(k, g, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
 }
 
 /// One right-hand side of the continuous closed loop (24 derivatives): the controller, evaluated
 /// in every RK4 stage, drives the plant and its own states. `out` receives the controller's
 /// outputs, `applied` the controls after actuator limits.
-template <class Math, class T, class P>
+template <class Math, class Law = FtbnnLaw, class T, class P>
 inline void EvaluateClosedLoop(const KernelParams<P>& k, const T* x, const DesiredT<T>& d,
-                               const Exogenous<T>* exo, T* dx, ControlOutput<T>& out, T* applied) {
+                               const Exogenous<T>* exo, T* dx, ControlOutput<T>& out, T* applied,
+                               const typename Law::template Params<P>& g = {}) {
   const AttitudeTrig<T> tr(x + kAtt);
-  EvaluateMeasuredController<Math>(k, x, tr, d, exo, dx, out);
+  EvaluateMeasuredController<Math, Law>(k, x, tr, d, exo, dx, out, g);
   EvaluatePlant(k, x, tr, out.u, dx, applied, exo);
 }
 

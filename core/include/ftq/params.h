@@ -67,8 +67,8 @@ struct Gains {
 /// Cascaded PID of SPEC §7 (`controller.type: pid`). Position gains per axis (x, y, z) act on the
 /// commanded acceleration Ũ = ẍ_d + K_p (x_d − p) + K_d (ẋ_d − v) + K_i ∫(x_d − p) dt; attitude
 /// gains per axis (φ, θ, ψ) on U_j = J_j [k_p,j (Θ_d,j − Θ_j) − k_d,j Ω_j + k_i,j ∫(Θ_d,j − Θ_j) dt].
-/// Defaults are provisional until the simulator flies this law (SPEC §7: they must fly the paper
-/// scenario to the end).
+/// Defaults, chosen by simulation, fly the paper scenario to the end (docs/scenario-reference.md;
+/// tests/core/batch_test.cc holds them to it).
 struct PidGains {
   Vec3 kp_pos{4, 4, 4};        ///< K_p [1/s²], > 0
   Vec3 kd_pos{3, 3, 3};        ///< K_d [1/s], > 0
@@ -82,6 +82,7 @@ struct PidGains {
 /// Geometric tracking controller of Lee, Leok and McClamroch (CDC 2010), z up, SPEC §7
 /// (`controller.type: se3`). Per-axis (diagonal) gains: k_x, k_v per world axis (x, y, z), k_R, k_Ω
 /// per body axis. F = −k_x e_x − k_v e_v + m g e3 + m ẍ_d; (U2, U3, U4) = −k_R e_R − k_Ω Ω + Ω × JΩ.
+/// Defaults, chosen by simulation, fly the paper scenario to the end.
 struct Se3Gains {
   Vec3 kx{2, 2, 2};                 ///< k_x [N/m], > 0
   Vec3 kv{1.5, 1.5, 1.5};           ///< k_v [N s/m], > 0
@@ -104,6 +105,9 @@ enum class Switching {
 };
 
 struct ControllerOptions {
+  ControllerType type = ControllerType::kFtbnn;  ///< control law (SPEC §7); its gains: gains, pid, se3
+  /// ftbnn only: false = the `network: off` ablation (ϑ̂ = θ̂ ≡ 0, the ‖S‖² terms dropped; SPEC §7)
+  bool network = true;
   Switching switching = Switching::kPerComponent;
   bool safeguard = true;            ///< thrust-direction safeguard before eq. (3) (SPEC §4)
   double kappa = 0.1;               ///< safeguard: Ũz + g ≥ κ g, 0 < κ ≤ 1
@@ -182,6 +186,8 @@ struct Scenario {
   std::string name = "paper";
   PlantParams plant;
   Gains gains;       ///< ftbnn gains (SPEC §4)
+  PidGains pid;      ///< pid gains (SPEC §7)
+  Se3Gains se3;      ///< se3 gains (SPEC §7)
   ControllerOptions controller;
   TrajectorySpec trajectory;
   InitialState initial;
@@ -258,6 +264,8 @@ template <class V, class G> void VisitSe3Gains(V& v, G& g) {
 }
 
 template <class V, class C> void VisitController(V& v, C& c) {
+  v.Enum("type", c.type, kControllerTypeNames);
+  v.Field("network", c.network);
   v.Enum("switching", c.switching, kSwitchingNames);
   v.Field("safeguard", c.safeguard);
   v.Field("kappa", c.kappa);
@@ -309,6 +317,8 @@ template <class V, class S> void VisitScenario(V& v, S& s) {
   v.Field("name", s.name);
   v.Section("plant", [&](V& c) { VisitPlant(c, s.plant); });
   v.Section("gains", [&](V& c) { VisitGains(c, s.gains); });
+  v.Section("pid", [&](V& c) { VisitPidGains(c, s.pid); });
+  v.Section("se3", [&](V& c) { VisitSe3Gains(c, s.se3); });
   v.Section("controller", [&](V& c) { VisitController(c, s.controller); });
   v.Section("trajectory", [&](V& c) { VisitTrajectory(c, s.trajectory); });
   v.Section("initial", [&](V& c) { VisitInitial(c, s.initial); });

@@ -96,9 +96,11 @@ struct Instance {
   /// The plant the controller believes in (its mass and inertia enter eqs. (3) and (31)); absent =
   /// the truth model. Uncertainty studies perturb `plant` and keep the nominal here.
   std::optional<PlantParams> controller_model;
-  Gains gains;
-  ControllerOptions controller;
-  InitialState initial;
+  Gains gains;     ///< ftbnn gains (controller.type = ftbnn)
+  PidGains pid;    ///< pid gains (controller.type = pid)
+  Se3Gains se3;    ///< se3 gains (controller.type = se3)
+  ControllerOptions controller;  ///< controller.type selects the law (SPEC §7)
+  InitialState initial;  ///< vartheta_hat, theta_hat: ftbnn only (the other laws start at 0)
   int trajectory = 0;  ///< index into BatchProblem::trajectories
   DisturbanceParams disturbances;  ///< random processes; their seed is disturbances.seed
   std::uint64_t noise_stream = 0;  ///< stream index of this instance's processes (e.g. sample index)
