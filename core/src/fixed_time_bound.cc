@@ -133,8 +133,21 @@ SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec
   return r;
 }
 
+std::string NoBoundReason(ControllerType type, const Gains& gains) {
+  if (type != ControllerType::kFtbnn) {
+    return std::string("controller.type = ") + kControllerTypeNames[static_cast<int>(type)] +
+           " has no fixed-time bound (SPEC §7: only ftbnn has a T_max)";
+  }
+  if (gains.linear_ablation()) {
+    return "gains.mu = gains.nu = 1 is the linear ablation (SPEC §7, simulation only): it has no "
+           "fixed-time bound (Lemma 4 needs mu > 1 > nu)";
+  }
+  return "";
+}
+
 FixedTimeBounds ComputeFixedTimeBounds(const Gains& g, double eta) {
   g.Validate();
+  if (g.linear_ablation()) throw FieldError("gains.mu", NoBoundReason(ControllerType::kFtbnn, g));
   struct Keys {
     const char* k[4];
     const char* beta;

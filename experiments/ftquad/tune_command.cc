@@ -35,7 +35,9 @@ struct TuneArgs {
 std::atomic<bool> g_interrupt{false};
 extern "C" void OnInterrupt(int) { g_interrupt.store(true); }
 
-nlohmann::json BoundsJson(const Gains& g) {
+nlohmann::json BoundsJson(const Scenario& base, const Gains& g) {
+  const std::string no_bound = NoBoundReason(base.controller.type, g);
+  if (!no_bound.empty()) return {{"none", no_bound}};
   try {
     const FixedTimeBounds b = ComputeFixedTimeBounds(g);
     return {{"attitude_s", b.attitude.T_max}, {"position_s", b.position.T_max},
@@ -94,9 +96,11 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
                           {"after", r.best.result.mean_metrics[k]}};
   }
   Scenario tuned = base;
-  tuned.gains = r.best_gains;
+  r.best_gains.ApplyTo(tuned);
   Scenario start = base;
-  start.gains = r.initial_gains;
+  r.initial_gains.ApplyTo(start);
+  // the gain block of the tuned controller type: gains (ftbnn), pid or se3
+  const char* block = GainBlockKey(base.controller.type);
   const long long steps = base.simulation.steps();
   json report{
       {"format", "ftquad-tune-report/1"},
@@ -117,9 +121,11 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
       {"best", EntryJson(r.best)},
       {"best_feasible", r.best_feasible},
       {"free_parameters", params},
-      {"best_gains", ScenarioToJson(tuned)["gains"]},
-      {"initial_gains", ScenarioToJson(start)["gains"]},
-      {"t_max", {{"initial", BoundsJson(r.initial_gains)}, {"best", BoundsJson(r.best_gains)}}},
+      {"controller_type", kControllerTypeNames[static_cast<int>(base.controller.type)]},
+      {"best_gains", ScenarioToJson(tuned)[block]},
+      {"initial_gains", ScenarioToJson(start)[block]},
+      {"t_max",
+       {{"initial", BoundsJson(base, r.initial_gains.gains)}, {"best", BoundsJson(base, r.best_gains.gains)}}},
       {"t_max_bound_s", spec.constraint.bound_s ? json(*spec.constraint.bound_s) : json(nullptr)},
       {"cost_metrics", cost_metrics},
       {"metrics_before", MetricsJson(r.initial.result.mean_metrics)},
@@ -211,7 +217,7 @@ int RunTune(const TuneArgs& a) {
   }
   try {
     Scenario tuned = base;
-    tuned.gains = result.best_gains;
+    result.best_gains.ApplyTo(tuned);
     tuned.name = base.name + "-tuned";
     dir->Write("best.yaml",
               "# " + std::string(result.interrupted ? "best so far (interrupted)" : "tuned") +

@@ -73,7 +73,7 @@ TEST(Cost, ManyCandidatesInOneCallEqualOneByOne) {
   const TuningSpec spec = Parse(kTwoInstances);
   const Scenario base = testing::ShortScenario();
   const ParameterSpace space(spec, base.gains);
-  std::vector<Gains> candidates;
+  std::vector<CandidateGains> candidates;
   for (double u : {0.1, 0.5, 0.8, 0.95, 1.0}) candidates.push_back(space.ToGains(space.ToValues(&u)));
   CandidateEvaluator together = MakeEvaluator(spec, base);
   const std::vector<CandidateResult> all = together.Evaluate(candidates);

@@ -37,14 +37,43 @@ TEST(GainRef, ParsesAllAxesOneAxisAndScalars) {
 }
 
 TEST(GainRef, SetsOneAxisOrAll) {
-  Gains g;
-  GainRef::Parse("lambda21")->Set(g, 5.0);
-  EXPECT_EQ(g.lambda21, (Vec3{5, 5, 5}));
-  GainRef::Parse("lambda21[1]")->Set(g, 7.0);
-  EXPECT_EQ(g.lambda21, (Vec3{5, 7, 5}));
-  GainRef::Parse("a_tilde")->Set(g, 2.5);
-  EXPECT_EQ(g.a_tilde, 2.5);
-  EXPECT_EQ(GainRef::Parse("lambda21[1]")->Get(g), 7.0);
+  CandidateGains c;
+  GainRef::Parse("lambda21")->Set(c, 5.0);
+  EXPECT_EQ(c.gains.lambda21, (Vec3{5, 5, 5}));
+  GainRef::Parse("lambda21[1]")->Set(c, 7.0);
+  EXPECT_EQ(c.gains.lambda21, (Vec3{5, 7, 5}));
+  GainRef::Parse("a_tilde")->Set(c, 2.5);
+  EXPECT_EQ(c.gains.a_tilde, 2.5);
+  EXPECT_EQ(GainRef::Parse("lambda21[1]")->Get(c), 7.0);
+}
+
+TEST(GainRef, BaselineGainsAreFoundInTheirOwnBlock) {
+  EXPECT_EQ(GainRef::Parse("rho11")->type, ControllerType::kFtbnn);
+  const auto kp = GainRef::Parse("kp_att[2]");
+  ASSERT_TRUE(kp);
+  EXPECT_EQ(kp->type, ControllerType::kPid);
+  EXPECT_EQ(GainRef::Parse("komega")->type, ControllerType::kSe3);
+  CandidateGains c;
+  kp->Set(c, 80.0);
+  GainRef::Parse("kx")->Set(c, 3.0);
+  EXPECT_EQ(c.pid.kp_att, (Vec3{400, 400, 80}));
+  EXPECT_EQ(c.se3.kx, (Vec3{3, 3, 3}));
+  EXPECT_EQ(c.gains.rho11, Gains{}.rho11);  // the other blocks are untouched
+  EXPECT_EQ(GainNames(ControllerType::kPid).size(), 6u);
+  EXPECT_EQ(GainNames(ControllerType::kSe3).size(), 4u);
+}
+
+TEST(ParameterSpace, ParametersMustBelongToTheScenariosControllerType) {
+  const TuningSpec spec = testing::Parse("parameters:\n  kp_pos: {lower: 1, upper: 10}\n");
+  const ParameterSpace pid(spec, CandidateGains{}, ControllerType::kPid);
+  EXPECT_EQ(pid.ToGains({6.0}).pid.kp_pos, (Vec3{6, 6, 6}));
+  try {
+    ParameterSpace ftbnn(spec, CandidateGains{}, ControllerType::kFtbnn);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.type pid, but the scenario flies ftbnn"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(ParameterSpace, UnitBoxRoundTripsOnBothScales) {
@@ -75,7 +104,7 @@ TEST(ParameterSpace, StartsFromTheScenarioOrTheGivenInitial) {
       "parameters:\n  rho11: {lower: 1, upper: 100}\n  lambda12[1]: {lower: 1, upper: 10, initial: 4}\n");
   const ParameterSpace space(spec, Gains{});
   EXPECT_EQ(space.initial_values(), (std::vector<double>{21, 4}));
-  const Gains g = space.ToGains({30, 6});
+  const Gains g = space.ToGains({30, 6}).gains;
   EXPECT_EQ(g.rho11, (Vec3{30, 30, 30}));
   EXPECT_EQ(g.lambda12, (Vec3{3, 6, 3}));
   EXPECT_EQ(g.rho21, Gains{}.rho21);  // not free: the scenario's
@@ -104,7 +133,7 @@ TEST(ParameterSpace, TiesAttitudeToPositionAndNuToMu) {
   Gains base;
   base.lambda11 = {9, 9, 9};  // overwritten by the tie with ρ11
   const ParameterSpace space(spec, base);
-  const Gains g = space.ToGains({40, 12, 1.25});
+  const Gains g = space.ToGains({40, 12, 1.25}).gains;
   EXPECT_EQ(g.rho21, (Vec3{40, 40, 40}));
   EXPECT_EQ(g.lambda21, g.rho21);
   EXPECT_EQ(g.lambda11, g.rho11);

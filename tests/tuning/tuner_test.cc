@@ -79,7 +79,7 @@ TEST(Tuner, FindsTheBestGainThatAFineScanFinds) {
   const ParameterSpace space(spec, base.gains);
   CandidateEvaluator scan(BuildScenarioSet(base, spec.scenario_set), spec.cost, spec.constraint);
   constexpr int kScan = 101;
-  std::vector<Gains> grid;
+  std::vector<CandidateGains> grid;
   for (int i = 0; i < kScan; ++i) {
     const double u = i / double(kScan - 1);
     grid.push_back(space.ToGains(space.ToValues(&u)));
@@ -104,7 +104,7 @@ TEST(Tuner, FindsTheBestGainThatAFineScanFinds) {
   EXPECT_LE(r.best.result.cost, costs[best_i].cost * (1 + kCostRelTol));
   EXPECT_LT(r.best.result.cost, r.initial.result.cost);
   EXPECT_EQ(r.initial.values[0], 2.0);  // the start is evaluated exactly
-  EXPECT_EQ(r.best_gains.rho11[1], r.best.values[0]);
+  EXPECT_EQ(r.best_gains.gains.rho11[1], r.best.values[0]);
   EXPECT_TRUE(r.best_feasible);
   EXPECT_EQ(r.stages.size(), 2u);
   EXPECT_EQ(r.evaluations, r.simulated);
@@ -269,7 +269,7 @@ TEST(Tuner, TheTmaxBoundHoldsForTheBest) {
   const TuneResult r = RunIn(testing::FreshDir(), spec);
   EXPECT_EQ(r.initial.result.status, CandidateStatus::kInfeasible);  // Table 1: T_max ≈ 4.4e3 s
   ASSERT_TRUE(r.best_feasible);
-  const FixedTimeBounds b = ComputeFixedTimeBounds(r.best_gains);
+  const FixedTimeBounds b = ComputeFixedTimeBounds(r.best_gains.gains);
   EXPECT_LE(std::max(b.attitude.T_max, b.position.T_max), 60.0);
   EXPECT_EQ(r.best.result.t_max_s, std::max(b.attitude.T_max, b.position.T_max));
   // Barrier: infeasible candidates are journaled but never simulated (one instance, 2000 steps).
@@ -286,7 +286,7 @@ TEST(Tuner, TheTmaxBoundAsAnNloptConstraint) {
   spec.parameters[2].initial = 0.7;
   const TuneResult r = RunIn(testing::FreshDir(), spec);
   ASSERT_TRUE(r.best_feasible);
-  const FixedTimeBounds b = ComputeFixedTimeBounds(r.best_gains);
+  const FixedTimeBounds b = ComputeFixedTimeBounds(r.best_gains.gains);
   EXPECT_LE(std::max(b.attitude.T_max, b.position.T_max), 60.0);
   EXPECT_LE(r.best.result.cost, r.initial.result.cost);
 }
@@ -334,6 +334,44 @@ TEST(Tuner, MultistartWithALocalSubAlgorithmRuns) {
 TEST(Tuner, ASampleIntervalThatDoesNotFitTheStepIsBadInput) {
   TuningSpec spec = Parse(std::string(kInterior) + "refine: {enabled: true, sample_interval_s: 0.0015}\n");
   EXPECT_THROW(RunIn(testing::FreshDir(), spec), ConfigError);
+}
+
+}  // namespace
+}  // namespace ftq::tuning
+
+namespace ftq::tuning {
+namespace {
+
+TEST(Tuner, TunesABaselineByItsOwnGainNames) {
+  // the pid law tuned by its own gains; T_max does not exist for it (journal: t_max_s = 0)
+  const TuningSpec spec = testing::Parse(R"(
+parameters:
+  kp_pos: {lower: 0.5, upper: 20, scale: log, initial: 1}
+  kd_att: {lower: 5, upper: 60, initial: 36}
+cost: {weights: {ise_position: 1, control_effort_torque: 0.1}}
+scenario_set: {initial: {count: 2, position: 0.2}}
+algorithm:
+  stages:
+    - {name: GN_DIRECT_L, max_evaluations: 12}
+)");
+  Scenario s = testing::ShortScenario();
+  s.controller.type = ControllerType::kPid;
+  TuneOptions o;
+  o.out_dir = testing::FreshDir();
+  const TuneResult r = Tune(s, spec, o);
+  EXPECT_LT(r.best.result.cost, r.initial.result.cost);
+  EXPECT_EQ(r.best_gains.pid.kp_pos[0], r.best.values[0]);
+  EXPECT_EQ(r.best_gains.pid.kd_att[2], r.best.values[1]);
+  EXPECT_EQ(r.best.result.t_max_s, 0.0);
+  // a T_max constraint on a controller without a bound is bad input
+  TuningSpec bounded = spec;
+  bounded.constraint.bound_s = 100.0;
+  o.out_dir = testing::FreshDir("_bounded");
+  EXPECT_THROW(Tune(s, bounded, o), ConfigError);
+  // and an ftbnn gain in a pid scenario is refused with both types named
+  const TuningSpec wrong = testing::Parse("parameters:\n  rho11: {lower: 1, upper: 50}\n");
+  o.out_dir = testing::FreshDir("_wrong");
+  EXPECT_THROW(Tune(s, wrong, o), ConfigError);
 }
 
 }  // namespace

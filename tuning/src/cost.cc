@@ -44,8 +44,9 @@ CandidateEvaluator::CandidateEvaluator(ScenarioSet set, CostSpec cost, TmaxConst
   }
 }
 
-double CandidateEvaluator::Tmax(const Gains& g) const {
-  return SubsystemTmax(ComputeFixedTimeBounds(g, constraint_.eta), constraint_.subsystem);
+double CandidateEvaluator::Tmax(const CandidateGains& g) const {
+  if (!NoBoundReason(type(), g.gains).empty()) return 0.0;
+  return SubsystemTmax(ComputeFixedTimeBounds(g.gains, constraint_.eta), constraint_.subsystem);
 }
 
 int CandidateEvaluator::ResidualCount(const ResidualRequest& r) const {
@@ -111,7 +112,7 @@ CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const R
   return c;
 }
 
-std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<Gains>& candidates,
+std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<CandidateGains>& candidates,
                                                           const ResidualRequest* residuals) {
   std::vector<CandidateResult> out(candidates.size());
   std::vector<int> to_simulate;
@@ -148,7 +149,7 @@ std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<Gain
   for (int c : to_simulate) {
     for (const Instance& in : set_.instances) {
       pb.instances.push_back(in);
-      pb.instances.back().gains = candidates[c];
+      candidates[c].ApplyTo(pb.instances.back());
     }
   }
   if (residuals != nullptr) {

@@ -10,16 +10,25 @@
 namespace ftq::tuning {
 namespace {
 
-/// Finds a field of Gains by its key through the core's own field list (params.h: VisitGains).
+/// Finds a gain by its key through the core's own field lists (params.h: VisitGains,
+/// VisitPidGains, VisitSe3Gains; their keys are distinct).
 struct FieldFinder {
   const char* want;
+  ControllerType visiting = ControllerType::kFtbnn;
   Vec3* vec = nullptr;
   double* scalar = nullptr;
+  ControllerType type = ControllerType::kFtbnn;  ///< owner of the field found
   void Field(const char* key, Vec3& v) {
-    if (std::strcmp(key, want) == 0) vec = &v;
+    if (std::strcmp(key, want) == 0) {
+      vec = &v;
+      type = visiting;
+    }
   }
   void Field(const char* key, double& v) {
-    if (std::strcmp(key, want) == 0) scalar = &v;
+    if (std::strcmp(key, want) == 0) {
+      scalar = &v;
+      type = visiting;
+    }
   }
 };
 
@@ -36,18 +45,32 @@ std::string Num(double x) {
   return s.str();
 }
 
-FieldFinder Find(Gains& g, const std::string& field) {
+FieldFinder Find(CandidateGains& g, const std::string& field) {
   FieldFinder f{field.c_str()};
-  VisitGains(f, g);
+  VisitGains(f, g.gains);
+  f.visiting = ControllerType::kPid;
+  VisitPidGains(f, g.pid);
+  f.visiting = ControllerType::kSe3;
+  VisitSe3Gains(f, g.se3);
   return f;
 }
 
 }  // namespace
 
-std::vector<std::string> GainNames() {
-  Gains g;
+void CandidateGains::Validate() const {
+  gains.Validate();
+  pid.Validate();
+  se3.Validate();
+}
+
+std::vector<std::string> GainNames(ControllerType type) {
+  CandidateGains g;
   NameCollector c;
-  VisitGains(c, g);
+  switch (type) {
+    case ControllerType::kFtbnn: VisitGains(c, g.gains); break;
+    case ControllerType::kPid: VisitPidGains(c, g.pid); break;
+    case ControllerType::kSe3: VisitSe3Gains(c, g.se3); break;
+  }
   return c.names;
 }
 
@@ -64,21 +87,22 @@ std::optional<GainRef> GainRef::Parse(const std::string& name) {
     r.field = name.substr(0, open);
     r.axis = name[open + 1] - '0';
   }
-  Gains g;
+  CandidateGains g;
   const FieldFinder f = Find(g, r.field);
   if (f.vec == nullptr && f.scalar == nullptr) return std::nullopt;
   r.vector = f.vec != nullptr;
+  r.type = f.type;
   if (!r.vector && r.axis >= 0) return std::nullopt;
   return r;
 }
 
-double GainRef::Get(const Gains& g) const {
-  Gains copy = g;  // the field list visits mutable references
+double GainRef::Get(const CandidateGains& g) const {
+  CandidateGains copy = g;  // the field list visits mutable references
   const FieldFinder f = Find(copy, field);
   return vector ? (*f.vec)[std::max(axis, 0)] : *f.scalar;
 }
 
-void GainRef::Set(Gains& g, double value) const {
+void GainRef::Set(CandidateGains& g, double value) const {
   const FieldFinder f = Find(g, field);
   if (!vector) {
     *f.scalar = value;
@@ -93,7 +117,8 @@ bool GainRef::Overlaps(const GainRef& o) const {
   return field == o.field && (axis < 0 || o.axis < 0 || axis == o.axis);
 }
 
-void ApplyTies(const TieOptions& ties, Gains& g) {
+void ApplyTies(const TieOptions& ties, CandidateGains& c) {
+  Gains& g = c.gains;
   if (ties.attitude_equals_position) {
     g.lambda11 = g.rho11;
     g.lambda12 = g.rho12;
@@ -106,12 +131,22 @@ void ApplyTies(const TieOptions& ties, Gains& g) {
   if (ties.nu_is_inverse_mu) g.nu = 1.0 / g.mu;
 }
 
-ParameterSpace::ParameterSpace(const TuningSpec& spec, const Gains& base)
+ParameterSpace::ParameterSpace(const TuningSpec& spec, const CandidateGains& base,
+                               ControllerType type)
     : params_(spec.parameters), base_(base), ties_(spec.ties) {
   ApplyTies(ties_, base_);
   for (const ParameterSpec& p : params_) {
     const std::optional<GainRef> ref = GainRef::Parse(p.name);
     if (!ref) throw ConfigError(p.where, "parameters." + p.name, "unknown parameter '" + p.name + "'");
+    if (ref->type != type) {
+      std::string names;
+      for (const auto& n : GainNames(type)) names += (names.empty() ? "" : ", ") + n;
+      throw ConfigError(p.where, "parameters." + p.name,
+                        "parameters." + p.name + " is a gain of controller.type " +
+                            kControllerTypeNames[static_cast<int>(ref->type)] +
+                            ", but the scenario flies " + kControllerTypeNames[static_cast<int>(type)] +
+                            " (its gains: " + names + ")");
+    }
     refs_.push_back(*ref);
     names_.push_back(p.name);
     double start = 0;
@@ -168,8 +203,8 @@ std::vector<double> ParameterSpace::ToUnit(const std::vector<double>& values) co
   return u;
 }
 
-Gains ParameterSpace::ToGains(const std::vector<double>& values) const {
-  Gains g = base_;
+CandidateGains ParameterSpace::ToGains(const std::vector<double>& values) const {
+  CandidateGains g = base_;
   for (size_t i = 0; i < refs_.size(); ++i) refs_[i].Set(g, values[i]);
   ApplyTies(ties_, g);
   return g;

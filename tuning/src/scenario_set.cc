@@ -73,6 +73,8 @@ ScenarioSet BuildScenarioSet(const Scenario& base, const ScenarioSetSpec& spec) 
         in.plant = SamplePlant(base.plant, spec.plant, spec.seed, p);
         if (!Nominal(spec.plant.include_nominal, p)) in.controller_model = base.plant;
         in.gains = base.gains;
+        in.pid = base.pid;
+        in.se3 = base.se3;
         in.controller = base.controller;
         in.initial = initial;
         in.trajectory = static_cast<int>(t);

@@ -81,12 +81,27 @@ struct Point {
 
 using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, void (*)(nlopt_opt)>;
 
+/// The candidate base: every gain block of the scenario. A T_max constraint needs a bound, which
+/// only ftbnn with μ > 1 > ν has (SPEC §7).
+CandidateGains BaseGains(const Scenario& base, const TuningSpec& spec) {
+  const std::string no_bound = NoBoundReason(base.controller.type, base.gains);
+  if (spec.constraint.bound_s && !no_bound.empty()) {
+    throw ConfigError("tuning", "constraint.t_max",
+                      "constraint.t_max is set, but " + no_bound + "; remove the constraint");
+  }
+  CandidateGains g;
+  g.gains = base.gains;
+  g.pid = base.pid;
+  g.se3 = base.se3;
+  return g;
+}
+
 class Run {
  public:
   Run(const Scenario& base, const TuningSpec& spec, const TuneOptions& options)
       : spec_(spec),
         options_(options),
-        space_(spec, base.gains),
+        space_(spec, BaseGains(base, spec), base.controller.type),
         evaluator_(BuildScenarioSet(base, spec.scenario_set), spec.cost, spec.constraint,
                    options.threads),
         journal_(Open(base, spec, options, space_.names())),
@@ -174,7 +189,7 @@ class Run {
       slot[i] = it->second;
     }
     if (!pending.empty()) {
-      std::vector<Gains> gains;
+      std::vector<CandidateGains> gains;
       for (int i : pending) gains.push_back(space_.ToGains(points[i].values));
       std::vector<CandidateResult> scored =
           evaluator_.Evaluate(gains, residuals != nullptr ? &residual_request_ : nullptr);
@@ -282,7 +297,7 @@ class Run {
     auto* c = static_cast<Context*>(data);
     Run& r = *c->run;
     try {
-      const Gains g = r.space_.ToGains(r.space_.ToValues(u));
+      const CandidateGains g = r.space_.ToGains(r.space_.ToValues(u));
       const double bound = *r.spec_.constraint.bound_s;
       return (r.evaluator_.Tmax(g) - bound) / bound;
     } catch (...) {
@@ -454,7 +469,7 @@ class Run {
         speculate_ = false;  // one more pass journals what is known and stops at the first unknown
         continue;
       }
-      std::vector<Gains> gains;
+      std::vector<CandidateGains> gains;
       for (const Point& q : pending_) gains.push_back(space_.ToGains(q.values));
       std::vector<CandidateResult> scored = evaluator_.Evaluate(gains, nullptr);
       for (size_t i = 0; i < pending_.size(); ++i) {

@@ -121,9 +121,14 @@ void ReadParameters(const YAML::Node& root, const YamlSource& src, TuningSpec& s
     const std::optional<GainRef> ref = GainRef::Parse(name);
     if (!ref) {
       std::string list;
-      for (const auto& g : GainNames()) list += (list.empty() ? "" : ", ") + g;
+      for (ControllerType t : {ControllerType::kFtbnn, ControllerType::kPid, ControllerType::kSe3}) {
+        list += std::string(list.empty() ? "" : "; ") + kControllerTypeNames[static_cast<int>(t)] + ": ";
+        std::string names;
+        for (const auto& g : GainNames(t)) names += (names.empty() ? "" : ", ") + g;
+        list += names;
+      }
       src.Fail(kv.first, path,
-               "unknown parameter '" + name + "' (known: " + list +
+               "unknown parameter '" + name + "' (known, by controller.type: " + list +
                    "; one axis of a per-axis gain: rho11[0], rho11[1], rho11[2])");
     }
     for (size_t i = 0; i < refs.size(); ++i) {
@@ -164,7 +169,7 @@ void ReadParameters(const YAML::Node& root, const YamlSource& src, TuningSpec& s
     // Both bounds must be valid values of the gain (with the ties applied): the mapping is
     // monotone, so every point in between is then valid too.
     for (const char* bound : {"lower", "upper"}) {
-      Gains g;
+      CandidateGains g;
       ref->Set(g, bound[0] == 'l' ? p.lower : p.upper);
       ApplyTies(spec.ties, g);
       try {

@@ -105,6 +105,11 @@ SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec
                                      double epsilon, double eta = 0.5, int n = 3);
 FixedTimeBounds ComputeFixedTimeBounds(const Gains& gains, double eta = 0.5);
 
+/// Why a controller has no fixed-time bound, or "" when it has one (SPEC §7): only the ftbnn law
+/// with μ > 1 > ν has a T_max; pid, se3 and the linear ablation μ = ν = 1 do not.
+/// ComputeFixedTimeBounds throws a FieldError with this text for μ = ν = 1.
+std::string NoBoundReason(ControllerType type, const Gains& gains);
+
 /// C of eq. (37) for estimated θ_j (≥ 0) = ‖W*_j‖² (j = 1..3), δ̄ and a (or ã); for the corrected and
 /// the tight bound, C + C_switching (SPEC §5a).
 double ResidualConstant(const SubsystemBound& b, const Vec3& theta, double delta_bar, double a,

@@ -208,6 +208,9 @@ long long ControlEvery(const ControllerOptions& c, const SimOptions& s);
 
 inline constexpr std::array<const char*, 2> kGyroNames{"signed", "paper"};
 inline constexpr std::array<const char*, 3> kControllerTypeNames{"ftbnn", "pid", "se3"};
+/// The scenario section holding each type's gains: "gains" (ftbnn), "pid", "se3".
+inline constexpr std::array<const char*, 3> kGainBlockKeys{"gains", "pid", "se3"};
+inline const char* GainBlockKey(ControllerType t) { return kGainBlockKeys[static_cast<int>(t)]; }
 inline constexpr std::array<const char*, 2> kSwitchingNames{"component", "norm"};
 inline constexpr std::array<const char*, 4> kTrajectoryNames{"paper", "setpoint", "helix",
                                                              "figure_eight"};

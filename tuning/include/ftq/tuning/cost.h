@@ -15,6 +15,7 @@
 #include "ftq/fixed_time_bound.h"
 #include "ftq/metric_table.h"
 #include "ftq/simulate.h"
+#include "ftq/tuning/parameter_space.h"
 #include "ftq/tuning/scenario_set.h"
 #include "ftq/tuning/tuning_spec.h"
 
@@ -71,12 +72,20 @@ class CandidateEvaluator {
   /// Scores every candidate; all instances of all simulated candidates go into ONE SimulateBatch
   /// call. With `residuals`, every candidate is simulated (infeasible ones too, still marked
   /// infeasible) and its residual vector filled. Never throws.
-  std::vector<CandidateResult> Evaluate(const std::vector<Gains>& candidates,
+  std::vector<CandidateResult> Evaluate(const std::vector<CandidateGains>& candidates,
                                         const ResidualRequest* residuals = nullptr);
-  CandidateResult Evaluate(const Gains& g) { return Evaluate(std::vector<Gains>{g}).front(); }
+  CandidateResult Evaluate(const CandidateGains& g) {
+    return Evaluate(std::vector<CandidateGains>{g}).front();
+  }
 
-  /// T_max of the constraint's subsystem; throws std::invalid_argument for invalid gains.
-  double Tmax(const Gains& g) const;
+  /// T_max of the constraint's subsystem; throws std::invalid_argument for invalid gains. 0 when
+  /// the set's controller has no bound (pid, se3, μ = ν = 1: NoBoundReason), which the journal
+  /// writes as t_max_s = 0.
+  double Tmax(const CandidateGains& g) const;
+  /// The controller type every instance of the set flies.
+  ControllerType type() const {
+    return set_.instances.empty() ? ControllerType::kFtbnn : set_.instances[0].controller.type;
+  }
   int instances() const { return static_cast<int>(set_.instances.size()); }
   const ScenarioSet& set() const { return set_; }
   /// Residuals per candidate for a request (6 per instance and sample).

@@ -13,32 +13,54 @@
 
 namespace ftq::tuning {
 
-/// A gain of SPEC §4 by name: a field of ftq::Gains and, for per-axis gains, one axis or all three.
+/// What a candidate sets: the gain block of every controller type (SPEC §4, §7). Only the block of
+/// the scenario's controller.type is flown; the tuner's parameter names say which block they are in.
+struct CandidateGains {
+  Gains gains;   ///< ftbnn
+  PidGains pid;
+  Se3Gains se3;
+  CandidateGains() = default;
+  CandidateGains(const Gains& g) : gains(g) {}  // NOLINT: an ftbnn candidate
+  void Validate() const;
+  /// The candidate's blocks copied into an instance (or a scenario).
+  template <class S>
+  void ApplyTo(S& s) const {
+    s.gains = gains;
+    s.pid = pid;
+    s.se3 = se3;
+  }
+};
+
+/// A gain by name: a field of one controller type's gain block (the keys of VisitGains,
+/// VisitPidGains, VisitSe3Gains, which are distinct) and, for per-axis gains, one axis or all three.
 struct GainRef {
-  std::string field;  ///< key of VisitGains: "rho11", "mu", ...
+  std::string field;  ///< key of the block's field list: "rho11", "mu", "kp_pos", "kx", ...
   int axis = -1;      ///< 0..2, or −1 = every axis (and for the scalar gains)
   bool vector = false;  ///< the field is a Vec3
+  ControllerType type = ControllerType::kFtbnn;  ///< the controller type whose block holds it
 
-  /// Parses "rho11", "rho11[2]", "mu"; nullopt for an unknown field, an axis on a scalar gain,
-  /// or a malformed axis.
+  /// Parses "rho11", "rho11[2]", "mu", "kp_att[1]"; nullopt for an unknown field, an axis on a
+  /// scalar gain, or a malformed axis.
   static std::optional<GainRef> Parse(const std::string& name);
-  double Get(const Gains& g) const;  ///< axis −1 of a Vec3: the first axis
-  void Set(Gains& g, double value) const;
+  double Get(const CandidateGains& g) const;  ///< axis −1 of a Vec3: the first axis
+  void Set(CandidateGains& g, double value) const;
   /// Whether the two refer to at least one common number (rho11 and rho11[0] overlap).
   bool Overlaps(const GainRef& other) const;
 };
 
-/// Every gain name GainRef::Parse knows (the fields of VisitGains), for messages.
-std::vector<std::string> GainNames();
+/// Every gain name of one controller type (the fields of its block), for messages.
+std::vector<std::string> GainNames(ControllerType type = ControllerType::kFtbnn);
 
-/// Applies the ties to a complete set of gains (tuning_spec.h: TieOptions).
-void ApplyTies(const TieOptions& ties, Gains& g);
+/// Applies the ties to a complete set of gains (tuning_spec.h: TieOptions; they tie ftbnn gains).
+void ApplyTies(const TieOptions& ties, CandidateGains& g);
 
 class ParameterSpace {
  public:
-  /// Throws ConfigError (at the parameter's file:line) when a start value is outside its bounds or
-  /// the scenario's axes differ for an all-axes parameter without `initial`.
-  ParameterSpace(const TuningSpec& spec, const Gains& base);
+  /// Throws ConfigError (at the parameter's file:line) when a start value is outside its bounds,
+  /// the scenario's axes differ for an all-axes parameter without `initial`, or a parameter is a
+  /// gain of another controller type than `type` (the scenario's controller.type).
+  ParameterSpace(const TuningSpec& spec, const CandidateGains& base,
+                 ControllerType type = ControllerType::kFtbnn);
 
   int size() const { return static_cast<int>(params_.size()); }
   const std::vector<std::string>& names() const { return names_; }
@@ -49,7 +71,7 @@ class ParameterSpace {
   std::vector<double> ToValues(const std::vector<double>& u) const { return ToValues(u.data()); }
   std::vector<double> ToUnit(const std::vector<double>& values) const;
   /// The base gains with the values set and the ties applied.
-  Gains ToGains(const std::vector<double>& values) const;
+  CandidateGains ToGains(const std::vector<double>& values) const;
 
   const std::vector<double>& initial_values() const { return initial_values_; }
   std::vector<double> initial_unit() const { return ToUnit(initial_values_); }
@@ -59,7 +81,7 @@ class ParameterSpace {
   std::vector<GainRef> refs_;
   std::vector<std::string> names_;
   std::vector<double> initial_values_;
-  Gains base_;
+  CandidateGains base_;
   TieOptions ties_;
 };
 

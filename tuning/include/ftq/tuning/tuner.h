@@ -16,6 +16,7 @@
 
 #include "ftq/params.h"
 #include "ftq/tuning/journal.h"
+#include "ftq/tuning/parameter_space.h"
 #include "ftq/tuning/refine.h"
 #include "ftq/tuning/tuning_spec.h"
 
@@ -62,7 +63,7 @@ struct TuneResult {
   JournalEntry initial;      ///< the starting gains (evaluation 1)
   JournalEntry best;         ///< lowest cost among feasible candidates (the first on ties)
   bool best_feasible = false;  ///< false when no candidate met the T_max bound
-  Gains initial_gains, best_gains;
+  CandidateGains initial_gains, best_gains;  ///< every block; the scenario's type is the tuned one
   long long evaluations = 0;     ///< rows in history.csv (all runs of this directory)
   long long objective_calls = 0;  ///< this run, journal hits included
   long long simulated = 0;        ///< candidates simulated by this run
