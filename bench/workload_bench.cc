@@ -5,6 +5,7 @@
 //                         initial states, dt = 1 ms, metrics on, no recording. Per iteration the
 //                         first 5 s (20.5 M instance-steps); BM_PaperFlightFull runs the whole
 //                         50-s flight once (204.8 M instance-steps).
+//   BM_PaperFlight/pid, BM_PaperFlight/se3   the same with the baseline controllers (SPEC §7).
 //   BM_VerifySampleBatch  one chunk of Monte-Carlo verification: 1024 regulation samples (hover
 //                         set-point, random initial position, velocity and attitude errors), 2 s.
 // Items are instance-steps; real time (TBB workers do the work).
@@ -28,6 +29,23 @@ BENCHMARK(BM_PaperFlight)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(1)->Us
 void BM_PaperFlightFull(benchmark::State& state) { Fly(state, PaperProblem(4096, 50.0)); }
 BENCHMARK(BM_PaperFlightFull)->ArgName("threads")->Arg(2)->Iterations(1)->UseRealTime()
     ->Unit(benchmark::kSecond);
+
+/// The same workload flown by each controller type of SPEC §7 (one law per block): the FTBNN row
+/// is BM_PaperFlight itself; the baselines' rows give their cost per simulated step beside it.
+BatchProblem Typed(BatchProblem pb, ControllerType type) {
+  for (Instance& in : pb.instances) in.controller.type = type;
+  return pb;
+}
+void BM_PaperFlightPid(benchmark::State& state) {
+  Fly(state, Typed(PaperProblem(4096, 5.0), ControllerType::kPid));
+}
+void BM_PaperFlightSe3(benchmark::State& state) {
+  Fly(state, Typed(PaperProblem(4096, 5.0), ControllerType::kSe3));
+}
+BENCHMARK(BM_PaperFlightPid)->Name("BM_PaperFlight/pid")->ArgName("threads")->Arg(1)->Arg(2)
+    ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
+BENCHMARK(BM_PaperFlightSe3)->Name("BM_PaperFlight/se3")->ArgName("threads")->Arg(1)->Arg(2)
+    ->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 
 BatchProblem VerifyProblem() {
   BatchProblem pb = PaperProblem(1024, 2.0);

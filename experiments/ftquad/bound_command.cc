@@ -33,7 +33,13 @@ int RunBound(const BoundArgs& a) {
   try {
     // The bound is computed inside the scenario check, so that a bound that is not a number
     // (FieldError from ComputeFixedTimeBounds) points at the line of the key that drives it.
-    LoadScenario(a.scenario, a.overrides, [&](const Scenario& s) { b = ComputeFixedTimeBounds(s.gains, a.eta); });
+    LoadScenario(a.scenario, a.overrides, [&](const Scenario& s) {
+      // pid and se3 have no bound (SPEC §7); μ = ν = 1 is refused by ComputeFixedTimeBounds
+      if (s.controller.type != ControllerType::kFtbnn) {
+        throw FieldError("controller.type", NoBoundReason(s.controller.type, s.gains));
+      }
+      b = ComputeFixedTimeBounds(s.gains, a.eta);
+    });
   } catch (const ConfigError& e) {
     std::cerr << "ftquad bound: " << e.what() << '\n';
     return kExitBadInput;

@@ -113,10 +113,15 @@ int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
   const SampleOutcome o = verify::Classify(p, res.instances[0], d, index, stream);
   nlohmann::json j = verify::OutcomeToJson(p, o);
   j["format"] = "ftquad-verify-sample/2";
-  j["T_max"] = {{"position", p.bounds.position.T_max}, {"attitude", p.bounds.attitude.T_max}};
-  j["T_max_corrected"] = {{"position", p.bounds.position.T_max_corrected},
-                          {"attitude", p.bounds.attitude.T_max_corrected}};
-  j["T_star"] = {{"position", p.bounds.position.T_star}, {"attitude", p.bounds.attitude.T_star}};
+  if (p.has_bound()) {
+    j["T_max"] = {{"position", p.bounds.position.T_max}, {"attitude", p.bounds.attitude.T_max}};
+    j["T_max_corrected"] = {{"position", p.bounds.position.T_max_corrected},
+                            {"attitude", p.bounds.attitude.T_max_corrected}};
+    j["T_star"] = {{"position", p.bounds.position.T_star}, {"attitude", p.bounds.attitude.T_star}};
+  } else {  // pid, se3, μ = ν = 1 (SPEC §7)
+    j["T_max"] = j["T_max_corrected"] = j["T_star"] = nullptr;
+    j["no_bound"] = p.no_bound;
+  }
   out.WriteJson("sample.json", j);
   CsvWriter csv(out, "trajectory.csv", kRecordHeader);
   for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
@@ -138,14 +143,20 @@ void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double
                   ts.mean, ts.p50, ts.p95, ts.p99, ts.count);
     return std::string(b);
   };
-  std::printf("bounds (position / attitude): printed T_max %.6g / %.6g s, corrected T_max %.6g / %.6g s, "
-              "T* %.6g / %.6g s; horizon %.6g s\n",
-              p.bounds.position.T_max, p.bounds.attitude.T_max, p.bounds.position.T_max_corrected,
-              p.bounds.attitude.T_max_corrected, p.bounds.position.T_star, p.bounds.attitude.T_star,
-              p.horizon);
+  if (!p.has_bound()) {
+    std::printf("no bound: %s; horizon %.6g s (settling statistics only)\n", p.no_bound.c_str(),
+                p.horizon);
+  } else {
+    std::printf("bounds (position / attitude): printed T_max %.6g / %.6g s, corrected T_max %.6g / %.6g s, "
+                "T* %.6g / %.6g s; horizon %.6g s\n",
+                p.bounds.position.T_max, p.bounds.attitude.T_max, p.bounds.position.T_max_corrected,
+                p.bounds.attitude.T_max_corrected, p.bounds.position.T_star, p.bounds.attitude.T_star,
+                p.horizon);
+  }
   std::printf("samples %lld: settled %lld, not settled %lld, diverged %lld\n", s.samples, s.settled,
               s.not_settled, s.diverged);
   for (BoundKind kind : kBoundKinds) {
+    if (!p.has_bound()) break;
     const verify::BoundSummary& b = s.by_bound[static_cast<size_t>(kind)];
     std::string from = "none violated";
     if (b.first_violation_initial_error) {
@@ -159,15 +170,19 @@ void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double
                 BoundKindName(kind), b.holds, b.violations, b.position_violations, b.attitude_violations,
                 b.inconclusive, b.violation_upper_bound, from.c_str());
   }
-  std::printf("verdicts (%s bound): holds %lld, violations %lld, inconclusive %lld\n",
-              BoundKindName(s.bound), s.holds, s.violations, s.inconclusive);
+  if (p.has_bound()) {
+    std::printf("verdicts (%s bound): holds %lld, violations %lld, inconclusive %lld\n",
+                BoundKindName(s.bound), s.holds, s.violations, s.inconclusive);
+  }
   std::printf("settling time (both): %s\n", stats(s.settling).c_str());
   std::printf("  position (%lld settled): %s\n", s.position.settled, stats(s.position.settling).c_str());
   std::printf("  attitude (%lld settled): %s\n", s.attitude.settled, stats(s.attitude.settling).c_str());
-  std::printf("P(violation of the %s bound) in [%.4g, %.4g] at confidence %.3g each side (conclusive "
-              "samples); <= %.4g counting inconclusive as violations\n",
-              BoundKindName(s.bound), s.violation_lower_bound, s.violation_upper_bound, s.confidence,
-              s.violation_upper_bound_conservative);
+  if (p.has_bound()) {
+    std::printf("P(violation of the %s bound) in [%.4g, %.4g] at confidence %.3g each side (conclusive "
+                "samples); <= %.4g counting inconclusive as violations\n",
+                BoundKindName(s.bound), s.violation_lower_bound, s.violation_upper_bound, s.confidence,
+                s.violation_upper_bound_conservative);
+  }
   if (f.best_run >= 0) {
     std::printf("falsification: %lld simulations, worst score %.6g (Monte-Carlo worst %.6g)\n",
                 f.simulations, f.runs[f.best_run].best.score, mc_worst_score);

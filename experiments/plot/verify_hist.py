@@ -38,7 +38,9 @@ def main(out_dir, fig_dir=None):
             ax.text(0.5, 0.5, "no sample settled", transform=ax.transAxes, ha="center")
         ax.plot([], [], " ", label=f"not settled in {horizon:g} s: {not_settled}")
         ax.plot([], [], " ", label=f"diverged: {diverged}")
-        if t_max <= horizon:
+        if t_max is None:  # the controller has no bound (pid, se3, mu = nu = 1)
+            ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g}); no T_max")
+        elif t_max <= horizon:
             ax.axvline(t_max, color="red", ls="--", lw=1.5, label=f"T_max = {t_max:.4g} s")
             ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g})")
         else:

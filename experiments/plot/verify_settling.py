@@ -66,7 +66,8 @@ def main(out_dir, fig_dir=None):
             mx = [max(p[0] for p in per_shell[k]) for k in shells]
             my = [max(p[1] for p in per_shell[k]) for k in shells]
             ax.plot(mx, my, color="tab:blue", lw=1, label="max per shell")
-        ax.axhline(t_max, color="red", ls="--", lw=1.5, label=f"T_max = {t_max:.4g} s (Lemma 4)")
+        if t_max is not None:  # null: the controller has no bound (pid, se3, mu = nu = 1)
+            ax.axhline(t_max, color="red", ls="--", lw=1.5, label=f"T_max = {t_max:.4g} s (Lemma 4)")
         ax.axhline(horizon, color="gray", ls=":", lw=1, label=f"horizon {horizon:g} s")
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -74,7 +75,7 @@ def main(out_dir, fig_dir=None):
         ax.set_title(f"{label} <= {tol:g}: settling time vs initial error")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8, loc="lower right")
-    top = max(report["T_max"], horizon) * 3
+    top = max(report["T_max"] or 0.0, horizon) * 3
     axes[0].set_ylim(max(dt / 2, lowest / 3), top)
     axes[0].set_ylabel("settling time t_s [s] (t_s = 0 drawn at dt)")
     name = report["scenario"].get("name", "")

@@ -30,7 +30,21 @@ gains:
   eps2: 0.1
   a: 1
   a_tilde: 1
+pid:  # used with controller.type: pid (SPEC §7)
+  kp_pos: 4
+  kd_pos: 3
+  ki_pos: 0.5
+  kp_att: [400, 400, 100]
+  kd_att: [36, 36, 18]
+  ki_att: 0
+se3:  # used with controller.type: se3 (SPEC §7)
+  kx: 2
+  kv: 1.5
+  kr: [1.85, 1.85, 0.6]
+  komega: [0.17, 0.17, 0.11]
 controller:
+  type: ftbnn
+  network: true
   switching: component
   safeguard: true
   kappa: 0.1

@@ -27,4 +27,12 @@ check "rho12 in a file: file:line" grep -q "under.yaml:2: gains.rho12 = " "$work
 "$ftquad" bound --eta 1 > /dev/null 2>&1
 check "--eta 1: exit 2" test $? -eq 2
 
+# controllers without a bound (SPEC 7): refused with the reason, exit 2
+"$ftquad" bound --set controller.type=pid > "$work/pid.out" 2> "$work/pid.err"
+check "pid: exit 2" test $? -eq 2
+check "pid: reason" grep -q "controller.type = pid has no fixed-time bound" "$work/pid.err"
+"$ftquad" bound --set gains.mu=1 --set gains.nu=1 > /dev/null 2> "$work/linear.err"
+check "mu = nu = 1: exit 2" test $? -eq 2
+check "mu = nu = 1: reason" grep -q "linear ablation (SPEC §7, simulation only)" "$work/linear.err"
+
 finish

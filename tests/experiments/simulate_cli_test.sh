@@ -44,4 +44,16 @@ check "bad --set: message" grep -q "unknown key 'gains.nope'" "$work/bad2.err"
 "$ftquad" simulate > /dev/null 2>&1
 check "missing --out: exit 2" test $? -eq 2
 
+# 4. every controller type of SPEC 7 flies the paper scenario with its default gains
+for law in pid se3; do
+  "$ftquad" simulate --out "$work/$law" --set controller.type=$law > /dev/null 2>&1
+  check "$law: exit 0" test $? -eq 0
+  check "$law: status ok" test "$(json "$work/$law/summary.json" "d['status']")" = ok
+  check "$law: type in the resolved scenario" test "$(json "$work/$law/summary.json" "d['scenario']['controller']['type']")" = $law
+  check "$law: no NaN" no_nan "$work/$law/summary.json" "$work/$law/trajectory.csv"
+done
+"$ftquad" simulate --out "$work/badtype" --set controller.type=lqr > /dev/null 2> "$work/badtype.err"
+check "bad type: exit 2" test $? -eq 2
+check "bad type: names the choices" grep -q "ftbnn, pid, se3" "$work/badtype.err"
+
 finish

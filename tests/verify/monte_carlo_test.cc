@@ -327,3 +327,36 @@ TEST(MonteCarlo, EachSampleHasItsOwnDisturbanceStream) {
 
 }  // namespace
 }  // namespace ftq::verify
+
+namespace ftq::verify {
+namespace {
+
+TEST(Classify, ControllersWithoutABoundGetSettlingStatisticsAndNoVerdict) {
+  for (const char* setting : {"controller.type=pid", "controller.type=se3", "gains.mu=1"}) {
+    std::vector<std::string> sets = {setting, "trajectory.type=setpoint", "simulation.t_end=3"};
+    if (std::string(setting) == "gains.mu=1") sets.push_back("gains.nu=1");
+    const Scenario s = ParseScenario("", "t.yaml", sets);
+    const VerifyProblem p = VerifyProblem::Make(s, SmallOptions(12));
+    EXPECT_FALSE(p.has_bound()) << setting;
+    EXPECT_NE(p.no_bound.find("no fixed-time bound"), std::string::npos) << p.no_bound;
+    const std::vector<SampleOutcome> out = RunMonteCarlo(p);
+    const VerifySummary sum = Summarize(p, out);
+    long long settled = 0;
+    for (const SampleOutcome& o : out) {
+      EXPECT_EQ(o.verdict, Verdict::kNoBound) << setting;
+      settled += o.status == SampleStatus::kSettled;
+    }
+    EXPECT_EQ(sum.holds + sum.violations + sum.inconclusive, 0) << setting;
+    EXPECT_EQ(sum.settled, settled);
+    EXPECT_GT(sum.position.settled, 0) << setting << ": settling is measured for every type";
+    const nlohmann::json j = ReportToJson(p, out, sum, nullptr, nullptr);
+    EXPECT_TRUE(j["T_max"].is_null());
+    EXPECT_TRUE(j["bounds"].is_null());
+    EXPECT_TRUE(j["violation_upper_bound"].is_null());
+    EXPECT_EQ(j["no_bound"], p.no_bound);
+    EXPECT_TRUE(j["position"]["T_max"].is_null());
+  }
+}
+
+}  // namespace
+}  // namespace ftq::verify

@@ -389,6 +389,10 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<Sample
     rep.skipped = "lyapunov.runs = 0";
     return rep;
   }
+  if (!p.has_bound()) {
+    rep.skipped = p.no_bound;  // the check is of the ftbnn law's inequality (41)
+    return rep;
+  }
   if (p.scenario.controller.control_rate > 0.0) {
     rep.skipped = "zero-order-hold control (controller.control_rate > 0) is not supported";
     return rep;

@@ -18,6 +18,7 @@ Verdict SubsystemVerdict(const InstanceResult& r, bool settled, double t_s, doub
 }
 
 Verdict Combine(Verdict a, Verdict b) {
+  if (a == Verdict::kNoBound || b == Verdict::kNoBound) return Verdict::kNoBound;
   if (a == Verdict::kViolation || b == Verdict::kViolation) return Verdict::kViolation;
   if (a == Verdict::kInconclusive || b == Verdict::kInconclusive) return Verdict::kInconclusive;
   return Verdict::kHolds;
@@ -39,6 +40,7 @@ const char* VerdictName(Verdict v) {
     case Verdict::kHolds: return "holds";
     case Verdict::kViolation: return "violation";
     case Verdict::kInconclusive: return "inconclusive";
+    case Verdict::kNoBound: return "no_bound";
   }
   return "unknown";
 }
@@ -49,7 +51,8 @@ VerifyProblem VerifyProblem::Make(const Scenario& scenario, const VerifyOptions&
   VerifyProblem p;
   p.scenario = scenario;
   p.options = options;
-  p.bounds = ComputeFixedTimeBounds(scenario.gains, options.eta);
+  p.no_bound = NoBoundReason(scenario.controller.type, scenario.gains);
+  if (p.has_bound()) p.bounds = ComputeFixedTimeBounds(scenario.gains, options.eta);
   p.horizon = scenario.simulation.t_end - scenario.simulation.t_start;
   // A sample must start inside the simulator's attitude domain (otherwise it "diverges" at t_start).
   const double limit = scenario.simulation.divergence_angle_deg * M_PI / 180.0;
@@ -133,6 +136,11 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
                                               p.bounds.attitude.Time(b), p.horizon, st.diverged_is_violation);
     o.verdicts[k] = Combine(o.position.verdicts[k], o.attitude.verdicts[k]);
   }
+  if (!p.has_bound()) {  // pid, se3, μ = ν = 1 (SPEC §7): nothing to hold the settling times against
+    o.position.verdicts.fill(Verdict::kNoBound);
+    o.attitude.verdicts.fill(Verdict::kNoBound);
+    o.verdicts.fill(Verdict::kNoBound);
+  }
   const auto selected = static_cast<size_t>(p.options.bound);
   o.position.verdict = o.position.verdicts[selected];
   o.attitude.verdict = o.attitude.verdicts[selected];
@@ -148,7 +156,9 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
     // Each settling time against its own subsystem's bound, in seconds of the tighter one: the
     // falsifier climbs toward a violation of the selected bound, and with equal bounds this is
     // max(t_s,pos, t_s,att) whatever the bound. ≤ h since T_min/T_s ≤ 1.
-    const double tp = p.bounds.position.Time(p.options.bound), ta = p.bounds.attitude.Time(p.options.bound);
+    // Without a bound (SPEC §7) the score is max(t_s,pos, t_s,att).
+    const double tp = p.has_bound() ? p.bounds.position.Time(p.options.bound) : 1.0;
+    const double ta = p.has_bound() ? p.bounds.attitude.Time(p.options.bound) : 1.0;
     const double t_min = std::min(tp, ta);
     o.score = std::max(o.position.settling_time * (t_min / tp), o.attitude.settling_time * (t_min / ta));
   } else {
@@ -221,6 +231,7 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
         case Verdict::kHolds: ++b.holds; break;
         case Verdict::kViolation: ++b.violations; break;
         case Verdict::kInconclusive: ++b.inconclusive; break;
+        case Verdict::kNoBound: break;
       }
       if (o.position.verdicts[k] == Verdict::kViolation) ++b.position_violations;
       if (o.attitude.verdicts[k] == Verdict::kViolation) ++b.attitude_violations;

@@ -42,8 +42,8 @@ nlohmann::json BoundSummaryToJson(const BoundSummary& b, const std::vector<Sampl
           {"samples_from_first_violation", opt(any, b.samples_from_first_violation)}};
 }
 
-nlohmann::json SubsystemSummaryToJson(const SubsystemSummary& s) {
-  return {{"T_max", s.T_max},           {"settled", s.settled},
+nlohmann::json SubsystemSummaryToJson(const VerifyProblem& p, const SubsystemSummary& s) {
+  return {{"T_max", p.has_bound() ? nlohmann::json(s.T_max) : nlohmann::json(nullptr)},           {"settled", s.settled},
           {"not_settled", s.not_settled}, {"violations", s.violations},
           {"inconclusive", s.inconclusive}, {"settling_time", StatsToJson(s.settling)}};
 }
@@ -162,12 +162,16 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
   // report.json holds nothing that depends on how the run was spread (threads: run.json)
   nlohmann::json options = VerifyOptionsToJson(p.options);
   options.erase("threads");
+  const bool bound = p.has_bound();  // verdicts and violation statistics only against a T_max
   nlohmann::json j = {
       {"format", "ftquad-verify-report/2"},
-      {"T_max", std::max(p.bounds.position.T_max, p.bounds.attitude.T_max)},
-      {"bounds", FixedTimeBoundsToJson(p.bounds)},
-      {"bound", BoundKindName(s.bound)},
-      {"by_bound", by_bound},
+      {"T_max", bound ? nlohmann::json(std::max(p.bounds.position.T_max, p.bounds.attitude.T_max))
+                      : nlohmann::json(nullptr)},
+      {"bounds", bound ? FixedTimeBoundsToJson(p.bounds) : nlohmann::json(nullptr)},
+      {"no_bound", bound ? nlohmann::json(nullptr) : nlohmann::json(p.no_bound)},
+      {"controller_type", kControllerTypeNames[static_cast<int>(p.scenario.controller.type)]},
+      {"bound", bound ? nlohmann::json(BoundKindName(s.bound)) : nlohmann::json(nullptr)},
+      {"by_bound", bound ? by_bound : nlohmann::json(nullptr)},
       {"horizon", p.horizon},
       {"resolution", p.scenario.simulation.dt},
       {"tolerances", {{"position", p.options.settling.position}, {"attitude", p.options.settling.attitude}}},
@@ -179,12 +183,13 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
       {"violations", s.violations},
       {"inconclusive", s.inconclusive},
       {"settling_time", StatsToJson(s.settling)},
-      {"position", SubsystemSummaryToJson(s.position)},
-      {"attitude", SubsystemSummaryToJson(s.attitude)},
+      {"position", SubsystemSummaryToJson(p, s.position)},
+      {"attitude", SubsystemSummaryToJson(p, s.attitude)},
       {"confidence", s.confidence},
-      {"violation_upper_bound", s.violation_upper_bound},
-      {"violation_upper_bound_conservative", s.violation_upper_bound_conservative},
-      {"violation_lower_bound", s.violation_lower_bound},
+      {"violation_upper_bound", bound ? nlohmann::json(s.violation_upper_bound) : nlohmann::json(nullptr)},
+      {"violation_upper_bound_conservative",
+       bound ? nlohmann::json(s.violation_upper_bound_conservative) : nlohmann::json(nullptr)},
+      {"violation_lower_bound", bound ? nlohmann::json(s.violation_lower_bound) : nlohmann::json(nullptr)},
       {"epsilon", s.epsilon},
       {"samples_needed", s.samples_needed},
       {"divergence_causes", causes},

@@ -40,9 +40,11 @@
 namespace ftq::verify {
 
 enum class SampleStatus { kSettled, kNotSettled, kDiverged };
-enum class Verdict { kHolds, kViolation, kInconclusive };
+/// kNoBound: the controller has no T_max (pid, se3, μ = ν = 1; SPEC §7), so there is nothing to
+/// hold the settling time against; the settling statistics are measured all the same.
+enum class Verdict { kHolds, kViolation, kInconclusive, kNoBound };
 const char* StatusName(SampleStatus s);   ///< "settled", "not_settled", "diverged"
-const char* VerdictName(Verdict v);       ///< "holds", "violation", "inconclusive"
+const char* VerdictName(Verdict v);       ///< "holds", "violation", "inconclusive", "no_bound"
 
 /// One verdict per bound, indexed by BoundKind (printed, corrected, tight).
 using BoundVerdicts = std::array<Verdict, kBoundKinds.size()>;
@@ -83,7 +85,9 @@ struct SampleOutcome {
 struct VerifyProblem {
   Scenario scenario;
   VerifyOptions options;
-  FixedTimeBounds bounds;
+  FixedTimeBounds bounds;  ///< zero when the controller has no bound (no_bound)
+  std::string no_bound;    ///< why the controller has no T_max (NoBoundReason); "" = it has one
+  bool has_bound() const { return no_bound.empty(); }
   double horizon = 0.0;  ///< t_end − t_start [s]
   /// The engine's model: the scenario, the initial-state sampling, seed, settling tolerances, chunk.
   MonteCarloModel model;
