@@ -63,8 +63,8 @@ void BM_TuningEvaluation(benchmark::State& state) {
   const int n = static_cast<int>(set.instances.size());
   tuning::CandidateEvaluator evaluator(set, spec.cost, spec.constraint,
                                        static_cast<int>(state.range(0)));
-  std::vector<Gains> gains(candidates, base.gains);
-  for (int c = 0; c < candidates; ++c) gains[c].rho11[0] *= 1.0 + 0.01 * c;  // distinct points
+  std::vector<tuning::CandidateGains> gains(candidates, base.gains);
+  for (int c = 0; c < candidates; ++c) gains[c].gains.rho11[0] *= 1.0 + 0.01 * c;  // distinct points
   Measure(state, [&] {
     benchmark::DoNotOptimize(evaluator.Evaluate(gains).data());
     return static_cast<double>(candidates) * n * static_cast<double>(set.simulation.steps());
