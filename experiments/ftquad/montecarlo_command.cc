@@ -5,10 +5,7 @@
 // uncertain parameters and disturbances, their success rate, metric distributions, divergence
 // causes, worst samples and sensitivities. Under `mpirun -n K` the samples are sharded across the
 // ranks (mpi_shard.h) and rank 0 writes the same bytes a single process writes.
-#include <atomic>
 #include <chrono>
-#include <csignal>
-#include <fstream>
 #include <ctime>
 #include <iostream>
 #include <memory>
@@ -21,6 +18,7 @@
 #include "ftq/scenario_io.h"
 #include "ftq/yaml_fields.h"
 #include "mpi_shard.h"
+#include "study_stream.h"
 #include "output.h"
 
 namespace ftq::cli {
@@ -70,19 +68,13 @@ void WriteSamplesCsv(OutputDir& out, const Sampler& sampler, const robustness::R
   csv.Commit();
 }
 
-std::atomic<bool> g_interrupt{false};
-extern "C" void OnMontecarloInterrupt(int) { g_interrupt.store(true); }
-
-constexpr const char* kCheckpoint = "samples.ckpt";
-constexpr size_t kRecordBytes = sizeof(InstanceResult);
-
 /// The checkpoint's first line: everything that determines the samples (inputs by content), so
 /// that --resume continues only the same study.
 std::string CheckpointHeader(const MontecarloArgs& a, const Sampler& sampler) {
   Sha256 scenario;
   scenario.Update(ScenarioToJson(sampler.nominal()).dump());
   const nlohmann::json h = {{"format", "ftquad-montecarlo-checkpoint/1"},
-                            {"record_bytes", kRecordBytes},
+                            {"record_bytes", sizeof(InstanceResult)},
                             {"samples", sampler.study().samples},
                             {"replay", ReplayPrefix(a, sampler.study().seed)},
                             {"scenario_sha256", scenario.HexDigest()},
@@ -90,64 +82,23 @@ std::string CheckpointHeader(const MontecarloArgs& a, const Sampler& sampler) {
   return h.dump();
 }
 
-/// The results streamed to DIR/samples.ckpt (after the header line, the bytes of each
-/// InstanceResult in index order), read back in blocks: the reduction never holds them all.
+/// The streamed results as the reduction's ResultStore: read back in blocks, never all held.
 class CheckpointStore : public robustness::ResultStore {
  public:
-  CheckpointStore(std::filesystem::path path, std::uint64_t offset, long long n)
-      : path_(std::move(path)), offset_(offset), n_(n) {}
-  long long size() const override { return n_; }
+  explicit CheckpointStore(const Checkpoint<InstanceResult>& c) : c_(c) {}
+  long long size() const override { return c_.done(); }
   InstanceResult At(long long i) const override {
     InstanceResult r;
-    Read(i, 1, &r);
+    c_.Read(i, 1, &r);
     return r;
   }
   void ForEach(const std::function<void(long long, const InstanceResult&)>& f) const override {
-    constexpr long long kBlock = 4096;
-    std::vector<InstanceResult> block;
-    for (long long first = 0; first < n_; first += kBlock) {
-      block.resize(static_cast<size_t>(std::min(kBlock, n_ - first)));
-      Read(first, static_cast<long long>(block.size()), block.data());
-      for (size_t k = 0; k < block.size(); ++k) f(first + static_cast<long long>(k), block[k]);
-    }
+    c_.ForEach(f);
   }
 
  private:
-  void Read(long long first, long long count, InstanceResult* out) const {
-    std::ifstream in(path_, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(offset_ + static_cast<std::uint64_t>(first) * kRecordBytes));
-    in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(count * kRecordBytes));
-    if (!in) throw OutputError(path_, "cannot read records " + std::to_string(first) + ".." +
-                                          std::to_string(first + count) + " back");
-  }
-  std::filesystem::path path_;
-  std::uint64_t offset_;
-  long long n_;
+  const Checkpoint<InstanceResult>& c_;
 };
-
-/// --resume: the number of complete records of a checkpoint with this header (a torn last record
-/// is cut off); throws ConfigError when there is none or it belongs to another study.
-long long ResumePoint(const std::filesystem::path& path, const std::string& header) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw ConfigError(path.string(), "--resume",
-                      "--resume: nothing to continue in " + path.parent_path().string() + " (no " +
-                          path.filename().string() + ": the run finished or never started)");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::getline(in, line);
-  if (line != header) {
-    throw ConfigError(path.string(), "--resume",
-                      path.string() + " belongs to another study (its inputs, seed or --samples "
-                                      "differ); use --force to start over");
-  }
-  const std::uint64_t size = std::filesystem::file_size(path);
-  const std::uint64_t body = size - (header.size() + 1);
-  const long long done = static_cast<long long>(body / kRecordBytes);
-  std::filesystem::resize_file(path, header.size() + 1 + static_cast<std::uint64_t>(done) * kRecordBytes);
-  return done;
-}
 
 /// --replay I: sample I alone, with its trajectory recorded.
 int RunReplay(const MontecarloArgs& a, const Sampler& sampler, long long index) {
@@ -239,24 +190,20 @@ int RunMontecarlo(const MontecarloArgs& a) {
   }
 
   std::unique_ptr<OutputDir> out;
-  std::unique_ptr<AppendFile> checkpoint;
-  const std::string header = CheckpointHeader(a, *sampler);
+  std::unique_ptr<Checkpoint<InstanceResult>> checkpoint;
   long long done = 0;
   int ready = kExitOk;
   if (world->root()) {
     try {
       out = OpenOutputDir(a.out, a.force,
                           {"report.json", "samples.csv", "run.json", "histograms.png", "sensitivity.png",
-                           kCheckpoint},
+                           Checkpoint<InstanceResult>::kName},
                           a.resume, /*can_resume=*/true);
       out->RecordInput(a.scenario);
       out->RecordInput(a.study);
-      const long long resumed = a.resume ? ResumePoint(*out / kCheckpoint, header) : -1;
-      done = std::max(0LL, resumed);
-      checkpoint = std::make_unique<AppendFile>(*out / kCheckpoint, /*truncate=*/resumed < 0);
-      if (resumed < 0) checkpoint->Line(header);
-      if (resumed >= 0) std::cerr << "montecarlo: resuming after " << done << " samples\n";
-      checkpoint->Flush();
+      checkpoint = std::make_unique<Checkpoint<InstanceResult>>(*out, CheckpointHeader(a, *sampler), a.resume);
+      done = checkpoint->done();
+      if (checkpoint->resumed()) std::cerr << "montecarlo: resuming after " << done << " samples\n";
     } catch (const ConfigError& e) {
       std::cerr << "ftquad montecarlo: " << e.what() << '\n';
       ready = kExitBadInput;
@@ -277,63 +224,23 @@ int RunMontecarlo(const MontecarloArgs& a) {
                                        : std::string("montecarlo"),
                      n, done);
   }
-  // Rounds of one chunk per rank: every rank flies its part of the round, rank 0 gathers the
-  // round and appends it to the checkpoint. Rank 0 holds one round, never the whole study.
-  g_interrupt.store(false);
-  const auto previous = std::signal(SIGINT, OnMontecarloInterrupt);
-  const long long round = static_cast<long long>(world->size()) * sampler->study().chunk_size;
   const auto sim_start = std::chrono::steady_clock::now();
   const long long first_done = done;
-  bool failed = false;
-  while (done < n) {
-    if (world->BroadcastFromRoot(g_interrupt.load() ? 1 : 0) != 0) break;
-    const long long last = std::min(n, done + round);
-    const IndexRange part = ShardRange(last - done, world->rank(), world->size());
-    std::vector<InstanceResult> local;
-    bool ok = true;
-    try {
-      robustness::RunOptions opts;
-      opts.threads = threads;
-      local = robustness::RunSamples(*sampler, done + part.begin, done + part.end, opts);
-    } catch (const std::exception& e) {
-      std::cerr << "ftquad montecarlo (rank " << world->rank() << "): " << e.what() << '\n';
-      ok = false;
-    }
-    if (!world->AllOk(ok)) {
-      failed = true;
-      break;
-    }
-    const std::vector<InstanceResult> gathered = world->GatherToRoot(std::move(local), last - done);
-    ok = true;
-    if (world->root()) {
-      try {
-        for (const InstanceResult& r : gathered) {
-          checkpoint->Write({reinterpret_cast<const char*>(&r), kRecordBytes});
-        }
-        checkpoint->Flush();
-      } catch (const std::exception& e) {
-        std::cerr << "ftquad montecarlo: " << e.what() << '\n';
-        ok = false;
-      }
-    }
-    if (world->BroadcastFromRoot(ok ? 1 : 0) == 0) {
-      failed = true;
-      break;
-    }
-    done = last;
-    if (progress) progress->Update(done);
-  }
-  std::signal(SIGINT, previous);
-  if (progress) progress->Finish();
+  done = RunRounds<InstanceResult>(*world, n, done, sampler->study().chunk_size, checkpoint.get(),
+                                   progress ? &*progress : nullptr, "montecarlo",
+                                   [&](long long begin, long long end) {
+                                     robustness::RunOptions opts;
+                                     opts.threads = threads;
+                                     return robustness::RunSamples(*sampler, begin, end, opts);
+                                   });
   const double sim_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - sim_start).count();
-  if (failed) return kExitFailure;
+  if (done < 0) return kExitFailure;
   if (!world->root()) return done < n ? kExitFailure : kExitOk;
 
   try {
-    checkpoint->Sync();
-    checkpoint.reset();
-    const CheckpointStore store(*out / kCheckpoint, header.size() + 1, done);
+    checkpoint->Close();
+    const CheckpointStore store(*checkpoint);
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
       WriteSamplesCsv(*out, *sampler, store);
       std::cerr << "ftquad montecarlo: interrupted after " << done << " of " << n << " samples; "
@@ -345,7 +252,7 @@ int RunMontecarlo(const MontecarloArgs& a) {
         robustness::ReportJson(*sampler, store, summary, ReplayPrefix(a, sampler->study().seed));
     out->WriteJson("report.json", report);
     WriteSamplesCsv(*out, *sampler, store);
-    std::filesystem::remove(*out / kCheckpoint);
+    checkpoint->Remove();
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const SimOptions& sim = sampler->nominal().simulation;

@@ -22,6 +22,7 @@
 #include "ftq/verify/report.h"
 #include "ftq/yaml_fields.h"
 #include "mpi_shard.h"
+#include "study_stream.h"
 #include "output.h"
 
 namespace ftq::cli {
@@ -45,6 +46,7 @@ struct VerifyArgs {
   std::optional<double> position_tol, attitude_tol, confidence;
   bool no_plots = false;
   bool force = false;
+  bool resume = false;
 };
 
 /// Command-line flags on top of the options file, as --option assignments (one rule set).
@@ -99,6 +101,20 @@ void WriteSamplesCsv(OutputDir& out, const std::vector<SampleOutcome>& outs) {
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// The checkpoint's first line: everything that determines the outcomes (scenario and options by
+/// content, minus the thread count), so that --resume continues only the same study.
+std::string CheckpointHeader(const VerifyProblem& p) {
+  nlohmann::json options = verify::VerifyOptionsToJson(p.options);
+  options.erase("threads");
+  Sha256 inputs;
+  inputs.Update(ScenarioToJson(p.scenario).dump() + options.dump());
+  return nlohmann::json{{"format", "ftquad-verify-checkpoint/1"},
+                        {"record_bytes", sizeof(SampleOutcome)},
+                        {"samples", p.options.samples},
+                        {"inputs_sha256", inputs.HexDigest()}}
+      .dump();
 }
 
 /// --replay I: sample I alone with its trajectory recorded.
@@ -249,20 +265,32 @@ int RunVerify(const VerifyArgs& a) {
       return RunReplay(p, *a.replay, *out);
     }
     std::unique_ptr<OutputDir> out;
+    std::unique_ptr<Checkpoint<SampleOutcome>> checkpoint;
+    long long done = 0;
     int ready = kExitOk;
     if (root) {
       try {
         out = OpenOutputDir(a.out, a.force,
                             {"report.json", "run.json", "samples.csv", "worst_scenario.yaml",
-                             "settling_vs_initial_error.png", "settling_hist.png"});
+                             "settling_vs_initial_error.png", "settling_hist.png",
+                             Checkpoint<SampleOutcome>::kName},
+                            a.resume, /*can_resume=*/true);
         out->RecordInput(a.scenario);
         out->RecordInput(a.config);
+        checkpoint = std::make_unique<Checkpoint<SampleOutcome>>(*out, CheckpointHeader(p), a.resume);
+        done = checkpoint->done();
+        if (checkpoint->resumed()) std::cerr << "verify: resuming after " << done << " samples\n";
+      } catch (const ConfigError& e) {
+        std::cerr << "ftquad verify: " << e.what() << '\n';
+        ready = kExitBadInput;
       } catch (const std::exception& e) {
         std::cerr << "ftquad verify: " << e.what() << '\n';
         ready = kExitFailure;
       }
     }
-    if (world->BroadcastFromRoot(ready) != kExitOk) return kExitFailure;
+    ready = world->BroadcastFromRoot(ready);
+    if (ready != kExitOk) return ready;
+    done = world->BroadcastFromRoot(done);
     // threads per rank for the Monte Carlo (the options, which go into report.json, stay as given)
     VerifyProblem shard = p;
     if (world->size() > 1 && shard.options.threads == 0) shard.options.threads = world->DefaultThreads();
@@ -274,19 +302,28 @@ int RunVerify(const VerifyArgs& a) {
     const long long n = p.options.samples;
     std::optional<Progress> progress;
     if (root) {
-      progress.emplace(world->size() > 1 ? "verify: samples (rank 0 of " + std::to_string(world->size()) + ")"
+      progress.emplace(world->size() > 1 ? "verify: samples (" + std::to_string(world->size()) + " ranks)"
                                          : std::string("verify: samples"),
-                       world->Shard(n).size());
+                       n, done);
     }
-    const auto gathered = ShardAndGather<SampleOutcome>(*world, n, "verify", [&](IndexRange r) {
-      return verify::RunMonteCarloRange(shard, r.begin, r.end, [&](long long done, long long) {
-        if (progress) progress->Update(done);
-      });
-    });
-    if (progress) progress->Finish();
-    if (!gathered) return kExitFailure;
-    if (!root) return kExitOk;
-    const std::vector<SampleOutcome>& outcomes = *gathered;
+    done = RunRounds<SampleOutcome>(*world, n, done, p.options.chunk, checkpoint.get(),
+                                    progress ? &*progress : nullptr, "verify",
+                                    [&](long long begin, long long end) {
+                                      return verify::RunMonteCarloRange(shard, begin, end);
+                                    });
+    if (done < 0) return kExitFailure;
+    if (!root) return done < n ? kExitFailure : kExitOk;
+    checkpoint->Close();
+    // The reduction, the falsifier's starts and the Lyapunov check's runs read every outcome:
+    // verify reads the streamed outcomes back (montecarlo's reduction streams them instead).
+    std::vector<SampleOutcome> outcomes(static_cast<size_t>(done));
+    if (done > 0) checkpoint->Read(0, done, outcomes.data());
+    if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
+      WriteSamplesCsv(*out, outcomes);
+      std::cerr << "ftquad verify: interrupted after " << done << " of " << n << " samples; "
+                << (*out / "samples.csv").string() << " holds them; continue with --resume\n";
+      return kExitFailure;
+    }
     timing.monte_carlo_s = Seconds(t0);
     const verify::VerifySummary summary = verify::Summarize(p, outcomes);
 
@@ -309,6 +346,7 @@ int RunVerify(const VerifyArgs& a) {
     out->WriteJson("report.json", report);
     out->WriteJson("run.json", verify::TimingToJson(timing));
     WriteSamplesCsv(*out, outcomes);
+    checkpoint->Remove();
     // The worst case found (falsification if it beat the Monte Carlo) as a plain scenario.
     const bool fals_wins = fals.best_run >= 0 && summary.worst >= 0 &&
                            fals.runs[fals.best_run].best.score > outcomes[summary.worst].score;
@@ -358,6 +396,8 @@ void AddVerifyCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--replay", a->replay, "Simulate sample I alone, with its trajectory recorded");
   cmd->add_flag("--no-plots", a->no_plots, "Skip the figures");
   AddForceFlag(cmd, a->force);
+  cmd->add_flag("--resume", a->resume,
+                "Continue the interrupted Monte Carlo in --out from its samples.ckpt (same bytes as one run)");
   cmd->callback([a, &run] { run = [a] { return RunVerify(*a); }; });
 }
 

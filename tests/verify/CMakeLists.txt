@@ -27,8 +27,16 @@ endif()
 # Kill -9 and Ctrl-C mid-study, then --resume: the bytes of an uninterrupted run.
 if(TARGET ftquad)
   add_test(NAME montecarlo.ResumeAfterAKillWritesTheBytesOfOneRun
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_resume.sh $<TARGET_FILE:ftquad>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_study.yaml
-                   ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_resume)
-  set_tests_properties(montecarlo.ResumeAfterAKillWritesTheBytesOfOneRun PROPERTIES TIMEOUT 300)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_resume.sh $<TARGET_FILE:ftquad>
+                   ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_resume 300
+                   montecarlo --study ${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_study.yaml
+                   --set simulation.t_end=4 --set simulation.max_position_error=0.09 --threads 1
+                   --no-plots)
+  add_test(NAME verify.ResumeAfterAKillWritesTheBytesOfOneRun
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/study_resume.sh $<TARGET_FILE:ftquad>
+                   ${CMAKE_CURRENT_BINARY_DIR}/verify_resume 400
+                   verify --set simulation.t_end=3 --option chunk=7 --falsify 1 --lyapunov-runs 1
+                   --threads 1 --no-plots)
+  set_tests_properties(montecarlo.ResumeAfterAKillWritesTheBytesOfOneRun
+                       verify.ResumeAfterAKillWritesTheBytesOfOneRun PROPERTIES TIMEOUT 300)
 endif()

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# A montecarlo study killed mid-run (kill -9, and Ctrl-C) and continued with --resume writes the
-# bytes of an uninterrupted run (report.json, samples.csv); progress lines reach a non-terminal
-# stderr. Usage: montecarlo_resume.sh FTQUAD STUDY WORKDIR
+# A montecarlo or verify study killed mid-run (kill -9, and Ctrl-C) and continued with --resume
+# writes the bytes of an uninterrupted run (report.json, samples.csv); progress lines reach a
+# non-terminal stderr. Usage: study_resume.sh FTQUAD WORKDIR SAMPLES COMMAND ARGS...
+# (the command's arguments without --samples and --out)
 set -uo pipefail
-ftquad=$(realpath "$1") study=$(realpath "$2") work=$3
+ftquad=$(realpath "$1") work=$2 n=$3
+shift 3
+command=$1
 source "$(dirname "$0")/../experiments/cli_checks.sh"
 rm -rf "$work"
 mkdir -p "$work"
-args=(montecarlo --study "$study" --samples 300 --set simulation.t_end=4
-      --set simulation.max_position_error=0.09 --threads 1 --no-plots)
+args=("$@" --samples "$n")
 "$ftquad" "${args[@]}" --out "$work/whole" >/dev/null 2>&1
 check "uninterrupted run" test -s "$work/whole/report.json"
 check "no checkpoint left after a complete run" test ! -e "$work/whole/samples.ckpt"
@@ -37,7 +39,7 @@ check "--resume of another study: exit 2" test $? -eq 2
 check "--resume of another study: says so" grep -q "another study" "$work/other.err"
 FTQ_PROGRESS_INTERVAL=0 "$ftquad" "${args[@]}" --resume --out "$work/killed" >/dev/null 2>"$work/resume.err"
 check "killed: resumed" grep -q "resuming after" "$work/resume.err"
-check "progress lines on a non-terminal stderr" grep -q "montecarlo [0-9]*/300 .*/s .* s left" "$work/resume.err"
+check "progress lines on a non-terminal stderr" grep -q "$command[a-z: ]* [0-9]*/$n .*/s .* s left" "$work/resume.err"
 for f in report.json samples.csv; do
   check "killed + --resume: $f is the uninterrupted run's" cmp -s "$work/whole/$f" "$work/killed/$f"
 done
@@ -51,7 +53,7 @@ wait $pid
 check "Ctrl-C: exit 1" test $? -eq 1
 check "Ctrl-C: says how to continue" grep -q "continue with --resume" "$work/int.err"
 rows=$(($(wc -l <"$work/int/samples.csv") - 1))
-check "Ctrl-C: samples.csv holds the $rows samples done" test "$rows" -gt 0 -a "$rows" -lt 300
+check "Ctrl-C: samples.csv holds the $rows samples done" test "$rows" -gt 0 -a "$rows" -lt "$n"
 check "Ctrl-C: those rows are the uninterrupted run's" \
   cmp -s <(head -n $((rows + 1)) "$work/whole/samples.csv") "$work/int/samples.csv"
 "$ftquad" "${args[@]}" --resume --out "$work/int" >/dev/null 2>&1
