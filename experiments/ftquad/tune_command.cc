@@ -40,8 +40,15 @@ nlohmann::json BoundsJson(const Scenario& base, const Gains& g) {
   if (!no_bound.empty()) return {{"none", no_bound}};
   try {
     const FixedTimeBounds b = ComputeFixedTimeBounds(g);
-    return {{"attitude_s", b.attitude.T_max}, {"position_s", b.position.T_max},
-            {"max_s", std::max(b.attitude.T_max, b.position.T_max)}};
+    const auto one = [&](BoundKind k) {
+      return nlohmann::json{{"attitude_s", b.attitude.Time(k)}, {"position_s", b.position.Time(k)},
+                            {"max_s", std::max(b.attitude.Time(k), b.position.Time(k))}};
+    };
+    // the printed T_max at the top level (as before), the other two bounds of SPEC §5a beside it
+    nlohmann::json j = one(BoundKind::kPrinted);
+    j["corrected"] = one(BoundKind::kCorrected);
+    j["tight"] = one(BoundKind::kTight);
+    return j;
   } catch (const std::exception& e) {
     return {{"error", e.what()}};
   }

@@ -16,6 +16,11 @@ parameters:
   beta_pos: {lower: 0.1,   upper: 300,   scale: log}
   mu:       {lower: 1.001, upper: 1.9,   scale: linear}
   nu:       {lower: 0.6,   upper: 0.999, scale: linear}
+  # The switching widths of eqs. (19), (43): how close to a sign function the law gets near zero
+  # (smaller: sharper, a stiffer right-hand side), and with the corrected C (SPEC 5a) the size of
+  # the residual set. Default 0.1 (SPEC 4).
+  eps1:     {lower: 0.005, upper: 1,     scale: log}
+  eps2:     {lower: 0.005, upper: 1,     scale: log}
   a:        {lower: 0.05,  upper: 20,    scale: log}
   a_tilde:  {lower: 0.05,  upper: 20,    scale: log}
 cost:

@@ -124,6 +124,26 @@ TEST(Cost, BarrierSkipsInfeasibleCandidatesAndNloptMethodSimulatesThem) {
   EXPECT_FALSE(s.feasible());
 }
 
+// constraint.bound names the bound of SPEC §5a: Table 1's T* = 603 s meets a 1000 s bound that its
+// printed and corrected T_max (≈ 4389 s) do not.
+TEST(Cost, ConstraintBoundNamesTheBound) {
+  const Scenario base = testing::ShortScenario();
+  const Gains table1 = base.gains;
+  const FixedTimeBounds b = ComputeFixedTimeBounds(table1);
+  for (const auto& [name, kind] : {std::pair{"printed", BoundKind::kPrinted},
+                                   std::pair{"corrected", BoundKind::kCorrected},
+                                   std::pair{"tight", BoundKind::kTight}}) {
+    TuningSpec spec = Parse(std::string(kTwoInstances) + "constraint: {t_max: 1000, bound: " + name + "}\n");
+    EXPECT_EQ(spec.constraint.bound, kind);
+    CandidateEvaluator ev = MakeEvaluator(spec, base);
+    const CandidateResult r = ev.Evaluate(table1);
+    EXPECT_EQ(r.t_max_s, SubsystemTmax(b, TmaxSubsystem::kMax, kind)) << name;
+    EXPECT_EQ(r.status == CandidateStatus::kInfeasible, kind != BoundKind::kTight) << name;
+  }
+  EXPECT_NEAR(SubsystemTmax(b, TmaxSubsystem::kMax, BoundKind::kTight), 603.024181874166, 1e-9);
+  EXPECT_NEAR(SubsystemTmax(b, TmaxSubsystem::kAttitude, BoundKind::kCorrected), 4389.14606857226, 1e-8);
+}
+
 TEST(Cost, InvalidGainsAreAnErrorStatusNotAThrow) {
   const TuningSpec spec = Parse(kTwoInstances);
   const Scenario base = testing::ShortScenario();

@@ -60,7 +60,7 @@ scenario_set:
   trajectories: [{type: setpoint, position: [1, 0, 1]}, {type: helix, radius: 2}]
   initial: {count: 3, position: [0.1, 0.1, 0.2]}
   plant: {count: 2, mass: 0.1, inertia: [0.1, 0.1, 0.05], wind_force: 0.2}
-constraint: {t_max: 200, subsystem: attitude, eta: 0.4, method: nlopt}
+constraint: {t_max: 200, subsystem: attitude, eta: 0.4, bound: tight, method: nlopt}
 algorithm:
   seed: 3
   stages:
@@ -80,6 +80,7 @@ refine: {enabled: true, max_iterations: 4, step: 0.002, sample_interval_s: 0.1}
   EXPECT_EQ(*s.constraint.bound_s, 200.0);
   EXPECT_EQ(s.constraint.subsystem, TmaxSubsystem::kAttitude);
   EXPECT_EQ(s.constraint.method, ConstraintMethod::kNlopt);
+  EXPECT_EQ(s.constraint.bound, BoundKind::kTight);
   EXPECT_EQ(s.algorithm.seed, 3u);
   EXPECT_EQ(s.algorithm.stages[1].algorithm, "nlopt_ln_cobyla");
   EXPECT_EQ(s.algorithm.stages[1].initial_step, 0.05);
@@ -88,6 +89,7 @@ refine: {enabled: true, max_iterations: 4, step: 0.002, sample_interval_s: 0.1}
   const nlohmann::json j = TuningToJson(s);
   EXPECT_EQ(j["parameters"][1]["name"], "lambda12[2]");
   EXPECT_EQ(j["constraint"]["t_max"], 200.0);
+  EXPECT_EQ(j["constraint"]["bound"], "tight");
   EXPECT_EQ(j["algorithm"]["stages"][0]["population"], 20);
 }
 
@@ -170,6 +172,8 @@ TEST(TuningSpec, RejectsUnknownKeysMetricsAndValues) {
                   "unknown key 'refine.enable'");
   EXPECT_REJECTED(std::string(kMinimal) + "constraint: {t_max: -5}\n", "test.tuning.yaml:3",
                   "t_max > 0");
+  EXPECT_REJECTED(std::string(kMinimal) + "constraint: {t_max: 60, bound: loose}\n", "test.tuning.yaml:3",
+                  "not one of printed, corrected, tight");
   EXPECT_REJECTED(std::string(kMinimal) + "scenario_set:\n  trajectories: [{type: spiral}]\n",
                   "test.tuning.yaml:4", "not one of paper, setpoint, helix, figure_eight");
   EXPECT_REJECTED("parameters: {}\n", "test.tuning.yaml:1", "non-empty mapping");

@@ -15,13 +15,13 @@ constexpr double kErrorPenaltyFactor = 4.0;
 
 }  // namespace
 
-double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s) {
+double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s, BoundKind kind) {
   switch (s) {
-    case TmaxSubsystem::kAttitude: return b.attitude.T_max;
-    case TmaxSubsystem::kPosition: return b.position.T_max;
+    case TmaxSubsystem::kAttitude: return b.attitude.Time(kind);
+    case TmaxSubsystem::kPosition: return b.position.Time(kind);
     case TmaxSubsystem::kMax: break;
   }
-  return std::max(b.attitude.T_max, b.position.T_max);
+  return std::max(b.attitude.Time(kind), b.position.Time(kind));
 }
 
 double DivergenceCost(double penalty, double t_div, double t_start, double t_end) {
@@ -46,7 +46,8 @@ CandidateEvaluator::CandidateEvaluator(ScenarioSet set, CostSpec cost, TmaxConst
 
 double CandidateEvaluator::Tmax(const CandidateGains& g) const {
   if (!NoBoundReason(type(), g.gains).empty()) return 0.0;
-  return SubsystemTmax(ComputeFixedTimeBounds(g.gains, constraint_.eta), constraint_.subsystem);
+  return SubsystemTmax(ComputeFixedTimeBounds(g.gains, constraint_.eta), constraint_.subsystem,
+                       constraint_.bound);
 }
 
 int CandidateEvaluator::ResidualCount(const ResidualRequest& r) const {

@@ -315,7 +315,7 @@ void ReadScenarioSet(const YAML::Node& root, const YamlSource& src, ScenarioSetS
 void ReadConstraint(const YAML::Node& root, const YamlSource& src, TmaxConstraint& c) {
   const auto node = Child(root, "constraint", "constraint", src);
   if (!node) return;
-  const Section s(*node, "constraint", src, {"t_max", "subsystem", "eta", "method"});
+  const Section s(*node, "constraint", src, {"t_max", "subsystem", "eta", "bound", "method"});
   if (const auto t = s.Get("t_max")) {
     if (t->IsScalar() && t->Scalar() == "none") {
       c.bound_s.reset();
@@ -328,6 +328,7 @@ void ReadConstraint(const YAML::Node& root, const YamlSource& src, TmaxConstrain
   s.ReadEnum("subsystem", c.subsystem, kTmaxSubsystemNames);
   s.Read("eta", c.eta);
   s.Require(c.eta > 0.0 && c.eta < 1.0, "eta", c.eta, "0 < eta < 1");
+  s.ReadEnum("bound", c.bound, kBoundKindNames);
   s.ReadEnum("method", c.method, kConstraintMethodNames);
 }
 
@@ -593,6 +594,7 @@ nlohmann::json TuningToJson(const TuningSpec& spec) {
        {{"t_max", spec.constraint.bound_s ? json(*spec.constraint.bound_s) : json("none")},
         {"subsystem", kTmaxSubsystemNames[static_cast<int>(spec.constraint.subsystem)]},
         {"eta", spec.constraint.eta},
+        {"bound", kBoundKindNames[static_cast<int>(spec.constraint.bound)]},
         {"method", kConstraintMethodNames[static_cast<int>(spec.constraint.method)]}}},
       {"algorithm",
        {{"seed", spec.algorithm.seed}, {"max_time_s", spec.algorithm.max_time_s}, {"stages", stages}}},

@@ -50,8 +50,9 @@ struct CandidateResult {
   bool feasible() const { return status != CandidateStatus::kInfeasible && status != CandidateStatus::kError; }
 };
 
-/// T_max of the chosen subsystem: max of attitude and position, or one of them.
-double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s);
+/// The chosen bound (printed T_max, corrected T_max or T*) of the chosen subsystem: max of attitude
+/// and position, or one of them.
+double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s, BoundKind kind = BoundKind::kPrinted);
 
 /// Divergence term of one instance (see the header comment).
 double DivergenceCost(double penalty, double t_div, double t_start, double t_end);

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "ftq/fixed_time_bound.h"
 #include "ftq/params.h"
 
 namespace ftq::tuning {
@@ -95,7 +96,8 @@ inline constexpr std::array<const char*, 3> kTmaxSubsystemNames{"max", "attitude
 enum class ConstraintMethod { kBarrier, kNlopt };
 inline constexpr std::array<const char*, 2> kConstraintMethodNames{"barrier", "nlopt"};
 
-/// Optional hard constraint T_max ≤ bound (SPEC §5, ftq::ComputeFixedTimeBounds).
+/// Optional hard constraint T ≤ bound on one of the three fixed-time bounds of SPEC §5a
+/// (ftq::ComputeFixedTimeBounds): the printed T_max (default), the corrected T_max or T*.
 ///  barrier: an infeasible candidate is not simulated; its cost is 2P (1 + ln(T_max/bound)),
 ///           above every diverged cost and growing with the violation; works with any algorithm.
 ///  nlopt:   (T_max − bound)/bound ≤ 0 is handed to NLopt as an inequality constraint (COBYLA,
@@ -105,6 +107,7 @@ struct TmaxConstraint {
   std::optional<double> bound_s;  ///< [s], > 0; absent = no constraint
   TmaxSubsystem subsystem = TmaxSubsystem::kMax;
   double eta = 0.5;               ///< Lemma 4's η, in (0, 1)
+  BoundKind bound = BoundKind::kPrinted;  ///< which bound is constrained (SPEC §5a)
   ConstraintMethod method = ConstraintMethod::kBarrier;
 };
 
