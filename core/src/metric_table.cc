@@ -24,6 +24,13 @@ const std::array<MetricDef, kMetricCount>& MetricTable() {
   return table;
 }
 
+std::optional<double> MetricValue(const Metrics& m, int k) {
+  const MetricDef& d = MetricTable()[k];
+  if (d.value == &Metrics::settling_time_position && !m.position_settled) return std::nullopt;
+  if (d.value == &Metrics::settling_time_attitude && !m.attitude_settled) return std::nullopt;
+  return m.*d.value;
+}
+
 int MetricIndex(const std::string& name) {
   const auto& t = MetricTable();
   for (int i = 0; i < kMetricCount; ++i) {

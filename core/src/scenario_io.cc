@@ -55,10 +55,11 @@ nlohmann::json ScenarioToJson(const Scenario& s) {
 
 nlohmann::json MetricsToJson(const Metrics& m) {
   nlohmann::json j = nlohmann::json::object();
-  for (const MetricDef& d : MetricTable()) j[d.name] = m.*d.value;
-  // SPEC §6: a run that did not settle has no settling time (null, never a number)
-  if (!m.position_settled) j["settling_time_position"] = nullptr;
-  if (!m.attitude_settled) j["settling_time_attitude"] = nullptr;
+  // SPEC §6: a settling time the run did not reach is null, never a number.
+  for (int k = 0; k < kMetricCount; ++k) {
+    const auto v = MetricValue(m, k);
+    j[MetricTable()[k].name] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  }
   j["duration"] = m.duration;
   j["position_settled"] = m.position_settled;
   j["attitude_settled"] = m.attitude_settled;

@@ -54,9 +54,16 @@ nlohmann::json BoundsJson(const Scenario& base, const Gains& g) {
   }
 }
 
-nlohmann::json MetricsJson(const tuning::MetricValues& m) {
+/// The mean metrics of a candidate; null where a mean has no value (SPEC §6: a settling time that
+/// some instance did not reach).
+nlohmann::json MetricOrNull(const tuning::CandidateResult& c, int k) {
+  const auto v = c.Mean(k);
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json MetricsJson(const tuning::CandidateResult& c) {
   nlohmann::json j = nlohmann::json::object();
-  for (int k = 0; k < tuning::kMetricCount; ++k) j[tuning::MetricTable()[k].name] = m[k];
+  for (int k = 0; k < tuning::kMetricCount; ++k) j[tuning::MetricTable()[k].name] = MetricOrNull(c, k);
   return j;
 }
 
@@ -99,8 +106,8 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
   for (const auto& [name, w] : spec.cost.weights) {
     const int k = tuning::MetricIndex(name);
     cost_metrics[name] = {{"weight", w},
-                          {"before", r.initial.result.mean_metrics[k]},
-                          {"after", r.best.result.mean_metrics[k]}};
+                          {"before", MetricOrNull(r.initial.result, k)},
+                          {"after", MetricOrNull(r.best.result, k)}};
   }
   Scenario tuned = base;
   r.best_gains.ApplyTo(tuned);
@@ -135,8 +142,8 @@ nlohmann::json Report(const TuneArgs& a, const Scenario& base, const tuning::Tun
        {{"initial", BoundsJson(base, r.initial_gains.gains)}, {"best", BoundsJson(base, r.best_gains.gains)}}},
       {"t_max_bound_s", spec.constraint.bound_s ? json(*spec.constraint.bound_s) : json(nullptr)},
       {"cost_metrics", cost_metrics},
-      {"metrics_before", MetricsJson(r.initial.result.mean_metrics)},
-      {"metrics_after", MetricsJson(r.best.result.mean_metrics)},
+      {"metrics_before", MetricsJson(r.initial.result)},
+      {"metrics_after", MetricsJson(r.best.result)},
       {"instances", r.instances},
       {"steps_per_instance", steps},
       {"instance_steps", r.instance_steps},

@@ -100,6 +100,11 @@ TEST(Cost, ADivergingCandidateCostsAFinitePenalty) {
   EXPECT_TRUE(std::isfinite(r.cost));
   EXPECT_GE(r.cost, 1000.0 * r.diverged / 2);  // each diverged instance costs more than P
   for (double m : r.mean_metrics) EXPECT_TRUE(std::isfinite(m));
+  // A diverged instance settled nowhere: the mean settling times have no value (SPEC §6), not
+  // t_end + dt or any other number.
+  EXPECT_FALSE(r.Mean(MetricIndex("settling_time_position")).has_value());
+  EXPECT_FALSE(r.Mean(MetricIndex("settling_time_attitude")).has_value());
+  EXPECT_TRUE(r.Mean(MetricIndex("max_position_error")).has_value());
 }
 
 TEST(Cost, BarrierSkipsInfeasibleCandidatesAndNloptMethodSimulatesThem) {

@@ -1,6 +1,7 @@
 // The journal: round-trip number text, append + reopen, a row cut short by a kill, refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -67,6 +68,35 @@ TEST(Journal, AppendsFlushesAndAnswersAResume) {
   EXPECT_EQ(j.Find(Journal::Key({1.0 / 3.0, 2.0000000000000004e-7})), nullptr);  // exact match only
   EXPECT_EQ(j.elapsed_offset(), 0.25);
   EXPECT_EQ(j.Append(Entry({5, 5}, 1)).evaluation, 3);
+}
+
+// A mean with no value (a settling time some instance did not reach) is an empty cell and reads
+// back as missing, never as a number.
+TEST(Journal, AMissingMeanIsAnEmptyCell) {
+  const auto dir = testing::FreshDir();
+  const int k = MetricIndex("settling_time_position");
+  {
+    Journal j(dir, {"rho11"}, /*resume=*/false);
+    JournalEntry e = Entry({21.0}, 7.5);
+    e.result.mean_missing[k] = true;
+    j.Append(e);
+  }
+  std::ifstream in(dir / "history.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  // column of mean_settling_time_position: count the commas before it in the header
+  const size_t at = header.find("mean_settling_time_position");
+  ASSERT_NE(at, std::string::npos);
+  const auto column = std::count(header.begin(), header.begin() + at, ',');
+  size_t pos = 0;
+  for (long i = 0; i < column; ++i) pos = row.find(',', pos) + 1;
+  EXPECT_EQ(row[pos], ',') << row;  // empty cell
+  Journal again(dir, {"rho11"}, /*resume=*/true);
+  ASSERT_EQ(again.entries().size(), 1u);
+  EXPECT_TRUE(again.entries()[0].result.mean_missing[k]);
+  EXPECT_FALSE(again.entries()[0].result.Mean(k).has_value());
+  EXPECT_EQ(again.entries()[0].result.Mean(3), 0.1 * 3 + 7.5);
 }
 
 TEST(Journal, DropsARowCutShortByAKill) {

@@ -67,7 +67,10 @@ CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const R
   double sum = 0;
   for (int i = 0; i < n; ++i) {
     const InstanceResult& r = results[i];
-    for (int k = 0; k < kMetricCount; ++k) c.mean_metrics[k] += r.metrics.*MetricTable()[k].value / n;
+    for (int k = 0; k < kMetricCount; ++k) {
+      c.mean_metrics[k] += r.metrics.*MetricTable()[k].value / n;
+      if (!MetricValue(r.metrics, k)) c.mean_missing[k] = true;
+    }
     if (r.diverged()) {
       if (c.diverged == 0 || r.diverged_at < c.first_divergence_s) c.first_divergence_s = r.diverged_at;
       ++c.diverged;

@@ -145,6 +145,10 @@ void Journal::ReadHistory() {
     }
     for (int k = 0; k < kMetricCount; ++k) {
       const std::string& cell = cells[kLeading + names_.size() + k];
+      if (cell.empty()) {  // a mean with no value (a settling time some instance did not reach)
+        e.result.mean_missing[k] = true;
+        continue;
+      }
       if (!ParseNumber(cell, e.result.mean_metrics[k])) {
         throw std::runtime_error(where + ": mean_" + MetricTable()[k].name + " = '" + cell +
                                  "' is not a number");
@@ -209,9 +213,9 @@ const JournalEntry& Journal::Append(JournalEntry e) {
                      kCandidateStatusNames[static_cast<int>(e.result.status)] + "," +
                      std::to_string(e.result.diverged) + "," + RoundTrip(e.result.first_divergence_s) +
                      "," + RoundTrip(e.result.t_max_s) + "," + e.key;
-  for (double m : e.result.mean_metrics) {
+  for (int k = 0; k < kMetricCount; ++k) {
     line += ',';
-    line += RoundTrip(m);
+    if (const auto m = e.result.Mean(k)) line += RoundTrip(*m);
   }
   out_->Line(line);
   out_->Flush();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "ftq/simulate.h"
@@ -20,6 +21,11 @@ inline constexpr int kMetricCount = 16;
 /// Every double of Metrics but `duration`. Settling times are absolute times; for a run that did
 /// not settle they are the step after the last sample above the tolerance (see Metrics).
 const std::array<MetricDef, kMetricCount>& MetricTable();
+
+/// MetricTable()[k] of m, or nothing for a settling time the run did not reach (SPEC §6: a run
+/// that did not settle, or diverged, has no settling time; outputs write null or an empty cell,
+/// never the step after the last sample above the tolerance).
+std::optional<double> MetricValue(const Metrics& m, int k);
 
 /// Index into MetricTable(), or −1 for an unknown name.
 int MetricIndex(const std::string& name);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,14 @@ struct CandidateResult {
   double first_divergence_s = 0;  ///< earliest t_div (0 when none diverged)
   bool simulated = false;      ///< false for barrier-infeasible and error candidates
   MetricValues mean_metrics{};  ///< mean over instances (a diverged one contributes [t_0, t_div))
+  /// mean_missing[k]: some instance has no value of metric k (a settling time it did not reach,
+  /// SPEC §6), so the mean is not a number: reports write null, the journal an empty cell.
+  /// mean_metrics[k] then still holds the mean of the raw values (what a weight on it charges).
+  std::array<bool, kMetricCount> mean_missing{};
+  /// mean_metrics[k], or nothing when mean_missing[k].
+  std::optional<double> Mean(int k) const {
+    return mean_missing[k] ? std::nullopt : std::optional<double>(mean_metrics[k]);
+  }
   std::vector<double> residuals;  ///< refinement residuals, when asked for
   std::string message;         ///< kError: what went wrong
   bool feasible() const { return status != CandidateStatus::kInfeasible && status != CandidateStatus::kError; }
