@@ -243,6 +243,33 @@ TEST(StudyReport, SuccessCriteriaRequireSettlingWhenAsked) {
   EXPECT_FALSE(Succeeded(Diverged(1.0, DivergenceCause::kNonFinite), SuccessCriteria{}));
 }
 
+// SPEC §6: a sample that did not settle has no settling time: left out of that metric's statistics
+// and correlations, failing a bound on it, empty in the CSV row.
+TEST(StudyReport, UnsettledSamplesHaveNoSettlingTime) {
+  const Sampler s = SamplerFor("uncertain:\n  mass: {relative: 0.2}\n", ShortPaperFlight());
+  std::vector<InstanceResult> results;
+  for (int i = 0; i < 10; ++i) {
+    InstanceResult r = Completed(0.5, 0.1);
+    r.metrics.settling_time_position = 1.0 + 0.1 * s.Draw(i)[0];
+    r.metrics.position_settled = i % 2 == 0;
+    if (!r.metrics.position_settled) r.metrics.settling_time_position = 3.001;  // t_end + dt
+    results.push_back(r);
+  }
+  const int k = MetricIndex("settling_time_position");
+  const Summary sum = Summarize(s, results);
+  EXPECT_EQ(sum.metrics[k].count, 5);
+  EXPECT_LT(sum.metrics[k].max, 1.1);  // never the 3.001 of an unsettled run
+  EXPECT_NEAR(*sum.sensitivity[k][0], 1.0, 1e-12);  // over the five that settled
+  SuccessCriteria c;
+  c.bounds.emplace_back(k, 10.0);
+  EXPECT_FALSE(Succeeded(results[1], c));
+  EXPECT_TRUE(Succeeded(results[0], c));
+  const std::vector<std::string> h = SamplesCsvHeader(s);
+  const auto at = std::find(h.begin(), h.end(), "settling_time_position") - h.begin() - 4;
+  EXPECT_FALSE(SamplesCsvNumbers(s, 1, results[1])[at].has_value());
+  EXPECT_TRUE(SamplesCsvNumbers(s, 0, results[0])[at].has_value());
+}
+
 TEST(StudyReport, CsvRowsFollowTheHeader) {
   const Sampler s = SamplerFor("uncertain:\n  inertia: {relative: 0.1}\n", ShortPaperFlight());
   const std::vector<std::string> h = SamplesCsvHeader(s);

@@ -67,7 +67,8 @@ std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, 
 bool Succeeded(const InstanceResult& r, const SuccessCriteria& c) {
   if (r.diverged()) return false;
   for (const auto& [metric, bound] : c.bounds) {
-    if (!(r.metrics.*MetricTable()[metric].value <= bound)) return false;
+    const auto v = MetricValue(r.metrics, metric);  // a settling time not reached fails its bound
+    if (!v || !(*v <= bound)) return false;
   }
   if (c.position_settled && !r.metrics.position_settled) return false;
   if (c.attitude_settled && !r.metrics.attitude_settled) return false;
@@ -144,16 +145,18 @@ Summary Summarize(const Sampler& sampler, const ResultStore& results) {
     s.sensitivity[kMetricCount][c] = SpearmanCorrelation(draw_column(c, false, nullptr), failure);
   }
   failure = {};
-  std::vector<char> completed(static_cast<size_t>(s.samples));
-  results.ForEach([&](long long i, const InstanceResult& r) { completed[static_cast<size_t>(i)] = !r.diverged(); });
-  // one metric column at a time, over the completed samples
+  // one metric column at a time, over the completed samples that have a value of it (SPEC §6: a
+  // settling time only where that error settled)
+  std::vector<char> has_value(static_cast<size_t>(s.samples));
   for (int m = 0; m < kMetricCount; ++m) {
     std::vector<double> values;
-    results.ForEach([&](long long, const InstanceResult& r) {
-      if (!r.diverged()) values.push_back(r.metrics.*MetricTable()[m].value);
+    results.ForEach([&](long long i, const InstanceResult& r) {
+      const auto v = r.diverged() ? std::nullopt : MetricValue(r.metrics, m);
+      has_value[static_cast<size_t>(i)] = v.has_value();
+      if (v) values.push_back(*v);
     });
     for (size_t c = 0; c < cols.size(); ++c) {
-      s.sensitivity[m][c] = SpearmanCorrelation(draw_column(c, true, &completed), values);
+      s.sensitivity[m][c] = SpearmanCorrelation(draw_column(c, true, &has_value), values);
     }
     s.metrics[m] = Describe(std::move(values));
   }
@@ -290,10 +293,7 @@ std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, lon
   std::vector<std::optional<double>> v{r.diverged() ? r.diverged_at : 0.0};
   const std::vector<double> d = sampler.Draw(static_cast<std::uint64_t>(index));
   v.insert(v.end(), d.begin(), d.end());
-  for (const MetricDef& m : MetricTable()) v.push_back(r.metrics.*m.value);
-  const int pos = MetricIndex("settling_time_position"), att = MetricIndex("settling_time_attitude");
-  if (!r.metrics.position_settled) v[1 + d.size() + pos].reset();
-  if (!r.metrics.attitude_settled) v[1 + d.size() + att].reset();
+  for (int m = 0; m < kMetricCount; ++m) v.push_back(MetricValue(r.metrics, m));
   v.push_back(r.metrics.position_settled ? 1.0 : 0.0);
   v.push_back(r.metrics.attitude_settled ? 1.0 : 0.0);
   return v;
