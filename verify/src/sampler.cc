@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ftq/random.h"
+
 namespace ftq::robustness {
 namespace {
 
@@ -41,8 +43,10 @@ Sampler::Sampler(Scenario nominal, Study study)
 }
 
 void Sampler::Draw(std::uint64_t index, double* deltas) const {
-  const std::vector<double> d = Draw(index);
-  std::copy(d.begin(), d.end(), deltas);
+  // a study has no initial-state model: the parameter draws are all of DrawSample's, without its
+  // allocations (the reduction calls this once per sample and column)
+  Rng rng(model_.seed, index);
+  DrawParameters(model_.parameters, rng, deltas);
 }
 
 std::vector<double> Sampler::Draw(std::uint64_t index) const { return DrawSample(model_, index).deltas; }
