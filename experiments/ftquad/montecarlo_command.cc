@@ -138,8 +138,12 @@ void PrintSummary(const nlohmann::json& report, const robustness::Summary& s, do
     if (n.get<long long>() > 0) std::printf("  diverged by %s: %lld\n", cause.c_str(), n.get<long long>());
   }
   const auto& mp = report["metrics"]["max_position_error"];
-  std::printf("max position error [m]: p50 %.4g  p95 %.4g  max %.4g\n", mp["p50"].get<double>(),
-              mp["p95"].get<double>(), mp["max"].get<double>());
+  if (mp.is_null() || mp["p50"].is_null()) {  // statistics of no completed sample are null
+    std::printf("max position error [m]: no sample reached t_end\n");
+  } else {
+    std::printf("max position error [m]: p50 %.4g  p95 %.4g  max %.4g\n", mp["p50"].get<double>(),
+                mp["p95"].get<double>(), mp["max"].get<double>());
+  }
   for (const char* m : {"failure", "max_position_error", "rms_position_error"}) {
     const auto& top = report["sensitivity"]["top"][m];
     if (top.empty()) continue;
