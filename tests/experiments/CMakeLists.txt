@@ -5,6 +5,9 @@ add_test(NAME cli.simulate
 add_test(NAME cli.bound
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bound_cli_test.sh $<TARGET_FILE:ftquad>
                  ${CMAKE_CURRENT_BINARY_DIR}/bound_cli)
+add_test(NAME cli.montecarlo
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_cli_test.sh $<TARGET_FILE:ftquad>
+                 ${CMAKE_CURRENT_BINARY_DIR}/montecarlo_cli)
 
 # `mpirun -n 2 ftquad verify` writes the bytes of one process (samples sharded, outcomes gathered).
 if(FTQ_WITH_MPI AND TARGET ftq::verify)
