@@ -7,14 +7,12 @@
 #include <fstream>
 #include <string>
 
+#include "../temp_dir.h"
+
 namespace ftq {
 namespace {
 
-std::filesystem::path Fresh(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("ftq_output_files_" + name);
-  std::filesystem::remove_all(dir);
-  return dir;
-}
+std::filesystem::path Fresh(const std::string& name) { return test::ScratchPath("output_files_" + name); }
 
 std::string Hash(const std::string& s) {
   Sha256 h;

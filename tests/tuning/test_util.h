@@ -8,6 +8,7 @@
 
 #include "ftq/scenario_io.h"
 #include "ftq/tuning/tuning_spec.h"
+#include "../temp_dir.h"
 
 namespace ftq::tuning::testing {
 
@@ -18,16 +19,8 @@ inline Scenario ShortScenario(double t_end = 2.0) {
                        "short-scenario");
 }
 
-/// A fresh directory under the test temp dir, named after the running test.
-inline std::filesystem::path FreshDir(const std::string& suffix = "") {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
-                                    (std::string("ftq_tuning_") + info->test_suite_name() + "_" +
-                                     info->name() + suffix);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+/// A fresh directory named after the running test, in this test process's own temp dir.
+inline std::filesystem::path FreshDir(const std::string& suffix = "") { return ftq::test::FreshTestDir(suffix); }
 
 inline TuningSpec Parse(const std::string& text) { return ParseTuning(text, "test.tuning.yaml"); }
 
