@@ -38,7 +38,8 @@ struct TuneOptions {
   /// Set (e.g. by a SIGINT handler) to stop cleanly: the current NLopt stage is force-stopped at
   /// its next objective call and the best so far is returned.
   const std::atomic<bool>* interrupt = nullptr;
-  std::function<void(const TuneProgress&)> on_progress;  ///< after every objective call
+  /// After every objective call; in a DIRECT stage after every batch of simulated points.
+  std::function<void(const TuneProgress&)> on_progress;
   /// Points a DIRECT stage simulates in one SimulateBatch call: NLopt's path is replayed and the
   /// unknown points ahead of it are simulated together (tuner.cc, RunSpeculativeStage). The journal
   /// and every result are the same for any value (1 = one point per call); only the work ahead
