@@ -13,6 +13,7 @@ add_library(ftq_core
   src/statistics.cc
   src/monte_carlo.cc
   src/result_record.cc
+  src/limits.cc
 )
 add_library(ftq::core ALIAS ftq_core)
 target_include_directories(ftq_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

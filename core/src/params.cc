@@ -1,7 +1,9 @@
 #include "ftq/params.h"
 
 #include "ftq/format.h"
+#include "ftq/limits.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -133,10 +135,39 @@ void SimOptions::Validate(const std::string& p) const {
   Require(Finite(t_start), p, "t_start", t_start, {"a finite value"});
   Require(Finite(t_end) && t_end > t_start, p, "t_end", t_end, {"t_end > t_start"});
   Require(Positive(dt), p, "dt", dt, {"dt > 0"});
+  // Bounded before anything is allocated or simulated: dt: 1e-300 or t_end: 1e12 would otherwise
+  // run for ever (and overflow llround in steps()).
+  const double n_steps = (t_end - t_start) / dt;
+  if (!WithinLimit(kMaxSteps, n_steps)) {
+    const bool long_flight = dt >= 1e-6;  // blame the key a user most likely mistyped
+    const std::string path = p + (long_flight ? ".t_end" : ".dt");
+    throw FieldError(path, path + " = " + Num(long_flight ? t_end : dt) + " violates " +
+                               LimitRule(kMaxSteps, "(t_end - t_start)/dt") + "; here it is " + Num(n_steps));
+  }
+  // Time is t_start + k dt: far from the origin a double cannot resolve a step (t_start: 1e17 "diverges"
+  // at once). Require the spacing of doubles at the largest |t| to be below dt / 1e6.
+  auto spacing_at = [](double t) { return std::nextafter(std::fabs(t), INFINITY) - std::fabs(t); };
+  const double t_abs = std::max(std::fabs(t_start), std::fabs(t_end));
+  const double spacing = spacing_at(t_abs);
+  if (!(spacing <= dt * 1e-6)) {
+    const bool start = !(spacing_at(t_start) <= dt * 1e-6);  // blame t_start when it alone fails
+    const std::string path = p + (start ? ".t_start" : ".t_end");
+    throw FieldError(path, path + " = " + Num(start ? t_start : t_end) +
+                               " violates time resolution: doubles near " + Num(t_abs) + " s are " +
+                               Num(spacing) + " s apart, more than dt/1e6 = " + Num(dt * 1e-6) +
+                               " s (move the time origin closer to 0)");
+  }
   Require(WholeMultiple(t_end - t_start, dt), p, "dt", dt,
           {"(t_end - t_start)/dt is a whole number"});
   Require(WholeMultiple(record_interval, dt), p, "record_interval", record_interval,
           {"record_interval is a whole multiple of dt"});
+  const double rows = n_steps / std::round(record_interval / dt) + 1;
+  if (!WithinLimit(kMaxRecordedRows, rows)) {
+    const std::string path = p + ".record_interval";
+    throw FieldError(path, path + " = " + Num(record_interval) + " violates " +
+                               LimitRule(kMaxRecordedRows, "(t_end - t_start)/record_interval + 1") +
+                               "; here it is " + Num(rows));
+  }
   Require(Positive(max_position_error), p, "max_position_error", max_position_error,
           {"max_position_error > 0"});
   Require(divergence_angle_deg > 0.0 && divergence_angle_deg < 90.0, p, "divergence_angle_deg",

@@ -1,17 +1,25 @@
 #include "ftq/yaml_fields.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+
+#include <yaml-cpp/depthguard.h>
+
+#include "ftq/limits.h"
 
 namespace ftq {
 
 std::string YamlSource::Where(const YAML::Node& node, const std::string& path) const {
   // An overridden key, or anything below it, came from the command line.
-  for (const std::string& o : overridden) {
+  for (const auto& [o, flag] : overridden) {
     // the override itself, anything below it, or a section it created
     if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0 ||
         o.rfind(path + ".", 0) == 0) {
-      return override_flag + " " + o;
+      return flag;
     }
   }
   if (node && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
@@ -23,31 +31,131 @@ void YamlSource::Fail(const YAML::Node& node, const std::string& path,
   throw ConfigError(Where(node, path), path, message);
 }
 
+namespace {
+
+/// 1-based line of byte `offset` in text.
+long long LineOf(const std::string& text, size_t offset) {
+  return 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
+}
+
+/// Offset of the first byte that does not belong to a well-formed UTF-8 sequence (RFC 3629: no
+/// overlong forms, no surrogates, nothing above U+10FFFF), or npos.
+size_t InvalidUtf8(std::string_view s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int n = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // bounds of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return i;
+    }
+    for (int k = 1; k <= n; ++k) {
+      if (i + k >= s.size()) return i;
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF)) return i;
+    }
+    i += n + 1;
+  }
+  return std::string_view::npos;
+}
+
+/// Rejects a repeated key in any mapping of the tree, at the line of the repetition.
+void CheckUniqueKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i) {
+      CheckUniqueKeys(node[i], path + "[" + std::to_string(i) + "]", file);
+    }
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> seen;  // key -> 1-based line of its first occurrence
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : Describe(kv.first);
+    const std::string full = JoinKey(path, key);
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, fresh] = seen.emplace(key, line);
+    if (!fresh) {
+      throw ConfigError(file + ":" + std::to_string(line), full,
+                        "duplicate key '" + full + "' (first given at line " +
+                            std::to_string(it->second) + "); each key may appear once");
+    }
+    CheckUniqueKeys(kv.second, full, file);
+  }
+}
+
+}  // namespace
+
+void RequireUtf8(const std::string& text, const std::string& where, const std::string& key) {
+  const size_t bad = InvalidUtf8(text);
+  if (bad == std::string_view::npos) return;
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
+  throw ConfigError(where, key, "byte " + std::string(hex) + " is not UTF-8; text must be valid UTF-8");
+}
+
 YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
+  const size_t bad = InvalidUtf8(text);
+  if (bad != std::string_view::npos) {
+    RequireUtf8(text, file + ":" + std::to_string(LineOf(text, bad)), "");
+  }
+  std::vector<YAML::Node> docs;
   try {
-    YAML::Node root = YAML::Load(text);
-    if (!root || root.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    return root;
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
+                      "nesting deeper than " + std::to_string(e.depth() - 1) +
+                          " levels of lists and mappings: not a configuration file");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
                       "YAML syntax error: " + e.msg);
   }
+  if (docs.size() > 1) {
+    // the line of the "---" that starts the second document: the last marker before its content
+    const long long content = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : LineOf(text, text.size());
+    long long line = 1, at_line = 1;
+    for (size_t i = 0; i < text.size() && at_line <= content; i = text.find('\n', i) + 1, ++at_line) {
+      if (text.compare(i, 3, "---") == 0) line = at_line;
+      if (text.find('\n', i) == std::string::npos) break;
+    }
+    throw ConfigError(file + ":" + std::to_string(line), "",
+                      "a second YAML document ('---'): a configuration file holds one document");
+  }
+  if (docs.empty() || !docs[0] || docs[0].IsNull()) return YAML::Node(YAML::NodeType::Map);
+  CheckUniqueKeys(docs[0], "", file);
+  return docs[0];
 }
 
 YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlText(ReadTextFile(path), path); }
 
-void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source) {
+void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source,
+                   const std::string& flag) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw ConfigError("--set " + assignment, "", "expected key.path=value");
+    throw ConfigError(flag.empty() ? source.override_flag + " " + assignment : flag, "",
+                      "expected key.path=value");
   }
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  const std::string where = flag.empty() ? source.override_flag + " " + path : flag;
+  RequireUtf8(assignment, where, path);
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw ConfigError("--set " + path, path, "value '" + text + "' is not valid YAML: " + e.msg);
+    throw ConfigError(where, path, "value '" + text + "' is not valid YAML: " + e.msg);
   }
   if (!value || value.IsNull()) value = YAML::Node(text);
   // Walk the dotted path, creating mappings as needed. yaml-cpp nodes are handles: assigning a
@@ -55,7 +163,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& 
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string p; std::getline(ss, p, '.');) {
-    if (p.empty()) throw ConfigError("--set " + path, path, "empty key in '" + path + "'");
+    if (p.empty()) throw ConfigError(where, path, "empty key in '" + path + "'");
     parts.push_back(p);
   }
   YAML::Node node;
@@ -68,14 +176,14 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& 
       node[parts[i]] = YAML::Node(YAML::NodeType::Map);
       child = node[parts[i]];
     } else if (!child.IsMap()) {
-      throw ConfigError("--set " + path, so_far, so_far + " is not a section");
+      throw ConfigError(where, so_far, so_far + " is not a section");
     }
     YAML::Node next;
     next.reset(child);
     node.reset(next);
   }
   node[parts.back()] = value;
-  source.overridden.insert(path);
+  source.overridden[path] = where;
 }
 
 std::string Describe(const YAML::Node& n) {
@@ -197,11 +305,33 @@ YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) {
   return node;
 }
 
+std::string WhereInFile(const std::string& file, const std::string& dotted) {
+  try {
+    const YAML::Node node = NodeAt(LoadYamlFile(file), dotted);
+    if (node.IsDefined() && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
+  } catch (const std::exception&) {  // the file was read once already; anything now is no line
+  }
+  return file;
+}
+
 std::string ReadTextFile(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw ConfigError(path, "", "cannot open file (no such file)");
+  if (std::filesystem::is_directory(status)) throw ConfigError(path, "", "is a directory, not a file");
+  if (!std::filesystem::is_regular_file(status)) {
+    throw ConfigError(path, "", "is not a regular file (a device, FIFO or socket cannot be read as a file)");
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && !WithinLimit(kMaxInputBytes, static_cast<double>(size))) {
+    throw ConfigError(path, "", "file size = " + std::to_string(size) + " bytes violates " +
+                                    LimitRule(kMaxInputBytes, "size"));
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "", "cannot open file");
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(path, "", "read error");
   return ss.str();
 }
 

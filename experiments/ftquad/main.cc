@@ -21,8 +21,20 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : ftq::cli::kExitBadInput;
+    // "ftquad simulat": CLI11 would only say that a subcommand is required
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+      std::cerr << "ftquad: unknown command '" << argv[1] << "' (commands: " << names
+                << "); ftquad --help lists them\n";
+      return ftq::cli::kExitBadInput;
+    }
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // "ftquad verify: --threads: threads = -1 violates ...", like every other bad input
+    std::string cmd = "ftquad";
+    for (const CLI::App* sub : app.get_subcommands()) cmd += " " + sub->get_name();
+    std::cerr << cmd << ": " << e.what() << "\nRun with --help for more information.\n";
+    return ftq::cli::kExitBadInput;
   }
   if (!run) return ftq::cli::kExitBadInput;
   ftq::cli::SetCommandLine(argc, argv);

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <ctime>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -15,6 +16,7 @@
 #include "ftq/verify/montecarlo.h"
 #include "ftq/verify/study.h"
 #include "ftq/result_record.h"
+#include "ftq/limits.h"
 #include "ftq/scenario_io.h"
 #include "ftq/yaml_fields.h"
 #include "mpi_shard.h"
@@ -30,7 +32,7 @@ struct MontecarloArgs {
   std::string scenario;
   std::string study;
   std::optional<long long> samples;
-  std::optional<unsigned long long> seed;
+  std::optional<long long> seed;
   std::string out;
   std::vector<std::string> overrides;
   int threads = 0;
@@ -172,10 +174,10 @@ int RunMontecarlo(const MontecarloArgs& a) {
     Scenario scenario = LoadScenario(a.scenario, a.overrides);
     robustness::Study study = robustness::LoadStudy(a.study, scenario);
     if (a.samples) study.samples = *a.samples;
-    if (a.seed) study.seed = *a.seed;
-    if (study.samples < 1) throw ConfigError("--samples", "samples", "--samples must be >= 1");
+    if (a.seed) study.seed = static_cast<std::uint64_t>(*a.seed);
+    RequireStudySize(static_cast<double>(study.samples), static_cast<double>(scenario.simulation.steps()));
     sampler.emplace(std::move(scenario), std::move(study));
-  } catch (const ConfigError& e) {
+  } catch (const std::invalid_argument& e) {  // ConfigError, FieldError: bad input
     if (world->root()) std::cerr << "ftquad montecarlo: " << e.what() << '\n';
     return kExitBadInput;
   }
@@ -300,14 +302,17 @@ void AddMontecarloCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--scenario", args->scenario, "Scenario file (YAML); default: built-in paper scenario");
   cmd->add_option("--study", args->study, "Study file (YAML): uncertain parameters, disturbances")
       ->required();
-  cmd->add_option("--samples", args->samples, "Number of samples (default: the study's samples)");
-  cmd->add_option("--seed", args->seed, "Seed; sample i is a pure function of (seed, i) (default: the study's)");
+  cmd->add_option("--samples", args->samples, "Number of samples (default: the study's samples)")
+      ->check(WholeNumberIn(1, static_cast<long long>(LimitValue(kMaxSamples)), "samples"));
+  cmd->add_option("--seed", args->seed, "Seed; sample i is a pure function of (seed, i) (default: the study's)")
+      ->check(WholeNumberIn(0, std::numeric_limits<long long>::max(), "seed"));
   cmd->add_option("--out", args->out, "Output directory")->required();
   cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
   cmd->add_option("--threads", args->threads, "TBB threads per process (default: all cores / ranks per node)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(WholeNumberIn(0, kMaxThreads, "threads"));
   cmd->add_option("--replay", args->replay,
-                  "Replay sample I alone and write its summary.json and trajectory.csv");
+                  "Replay sample I alone and write its summary.json and trajectory.csv")
+      ->check(WholeNumberIn(0, std::numeric_limits<long long>::max(), "replay"));
   cmd->add_flag("--no-plots", args->no_plots, "Skip the PNG figures");
   AddForceFlag(cmd, args->force);
   cmd->add_flag("--resume", args->resume,

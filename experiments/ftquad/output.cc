@@ -12,6 +12,7 @@
 #include <fstream>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 
 extern char** environ;
@@ -42,6 +43,26 @@ std::unique_ptr<OutputDir> OpenOutputDir(const std::string& dir, bool force,
 void AddForceFlag(CLI::App* cmd, bool& force) {
   cmd->add_flag("--force", force,
                 "Reuse an --out that holds an earlier run's files: they are removed first");
+}
+
+CLI::Validator WholeNumberIn(long long lo, long long hi, const std::string& key) {
+  const std::string rule = hi == std::numeric_limits<long long>::max()
+                               ? key + " >= " + std::to_string(lo)
+                               : std::to_string(lo) + " <= " + key + " <= " + std::to_string(hi);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        long long v = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, v);
+        if (r.ec == std::errc::result_out_of_range) {
+          return key + " = " + text + ": beyond the range of a whole number (" +
+                 std::to_string(std::numeric_limits<long long>::max()) + ")";
+        }
+        if (r.ec != std::errc() || r.ptr != end) return key + " = '" + text + "': expected a whole number";
+        if (v < lo || v > hi) return key + " = " + text + " violates " + rule;
+        return "";
+      },
+      "", "WholeNumberIn");
 }
 
 std::string FormatDouble(double x) { return FormatRoundTrip(x); }

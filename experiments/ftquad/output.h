@@ -35,6 +35,13 @@ std::unique_ptr<OutputDir> OpenOutputDir(const std::string& dir, bool force,
 /// Adds --force ("replace the files of an earlier run in --out") to a command.
 void AddForceFlag(CLI::App* cmd, bool& force);
 
+/// A CLI11 check for an integer flag: the text must be a whole number in [lo, hi] (no wrap of -1 to
+/// 2^64 - 1, no 300-digit range in the message). CLI11 prefixes the flag:
+/// "--threads: threads = -1 violates 0 <= threads <= 1024".
+CLI::Validator WholeNumberIn(long long lo, long long hi, const std::string& key);
+/// The largest thread count a flag accepts.
+inline constexpr long long kMaxThreads = 1024;
+
 /// Shortest representation that reads back to the same double ("0.1", "1e-12").
 std::string FormatDouble(double x);
 

@@ -183,6 +183,7 @@ int RunTune(const TuneArgs& a) {
   try {
     base = LoadScenario(a.scenario, a.overrides);
     spec = tuning::LoadTuning(a.tuning, a.tuning_overrides);
+    tuning::CheckTuningAgainstScenario(base, spec);
   } catch (const ConfigError& e) {
     std::cerr << "ftquad tune: " << e.what() << '\n';
     return kExitBadInput;
@@ -281,7 +282,7 @@ void AddTuneCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--tuning-set", args->tuning_overrides,
                   "Override a tuning-file key: key.path=value (repeatable)");
   cmd->add_option("--threads", args->threads, "Simulation threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(WholeNumberIn(0, kMaxThreads, "threads"));
   AddForceFlag(cmd, args->force);
   cmd->callback([args, &run] { run = [args] { return RunTune(*args); }; });
 }

@@ -10,11 +10,13 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
 #include "commands.h"
 #include "ftq/result_record.h"
+#include "ftq/limits.h"
 #include "ftq/scenario_io.h"
 #include "ftq/verify/falsify.h"
 #include "ftq/verify/lyapunov.h"
@@ -49,23 +51,24 @@ struct VerifyArgs {
   bool resume = false;
 };
 
-/// Command-line flags on top of the options file, as --option assignments (one rule set).
-std::vector<std::string> FlagOverrides(const VerifyArgs& a) {
-  std::vector<std::string> o = a.options;
-  auto add = [&](const char* key, const auto& v) {
-    if (v) o.push_back(std::string(key) + "=" + nlohmann::json(*v).dump());
+/// Command-line flags on top of the options file: applied as the keys they set, so one rule set
+/// judges them, and a message names the flag the user typed.
+std::vector<FlagValue> FlagOverrides(const VerifyArgs& a) {
+  std::vector<FlagValue> o;
+  auto add = [&](const char* flag, const char* key, const auto& v) {
+    if (v) o.push_back({flag, std::string(key) + "=" + nlohmann::json(*v).dump()});
   };
-  add("samples", a.samples);
-  add("seed", a.seed);
-  add("sampling.shells", a.shells);
-  add("falsification.starts", a.falsify);
-  add("lyapunov.runs", a.lyapunov_runs);
-  add("threads", a.threads);
-  add("settling.position", a.position_tol);
-  add("settling.attitude", a.attitude_tol);
-  add("statistics.confidence", a.confidence);
-  if (a.mode) o.push_back("sampling.mode=" + *a.mode);
-  if (a.bound) o.push_back("bound=" + *a.bound);
+  add("--samples", "samples", a.samples);
+  add("--seed", "seed", a.seed);
+  add("--shells", "sampling.shells", a.shells);
+  add("--falsify", "falsification.starts", a.falsify);
+  add("--lyapunov-runs", "lyapunov.runs", a.lyapunov_runs);
+  add("--threads", "threads", a.threads);
+  add("--position-tol", "settling.position", a.position_tol);
+  add("--attitude-tol", "settling.attitude", a.attitude_tol);
+  add("--confidence", "statistics.confidence", a.confidence);
+  if (a.mode) o.push_back({"--mode", "sampling.mode=" + *a.mode});
+  if (a.bound) o.push_back({"--bound", "bound=" + *a.bound});
   return o;
 }
 
@@ -224,7 +227,8 @@ int RunVerify(const VerifyArgs& a) {
     const Scenario s = a.scenario.empty()
                            ? ParseScenario(kBuiltinRegulation, "(built-in regulation scenario)", a.overrides)
                            : LoadScenario(a.scenario, a.overrides);
-    const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, FlagOverrides(a));
+    const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, a.options, FlagOverrides(a));
+    RequireStudySize(static_cast<double>(o.samples), static_cast<double>(s.simulation.steps()));
     p = VerifyProblem::Make(s, o);
     p.replay_prefix = "ftquad verify";
     p.simulate_prefix = "ftquad simulate";
@@ -241,15 +245,20 @@ int RunVerify(const VerifyArgs& a) {
       p.replay_prefix += " --set " + ShellWord(set);
       p.simulate_prefix += " --set " + ShellWord(set);
     }
-    for (const std::string& opt : FlagOverrides(a)) {
+    std::vector<std::string> assignments = a.options;
+    for (const FlagValue& f : FlagOverrides(a)) assignments.push_back(f.assignment);
+    for (const std::string& opt : assignments) {
       // the thread count changes no sample: equivalent runs print the same replay
       if (opt.rfind("threads=", 0) != 0) p.replay_prefix += " --option " + ShellWord(opt);
     }
   } catch (const ConfigError& e) {
     if (root) std::cerr << "ftquad verify: " << e.what() << '\n';
     return kExitBadInput;
-  } catch (const std::invalid_argument& e) {  // FieldError of a rule across scenario and options
-    if (root) std::cerr << "ftquad verify: " << e.what() << '\n';
+  } catch (const FieldError& e) {  // a rule across scenario and options: point into the options file
+    if (root) {
+      const std::string where = a.config.empty() ? "(default verify options)" : WhereInFile(a.config, e.path());
+      std::cerr << "ftquad verify: " << where << ": " << e.what() << '\n';
+    }
     return kExitBadInput;
   }
   try {
@@ -379,21 +388,31 @@ void AddVerifyCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--scenario", a->scenario, "Scenario file (YAML); default: regulation to the origin, 20 s");
   cmd->add_option("--config", a->config, "Verify options file (YAML, docs/verify-reference.md)");
   cmd->add_option("--out", a->out, "Output directory")->required();
-  cmd->add_option("--samples", a->samples, "Monte-Carlo samples N (default 1000)");
-  cmd->add_option("--seed", a->seed, "Seed; sample i is a function of (seed, i) (default 1)");
-  cmd->add_option("--shells", a->shells, "Shell mode: K initial-error sizes on a log grid (0 = box)");
+  // Integer flags are checked here for being whole numbers; their ranges are the options' rules
+  // (VerifyOptions::Validate), which name the flag.
+  const long long kAny = std::numeric_limits<long long>::max(), kInt = std::numeric_limits<int>::max();
+  cmd->add_option("--samples", a->samples, "Monte-Carlo samples N (default 1000)")
+      ->check(WholeNumberIn(-kAny, kAny, "samples"));
+  cmd->add_option("--seed", a->seed, "Seed; sample i is a function of (seed, i) (default 1)")
+      ->check(WholeNumberIn(-kAny, kAny, "seed"));
+  cmd->add_option("--shells", a->shells, "Shell mode: K initial-error sizes on a log grid (0 = box)")
+      ->check(WholeNumberIn(-kInt, kInt, "shells"));
   cmd->add_option("--mode", a->mode, "Sampling: uniform or sobol");
   cmd->add_option("--bound", a->bound,
                   "Bound of the summary and the falsifier: printed (default), corrected or tight");
   cmd->add_option("--position-tol", a->position_tol, "Settling tolerance on |xi1| [m] (default 0.05)");
   cmd->add_option("--attitude-tol", a->attitude_tol, "Settling tolerance on |Z1| [rad] (default 0.02)");
   cmd->add_option("--confidence", a->confidence, "Confidence of the Clopper-Pearson bound (default 0.95)");
-  cmd->add_option("--falsify", a->falsify, "Falsification starts (0 = off, default 4)");
-  cmd->add_option("--lyapunov-runs", a->lyapunov_runs, "Runs for the Lyapunov check (0 = off, default 4)");
-  cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)");
+  cmd->add_option("--falsify", a->falsify, "Falsification starts (0 = off, default 4)")
+      ->check(WholeNumberIn(-kInt, kInt, "falsification.starts"));
+  cmd->add_option("--lyapunov-runs", a->lyapunov_runs, "Runs for the Lyapunov check (0 = off, default 4)")
+      ->check(WholeNumberIn(-kInt, kInt, "lyapunov.runs"));
+  cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)")
+      ->check(WholeNumberIn(0, kMaxThreads, "threads"));
   cmd->add_option("--set", a->overrides, "Override a scenario key: key.path=value (repeatable)");
   cmd->add_option("--option", a->options, "Override a verify option: key.path=value (repeatable)");
-  cmd->add_option("--replay", a->replay, "Simulate sample I alone, with its trajectory recorded");
+  cmd->add_option("--replay", a->replay, "Simulate sample I alone, with its trajectory recorded")
+      ->check(WholeNumberIn(0, kAny, "replay"));
   cmd->add_flag("--no-plots", a->no_plots, "Skip the figures");
   AddForceFlag(cmd, a->force);
   cmd->add_flag("--resume", a->resume,

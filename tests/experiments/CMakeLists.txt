@@ -25,3 +25,9 @@ add_test(NAME cli.outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_cli_test.sh $<TARGET_FILE:ftquad>
                  ${CMAKE_CURRENT_BINARY_DIR}/outputs_cli)
 set_tests_properties(cli.outputs PROPERTIES TIMEOUT 300)
+
+# Bad input of every class: exit 2 within seconds, file:line or the flag, key, value, reason.
+add_test(NAME cli.bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cli_test.sh $<TARGET_FILE:ftquad>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bad_input_cli)
+set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 600)

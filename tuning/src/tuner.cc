@@ -148,18 +148,7 @@ class Run {
   static Journal Open(const Scenario& base, const TuningSpec& spec, const TuneOptions& options,
                       const std::vector<std::string>& names) {
     std::filesystem::create_directories(options.out_dir);
-    // The refinement's sampling must fit the scenario's step; say so before anything runs.
-    if (spec.refine.enabled) {
-      SimOptions sim = base.simulation;
-      sim.record_interval = spec.refine.sample_interval_s;
-      try {
-        sim.Validate("simulation");
-      } catch (const FieldError& e) {
-        throw ConfigError(spec.file, "refine.sample_interval_s",
-                          "refine.sample_interval_s = " + RoundTrip(spec.refine.sample_interval_s) +
-                              " does not fit the scenario's simulation settings: " + e.what());
-      }
-    }
+    CheckTuningAgainstScenario(base, spec);
     CheckSetup(options.out_dir, SetupFingerprint(base, spec), options.resume);
     return Journal(options.out_dir, names, options.resume);
   }
@@ -540,6 +529,23 @@ class Run {
 };
 
 }  // namespace
+
+void CheckTuningAgainstScenario(const Scenario& base, const TuningSpec& spec) {
+  // The refinement's sampling must fit the scenario's step; say so before anything runs.
+  if (!spec.refine.enabled) return;
+  SimOptions sim = base.simulation;
+  sim.record_interval = spec.refine.sample_interval_s;
+  try {
+    sim.Validate("simulation");
+  } catch (const FieldError& e) {
+    const std::string key = "refine.sample_interval_s";
+    throw ConfigError(spec.file.empty() ? key : WhereInFile(spec.file, key), key,
+                      key + " = " + RoundTrip(spec.refine.sample_interval_s) +
+                          " violates sample_interval_s is a whole multiple of the scenario's "
+                          "simulation.dt = " + RoundTrip(base.simulation.dt) +
+                          " and at most its duration");
+  }
+}
 
 TuneResult Tune(const Scenario& base, const TuningSpec& spec, const TuneOptions& options) {
   Run run(base, spec, options);

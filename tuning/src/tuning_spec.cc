@@ -1,5 +1,8 @@
 #include "ftq/tuning/tuning_spec.h"
 
+#include "ftq/format.h"
+#include "ftq/limits.h"
+
 #include <nlopt.h>
 
 #include <algorithm>
@@ -309,6 +312,14 @@ void ReadScenarioSet(const YAML::Node& root, const YamlSource& src, ScenarioSetS
              "scenario_set: empty scenario set (trajectories x initial.count x plant.count = " +
                  std::to_string(set.trajectories ? set.trajectories->size() : 1) + " x " +
                  std::to_string(set.initial.count) + " x " + std::to_string(set.plant.count) + " = 0)");
+  }
+  // bounded before BuildScenarioSet allocates a scenario per instance
+  const double instances = static_cast<double>(set.trajectories ? set.trajectories->size() : 1) *
+                           set.initial.count * set.plant.count;
+  if (!WithinLimit(kMaxPlants, instances)) {
+    src.Fail(*node, "scenario_set",
+             "scenario_set: trajectories x initial.count x plant.count = " + FormatNumber(instances) +
+                 " violates " + LimitRule(kMaxPlants, "instances"));
   }
 }
 

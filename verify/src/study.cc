@@ -1,5 +1,7 @@
 #include "ftq/verify/study.h"
 
+#include "ftq/limits.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -134,6 +136,9 @@ Study ParseStudy(const std::string& text, const std::string& file, const Scenari
   if (const auto n = ChildOf(root, "samples", "samples", src)) {
     st.samples = ReadInteger(*n, "samples", src);
     if (st.samples < 1) src.Fail(*n, "samples", "samples = " + Describe(*n) + ": expected >= 1");
+    if (!WithinLimit(kMaxSamples, static_cast<double>(st.samples))) {
+      src.Fail(*n, "samples", "samples = " + Describe(*n) + " violates " + LimitRule(kMaxSamples, "samples"));
+    }
   }
   if (const auto n = ChildOf(root, "seed", "seed", src)) {
     const long long seed = ReadInteger(*n, "seed", src);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ftq/json_fields.h"
+#include "ftq/limits.h"
 #include "ftq/yaml_fields.h"
 #include "text.h"
 
@@ -26,6 +27,8 @@ void Require(bool ok, const std::string& path, double value, const std::string& 
 
 void VerifyOptions::Validate() const {
   Require(samples >= 1, "samples", std::to_string(samples), "samples >= 1");
+  Require(WithinLimit(kMaxSamples, static_cast<double>(samples)), "samples", std::to_string(samples),
+          LimitRule(kMaxSamples, "samples"));
   Require(seed >= 0, "seed", std::to_string(seed), "seed >= 0");
   Require(eta > 0.0 && eta < 1.0, "eta", eta, "0 < eta < 1");
   Require(chunk >= 1, "chunk", std::to_string(chunk), "chunk >= 1");
@@ -39,8 +42,9 @@ void VerifyOptions::Validate() const {
           settling.min_dwell, "settling.min_dwell >= 0");
   Require(statistics.confidence > 0.0 && statistics.confidence < 1.0, "statistics.confidence",
           statistics.confidence, "0 < confidence < 1");
-  Require(statistics.epsilon > 0.0 && statistics.epsilon < 1.0, "statistics.epsilon",
-          statistics.epsilon, "0 < epsilon < 1");
+  // below 1e-15 the zero-violation sample count ln(1-c)/ln(1-epsilon) leaves every integer type
+  Require(statistics.epsilon >= 1e-15 && statistics.epsilon < 1.0, "statistics.epsilon",
+          statistics.epsilon, "1e-15 <= epsilon < 1");
   Require(falsification.starts >= 0, "falsification.starts", std::to_string(falsification.starts),
           "starts >= 0 (0 = off)");
   Require(falsification.evaluations >= 1, "falsification.evaluations",
@@ -66,11 +70,13 @@ void VerifyOptions::Validate() const {
 namespace {
 
 VerifyOptions ParseVerifyOptionsOrThrow(const std::string& text, const std::string& file,
-                                        const std::vector<std::string>& overrides) {
+                                        const std::vector<std::string>& overrides,
+                                        const std::vector<FlagValue>& flags) {
   YamlSource src{file, {}, "--option"};
   YAML::Node root = LoadYamlText(text, file);
   RequireMap(root, "", src);
   for (const auto& o : overrides) ApplyOverride(root, o, src);
+  for (const auto& f : flags) ApplyOverride(root, f.assignment, src, f.flag);
   VerifyOptions opts;
   YamlReader reader(root, "", src);
   VisitVerifyOptions(reader, opts);
@@ -86,13 +92,15 @@ VerifyOptions ParseVerifyOptionsOrThrow(const std::string& text, const std::stri
 }  // namespace
 
 VerifyOptions ParseVerifyOptions(const std::string& text, const std::string& file,
-                                 const std::vector<std::string>& overrides) {
-  return ParseVerifyOptionsOrThrow(text, file, overrides);
+                                 const std::vector<std::string>& overrides,
+                                 const std::vector<FlagValue>& flags) {
+  return ParseVerifyOptionsOrThrow(text, file, overrides, flags);
 }
 
-VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::string>& overrides) {
-  if (path.empty()) return ParseVerifyOptions("", "(default verify options)", overrides);
-  return ParseVerifyOptions(ReadTextFile(path), path, overrides);
+VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::string>& overrides,
+                                const std::vector<FlagValue>& flags) {
+  if (path.empty()) return ParseVerifyOptions("", "(default verify options)", overrides, flags);
+  return ParseVerifyOptions(ReadTextFile(path), path, overrides, flags);
 }
 
 nlohmann::json VerifyOptionsToJson(const VerifyOptions& o) {

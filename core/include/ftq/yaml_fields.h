@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -15,36 +16,54 @@
 
 namespace ftq {
 
-/// A rejected configuration file. what() is the complete message; the parts are kept for tests.
-class ConfigError : public std::runtime_error {
+/// A rejected configuration file or command-line value. It is a FieldError (a std::invalid_argument):
+/// every bad input of ftquad — a file with its line, a flag, a Validate() rule — is one of the two,
+/// and `catch (const std::invalid_argument&)` catches them all (exit code 2). what() is the complete
+/// message "FILE:LINE: key = value violates rule"; the parts are kept for tests.
+class ConfigError : public FieldError {
  public:
   ConfigError(const std::string& where, const std::string& key, const std::string& message)
-      : std::runtime_error(where + ": " + message), where_(where), key_(key) {}
-  const std::string& where() const { return where_; }  ///< "file:line" or "--set key=value"
-  const std::string& key() const { return key_; }      ///< dotted key path
+      : FieldError(key, where + ": " + message), where_(where) {}
+  const std::string& where() const { return where_; }  ///< "file:line", "--set key" or "--flag"
+  const std::string& key() const { return path(); }    ///< dotted key path
 
  private:
-  std::string where_, key_;
+  std::string where_;
 };
 
 /// The document being read: its name, and the keys that came from --set overrides.
 struct YamlSource {
   std::string file;
-  std::set<std::string> overridden;  ///< dotted paths set on the command line
-  std::string override_flag = "--set";  ///< how messages name a command-line override
+  /// dotted paths set on the command line -> how messages name them ("--set gains.mu", "--samples")
+  std::map<std::string, std::string> overridden;
+  std::string override_flag = "--set";  ///< the flag of "key=value" overrides (--set, --option, ...)
   /// "file:line" of a node, or "--set path" when the value came from the command line.
   std::string Where(const YAML::Node& node, const std::string& path) const;
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& path,
                          const std::string& message) const;
 };
 
-/// Parses a YAML document; a syntax error becomes a ConfigError with the line.
+/// Parses a YAML document; a syntax error becomes a ConfigError with the line. Also rejected with
+/// the line: bytes that are not UTF-8, a duplicate key (YAML says keys are unique; yaml-cpp would
+/// keep the first silently), a second document after "---", nesting deeper than yaml-cpp's limit.
 YAML::Node LoadYamlText(const std::string& text, const std::string& file);
 YAML::Node LoadYamlFile(const std::string& path);
+/// Throws ConfigError(where, key) unless text is valid UTF-8 (for strings from the command line).
+void RequireUtf8(const std::string& text, const std::string& where, const std::string& key);
 
 /// Applies "a.b.c=value" to the tree (value parsed as YAML, so lists work: "gains.rho11=[1,2,3]").
-/// Records the path in source.overridden.
-void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source);
+/// Records the path in source.overridden; messages about it name `flag` when given (a dedicated
+/// flag such as "--samples" that the command turned into this assignment), else
+/// "override_flag a.b.c".
+void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source,
+                   const std::string& flag = "");
+
+/// A command-line flag that sets a file key: `ftquad verify --samples 0` is {"--samples",
+/// "samples=0"}, so that a message about it blames --samples, the flag the user typed.
+struct FlagValue {
+  std::string flag;
+  std::string assignment;
+};
 
 /// Text of a scalar node, or a short description of a non-scalar one, for messages.
 std::string Describe(const YAML::Node& node);
@@ -80,7 +99,12 @@ std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
 /// node: for pointing a Validate() error (FieldError::path) at its line.
 YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted);
 
-/// Whole file as text; throws ConfigError "path: cannot open file".
+/// "file:line" of a dotted key in a configuration file, or "file" when the file cannot be read or
+/// lacks the key: for a rule checked after loading (one that involves two files).
+std::string WhereInFile(const std::string& file, const std::string& dotted);
+
+/// Whole file as text; throws ConfigError "path: ..." unless it is a regular file (not a directory,
+/// a FIFO or a device) of at most kMaxInputBytes (ftq/limits.h) that can be read.
 std::string ReadTextFile(const std::string& path);
 
 /// Fails on the first key of `map` that is not in `known` (with the list of known keys).

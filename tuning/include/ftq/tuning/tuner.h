@@ -91,4 +91,8 @@ struct TuneResult {
 /// and std::runtime_error for journal I/O; never for numerical outcomes.
 TuneResult Tune(const Scenario& base, const TuningSpec& spec, const TuneOptions& options);
 
+/// The rules that involve both files (refine.sample_interval_s against the scenario's dt); Tune()
+/// checks them too, a command calls this before it opens its output directory. Throws ConfigError.
+void CheckTuningAgainstScenario(const Scenario& base, const TuningSpec& spec);
+
 }  // namespace ftq::tuning

@@ -12,6 +12,7 @@
 
 #include "ftq/fixed_time_bound.h"
 #include "ftq/verify/sampling.h"
+#include "ftq/yaml_fields.h"
 
 namespace ftq::verify {
 
@@ -119,11 +120,14 @@ template <class V, class O> void VisitVerifyOptions(V& v, O& o) {
 }
 
 /// Reads options from YAML text (keys absent keep their defaults), then applies "key.path=value"
-/// overrides and validates. Errors are ConfigError "file:line: key = value: reason".
+/// overrides (--option) and the values of dedicated flags (--samples ...: a message names the
+/// flag), and validates. Errors are ConfigError "file:line: key = value violates rule".
 VerifyOptions ParseVerifyOptions(const std::string& text, const std::string& file,
-                                 const std::vector<std::string>& overrides = {});
+                                 const std::vector<std::string>& overrides = {},
+                                 const std::vector<FlagValue>& flags = {});
 /// Reads a file, or the defaults (with overrides) when `path` is empty.
-VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::string>& overrides = {});
+VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::string>& overrides = {},
+                                const std::vector<FlagValue>& flags = {});
 nlohmann::json VerifyOptionsToJson(const VerifyOptions& o);
 
 }  // namespace ftq::verify
