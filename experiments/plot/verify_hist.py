@@ -38,14 +38,23 @@ def main(out_dir, fig_dir=None):
             ax.text(0.5, 0.5, "no sample settled", transform=ax.transAxes, ha="center")
         ax.plot([], [], " ", label=f"not settled in {horizon:g} s: {not_settled}")
         ax.plot([], [], " ", label=f"diverged: {diverged}")
-        if t_max is None:  # the controller has no bound (pid, se3, mu = nu = 1)
+        bound = report["bounds"].get(sub) if isinstance(report.get("bounds"), dict) else None
+        if t_max is None or not bound:  # the controller has no bound (pid, se3, mu = nu = 1)
             ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g}); no T_max")
-        elif t_max <= horizon:
-            ax.axvline(t_max, color="red", ls="--", lw=1.5, label=f"T_max = {t_max:.4g} s")
-            ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g})")
         else:
-            ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g}); "
-                         f"T_max = {t_max:.4g} s, off scale")
+            # the three bounds of SPEC 5a: drawn when within the horizon, else named in the title
+            off = []
+            for key, style, name in (("T_max", dict(color="red", ls="--"), "T_max"),
+                                     ("T_max_corrected", dict(color="purple", ls="-."), "T_max corr."),
+                                     ("T_star", dict(color="green", ls="-"), "T*")):
+                if bound.get(key) is None:
+                    continue
+                if bound[key] <= horizon:
+                    ax.axvline(bound[key], lw=1.5, label=f"{name} = {bound[key]:.4g} s", **style)
+                else:
+                    off.append(f"{name} {bound[key]:.4g} s")
+            ax.set_title(f"{sub} settling time (tolerance {report['tolerances'][sub]:g})" +
+                         (f"; off scale: {', '.join(off)}" if off else ""), fontsize=9)
         ax.set_xlim(0, horizon)
         ax.set_xlabel("settling time t_s [s]")
         ax.set_ylabel("samples")

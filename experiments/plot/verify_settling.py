@@ -3,8 +3,9 @@
 DIR/settling_vs_initial_error.png.
 
 One panel per subsystem (position xi1, attitude Z1). x: the initial position error |xi1(0)| on a log
-axis; y: the settling time on a log axis, so that T_max of Lemma 4 (often thousands of seconds) and
-the measured times (seconds) fit in one picture. Samples that did not settle within the horizon are
+axis; y: the settling time on a log axis, so that the three bounds of SPEC 5a (Lemma 4's T_max as
+printed, the corrected T_max and the least upper bound T*; often thousands of seconds) and the
+measured times (seconds) fit in one picture. Samples that did not settle within the horizon are
 drawn at the horizon (triangles), diverged samples at their divergence time (crosses), t_s = 0 at
 the resolution dt. In shell mode the per-shell maximum of the settled times is joined by a line: the
 fixed-time claim says that this line stays below T_max however large the initial error.
@@ -36,7 +37,7 @@ def main(out_dir, fig_dir=None):
     fig, axes = plt.subplots(1, 2, figsize=(12, 5), sharey=True)
     lowest = horizon
     for ax, sub, label in [(axes[0], "position", "position |xi1|"), (axes[1], "attitude", "attitude |Z1|")]:
-        t_max = report[sub]["T_max"]
+        bound = report.get("bounds", {}).get(sub) if isinstance(report.get("bounds"), dict) else None
         tol = report["tolerances"][sub]
         xs, ys, xn, xd, yd = [], [], [], [], []
         per_shell = {}
@@ -66,8 +67,12 @@ def main(out_dir, fig_dir=None):
             mx = [max(p[0] for p in per_shell[k]) for k in shells]
             my = [max(p[1] for p in per_shell[k]) for k in shells]
             ax.plot(mx, my, color="tab:blue", lw=1, label="max per shell")
-        if t_max is not None:  # null: the controller has no bound (pid, se3, mu = nu = 1)
-            ax.axhline(t_max, color="red", ls="--", lw=1.5, label=f"T_max = {t_max:.4g} s (Lemma 4)")
+        if bound:  # null: the controller has no bound (pid, se3, mu = nu = 1)
+            for key, style, name in (("T_max", dict(color="red", ls="--"), "T_max, Lemma 4 as printed"),
+                                     ("T_max_corrected", dict(color="purple", ls="-."), "T_max, corrected"),
+                                     ("T_star", dict(color="green", ls="-"), "T*, least upper bound")):
+                if bound.get(key) is not None:
+                    ax.axhline(bound[key], lw=1.5, label=f"{name} = {bound[key]:.4g} s", **style)
         ax.axhline(horizon, color="gray", ls=":", lw=1, label=f"horizon {horizon:g} s")
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -75,7 +80,8 @@ def main(out_dir, fig_dir=None):
         ax.set_title(f"{label} <= {tol:g}: settling time vs initial error")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8, loc="lower right")
-    top = max(report["T_max"] or 0.0, horizon) * 3
+    top = max([horizon] + [report["bounds"][s]["T_max_corrected"] for s in ("position", "attitude")
+                           if isinstance(report.get("bounds"), dict) and report["bounds"].get(s)]) * 3
     axes[0].set_ylim(max(dt / 2, lowest / 3), top)
     axes[0].set_ylabel("settling time t_s [s] (t_s = 0 drawn at dt)")
     name = report["scenario"].get("name", "")

@@ -106,9 +106,41 @@ def main():
                        ("control_effort_torque", "torque effort [N² m² s]")):
         w(f"| nominal flight: {label} | {g(m1[key])} | {g(m2[key])} |")
     ti, tb = paper["t_max"]["initial"], paper["t_max"]["best"]
-    w(f"| T_max (Lemma 4, η = 0.5): attitude / position [s] | {g(ti['attitude_s'])} / {g(ti['position_s'])} | "
+    w(f"| T_max (Lemma 4 as printed, η = 0.5): attitude / position [s] | {g(ti['attitude_s'])} / {g(ti['position_s'])} | "
       f"{g(tb['attitude_s'])} / {g(tb['position_s'])} |")
+    if "corrected" in ti and "corrected" in tb:
+        for key, name in (("corrected", "T_max corrected (SPEC §5a)"), ("tight", "T*, least upper bound (SPEC §5a)")):
+            w(f"| {name}: attitude / position [s] | {g(ti[key]['attitude_s'])} / {g(ti[key]['position_s'])} | "
+              f"{g(tb[key]['attitude_s'])} / {g(tb[key]['position_s'])} |")
+
+    def settle(m, sub):
+        t = m.get("settling_time_" + sub)
+        return "not settled" if t is None else g(t)
+    w(f"| nominal flight: last entry into ‖ξ1‖ ≤ 5 cm / ‖Z1‖ ≤ 0.02 rad [s] (SPEC §6) | "
+      f"{settle(m1, 'position')} / {settle(m1, 'attitude')} | {settle(m2, 'position')} / {settle(m2, 'attitude')} |")
     w("")
+    if "corrected" in tb:
+        w(f"The three bounds of the tuned gains: printed T_max {g(tb['max_s'])} s, corrected "
+          f"{g(tb['corrected']['max_s'])} s ({100 * (tb['corrected']['max_s'] / tb['max_s'] - 1):+.3g} %: Lemma 6 "
+          f"applied twice weighs more at μ = {g(paper['best_gains']['mu'], 3)} than at Table 1's 1.01, where it is "
+          f"{100 * (ti['corrected']['max_s'] / ti['max_s'] - 1):+.2g} %), T* {g(tb['tight']['max_s'])} s "
+          f"({g(tb['corrected']['max_s'] / tb['tight']['max_s'], 3)} times below the corrected T_max; Table 1: "
+          f"{g(ti['max_s'])} / {g(ti['corrected']['max_s'])} / {g(ti['tight']['max_s'])} s). On the paper flight the "
+          "settling times of SPEC §6 are the times of the last excursion: the desired trajectory jumps at 20, 30 and "
+          "45 s, so they measure the last corner, not a decay from an initial error.")
+        vt = os.path.join(res, "..", "..", "verify", "out", "tuned-box", "report.json")
+        if os.path.exists(vt):
+            v = json.load(open(vt))
+            st = v["settling_time"]
+            bb = v.get("by_bound", {})
+            w(f"Flown on the verifier's regulation problem (set-point, 20 s, box of initial offsets, "
+              f"`experiments/verify/out/tuned-box`, {v['samples']} samples): {v['settled']} settled in both "
+              f"subsystems, {v['diverged']} diverged; the largest settling time of a settled sample is "
+              f"{g(st['max']) if st['count'] else '–'} s (p99 {g(st['p99']) if st['count'] else '–'} s), against "
+              f"T* = {g(min(v['bounds']['attitude']['T_star'], v['bounds']['position']['T_star']))} s" +
+              (f"; violations against printed / corrected / T*: {bb['printed']['violations']} / "
+               f"{bb['corrected']['violations']} / {bb['tight']['violations']}" if bb else "") + ".")
+        w("")
     jump = desired_jump(os.path.join(res, "flight_table1", "trajectory.csv"))
     if jump:
         w(f"The max position error hardly moves because the desired position itself jumps (SPEC §3): by "
@@ -163,6 +195,12 @@ def main():
             label_dir[b] = f"tmax_{b}"
             reps[b] = load(p)
     free_cost = paper["best_cost"]
+    if len(reps) == 1:
+        w("")
+        w("*The constrained runs were not made for this version of the report* (`FTQ_TUNING_SKIP_TRADEOFF=1`: "
+          "each is a full tuning run, and the shared machine was too loaded to make them before the deadline); "
+          "only the unconstrained row is current. Rerun `experiments/tuning/run` for the trade-off.")
+        w("")
     for label, rep in reps.items():
         ma = rep["metrics_after"]
         hist = os.path.join(res, label_dir[label], "history.csv")
@@ -194,7 +232,8 @@ def main():
           "unconstrained one when its different path finds a better basin): 300 evaluations in 14 dimensions find "
           "a good point, not a certified optimum.")
     w("")
-    w("![best cost and T_max against the bound](results/tradeoff.png)")
+    if len(reps) > 1:
+        w("![best cost and T_max against the bound](results/tradeoff.png)")
     w("")
     w("## Files")
     w("")

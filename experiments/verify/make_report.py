@@ -13,8 +13,13 @@ CASES = [
     ("table1", "Table 1 gains (mu = 1.01, nu = 0.99)", "regulation_table1.yaml"),
     ("mu53", "mu = 5/3, nu = 3/5 (other gains Table 1)", "regulation_mu53.yaml"),
     ("separated", "control: Table 1 attitude gains, position gains 2/1/4/1", "regulation_separated.yaml"),
+    ("tuned", "tuned gains (experiments/tuning/results/paper/best.yaml)", "../tuning/results/paper/best.yaml"),
 ]
-CONSTANTS = ["a_mu", "c0", "a_nu", "d0", "rho_h", "rho_l", "rho_h_tilde", "T_max"]
+CONSTANTS = ["a_mu", "c0", "a_nu", "d0", "rho_h", "rho_l", "rho_h_tilde", "T_max",
+             "rho_h_tilde_corrected", "C_switching", "T_max_corrected", "tight_a", "tight_b", "tight_m", "T_star"]
+BOUNDS = [("printed", "T_max", "T_max (Lemma 4 as printed)"),
+          ("corrected", "T_max_corrected", "T_max (corrected)"),
+          ("tight", "T_star", "T* (least upper bound)")]
 
 
 def load(out, name):
@@ -90,6 +95,76 @@ def bound_table(out):
     return "\n".join(lines)
 
 
+def case_bounds(out, key):
+    path = os.path.join(out, key + "-box.bound.json")
+    return json.load(open(path)) if os.path.exists(path) else None
+
+
+def measured_max(data, sub):
+    """Largest settled time of a subsystem over a study's samples, and how many settled."""
+    if not data:
+        return None, 0
+    ts = [float(r[sub + "_settling_time"]) for r in data[1] if r[sub + "_settled"] == "1"]
+    return (max(ts) if ts else None), len(ts)
+
+
+def three_bounds(out):
+    """The three bounds of SPEC 5a next to the measured settling times, with the verdicts per bound."""
+    lines = ["## Three bounds against the measured settling times (SPEC §5a, η = 0.5)", "",
+             "Per gain set and subsystem: Lemma 4's T_max as printed, the corrected T_max (Lemma 6 applied "
+             "twice: ρ̃_h = 3^(2(1−μ)) ρ_h) and T*, the least upper bound of the same comparison inequality "
+             "(Aldana-López et al. 2019), against the largest settling time measured over the box and shell "
+             "samples that settled. Violations count box samples against each bound (`by_bound` in report.json); "
+             "'from' is the smallest initial position error of a violating box sample.", "",
+             "| gain set | subsystem | T_max printed [s] | T_max corrected [s] | T* [s] | max t_s box [s] (settled) | "
+             "max t_s shells [s] (settled) | box violations printed / corrected / T* | box: violated from ‖ξ1(0)‖ [m], printed / corrected / T* |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    words = []
+    for key, label, _ in CASES:
+        b = case_bounds(out, key)
+        if b is None:
+            continue
+        box, sh = load(out, key + "-box"), load(out, key + "-shells")
+        for sub in ("position", "attitude"):
+            mb, nb = measured_max(box, sub)
+            ms, ns = measured_max(sh, sub)
+            viol, first = "–", "–"
+            if box and "by_bound" in box[0]:
+                bb = box[0]["by_bound"]
+                viol = " / ".join(str(bb[k]["violations"]) for k, _, _ in BOUNDS)
+                first = " / ".join(g(bb[k]["first_violation_initial_error"], 3) for k, _, _ in BOUNDS)
+            lines.append(f"| {label.split(' (')[0]} | {sub} | {g(b[sub]['T_max'], 6)} | {g(b[sub]['T_max_corrected'], 6)} | "
+                         f"{g(b[sub]['T_star'], 5)} | {g(mb)} ({nb}) | {g(ms)} ({ns}) | {viol} | {first} |")
+        a, p = b["attitude"], b["position"]
+        sentence = (f"- **{label}**: the corrected T_max is {100 * (a['T_max_corrected'] / a['T_max'] - 1):+.2g} % "
+                    f"off the printed one ({g(a['T_max'], 6)} → {g(a['T_max_corrected'], 6)} s, attitude), and T* = "
+                    f"{g(a['T_star'], 4)} s is {g(a['T_max_corrected'] / a['T_star'], 3)} times smaller than the "
+                    f"corrected T_max")
+        if abs(p["T_star"] - a["T_star"]) > 1e-9 * a["T_star"]:
+            sentence += (f" (position: {g(p['T_max'], 5)} → {g(p['T_max_corrected'], 5)} s "
+                         f"({100 * (p['T_max_corrected'] / p['T_max'] - 1):+.2g} %), T* = {g(p['T_star'], 4)} s, "
+                         f"{g(p['T_max_corrected'] / p['T_star'], 3)} times smaller)")
+        measured = [m for m in (measured_max(box, "position")[0], measured_max(box, "attitude")[0],
+                                measured_max(sh, "position")[0], measured_max(sh, "attitude")[0]) if m is not None]
+        if measured:
+            top, t_star = max(measured), min(a["T_star"], p["T_star"])
+            sentence += (f". The largest measured settling time of a sample that settled is {g(top, 3)} s, "
+                         + (f"{g(t_star / top, 3)} times below the smaller T*" if top < t_star
+                            else f"above the smaller T* = {g(t_star, 4)} s"))
+        if box and "by_bound" in box[0]:
+            bb = box[0]["by_bound"]
+            if any(bb[k]["violations"] != bb["printed"]["violations"] for k, _, _ in BOUNDS):
+                sentence += (f"; the box has {bb['printed']['violations']} / {bb['corrected']['violations']} / "
+                             f"{bb['tight']['violations']} violations against printed / corrected / T* "
+                             f"(inconclusive {bb['printed']['inconclusive']} / {bb['corrected']['inconclusive']} / "
+                             f"{bb['tight']['inconclusive']})")
+            else:
+                sentence += (f"; the box verdicts are the same against all three bounds "
+                             f"({bb['printed']['violations']} violations, {bb['printed']['inconclusive']} inconclusive)")
+        words.append(sentence + ".")
+    return lines + [""] + words + [""]
+
+
 def box_section(label, data):
     rep, rows, wall = data
     n = rep["samples"]
@@ -104,7 +179,10 @@ def box_section(label, data):
            f"| settled (both subsystems) | {rep['settled']} ({pct(rep['settled'], n)}) |",
            f"| not settled within the horizon | {rep['not_settled']} ({pct(rep['not_settled'], n)}) |",
            f"| diverged | {rep['diverged']} ({pct(rep['diverged'], n)}) {rep['divergence_causes'] or ''} |",
-           f"| verdict holds / violation / inconclusive | {rep['holds']} / {rep['violations']} / {rep['inconclusive']} |",
+           f"| verdict holds / violation / inconclusive (printed T_max) | {rep['holds']} / {rep['violations']} / {rep['inconclusive']} |",
+           ] + [f"| against {name}: holds / violation / inconclusive | {rep['by_bound'][k]['holds']} / "
+                f"{rep['by_bound'][k]['violations']} / {rep['by_bound'][k]['inconclusive']} |"
+                for k, _, name in BOUNDS if "by_bound" in rep] + [
            "",
            f"- position (T_max {g(rep['position']['T_max'], 6)} s, ‖ξ1‖ ≤ {rep['tolerances']['position']} m): "
            f"{rep['position']['settled']} settled — {stats_line(rep['position']['settling_time'])}",
@@ -347,15 +425,16 @@ def reading(out):
 
 
 def main(out, quick):
-    lines = ["# Verifier experiment: T_max of Lemma 4 against measured settling times", "",
+    lines = ["# Verifier experiment: three fixed-time bounds against measured settling times", "",
              "Generated by `experiments/verify/run` from the outputs in `experiments/verify/out/`; every number "
              "below is read from `report.json`, `samples.csv` and `ftquad bound --json`."
-             + (" **Quick mode: a tenth of the samples.**" if quick == "1" else ""), "",
+             + ("" if quick in ("0", "1") else f" **Scaled run: 1/{quick} of the samples of each case.**"), "",
              "Problem: regulation to the origin (trajectory `setpoint`), settling per SPEC §6 measured by the core "
              "at every RK4 step (dt = 1 ms, so settling times are resolved to 1 ms), tolerances ‖ξ1‖ ≤ 0.05 m and "
              "‖Z1‖ ≤ 0.02 rad. Box: uniform offsets Δp ∈ ±1 m, Δv ∈ ±0.5 m/s, ΔΘ ∈ ±0.3 rad, ΔΩ ∈ ±0.5 rad/s. "
              "Shells: Sobol directions, ‖Δp‖ on 21 sizes from 1 cm to 100 m, nothing else offset.", "",
-             "## T_max and every constant (SPEC §5, η = 0.5)", "", bound_table(out), ""]
+             "## The three bounds and every constant (SPEC §5, §5a, η = 0.5)", "", bound_table(out), ""] + \
+        three_bounds(out)
     header_end = len(lines)
     findings = []
     for key, label, _ in CASES:
