@@ -128,6 +128,14 @@ def main():
           f"{g(ti['max_s'])} / {g(ti['corrected']['max_s'])} / {g(ti['tight']['max_s'])} s). On the paper flight the "
           "settling times of SPEC §6 are the times of the last excursion: the desired trajectory jumps at 20, 30 and "
           "45 s, so they measure the last corner, not a decay from an initial error.")
+        below = [sub for sub in ("attitude", "position") if tb["tight"][sub + "_s"] > tb[sub + "_s"]]
+        if below:
+            w("")
+            w(f"For the tuned gains the printed T_max of the {' and '.join(below)} subsystem is even *below* T* "
+              f"({', '.join(g(tb[s_ + '_s']) + ' s < ' + g(tb['tight'][s_ + '_s']) + ' s' for s_ in below)}): T* is the "
+              "least upper bound of the corrected comparison inequality, so the printed bound (which rests on the too "
+              "large ρ̃_h = min(3^(1−μ) ρ_h, ρ_h)) claims a settling time that the inequality (41), read correctly, "
+              "cannot deliver for every initial value.")
         vt = os.path.join(res, "..", "..", "verify", "out", "tuned-box", "report.json")
         if os.path.exists(vt):
             v = json.load(open(vt))
@@ -195,12 +203,6 @@ def main():
             label_dir[b] = f"tmax_{b}"
             reps[b] = load(p)
     free_cost = paper["best_cost"]
-    if len(reps) == 1:
-        w("")
-        w("*The constrained runs were not made for this version of the report* (`FTQ_TUNING_SKIP_TRADEOFF=1`: "
-          "each is a full tuning run, and the shared machine was too loaded to make them before the deadline); "
-          "only the unconstrained row is current. Rerun `experiments/tuning/run` for the trade-off.")
-        w("")
     for label, rep in reps.items():
         ma = rep["metrics_after"]
         hist = os.path.join(res, label_dir[label], "history.csv")
@@ -215,6 +217,12 @@ def main():
           f"{g(bg['mu'], 3)} / {g(bg['nu'], 3)} / {g(bg['beta_att'][0], 3)} / {g(bg['beta_pos'][0], 3)} | "
           f"{g(ma['rms_position_error'])} / {g(ma['max_position_error'])} | {rep['evaluations']} ({infeasible}) | "
           f"{g(rep['run_s'])} |")
+    if len(reps) == 1:
+        w("")
+        w("*The constrained runs were not made for this version of the report* (`FTQ_TUNING_SKIP_TRADEOFF=1`: "
+          "each is a full tuning run, and the shared machine was too loaded to make them before the deadline); "
+          "only the unconstrained row is current. Rerun `experiments/tuning/run` for the trade-off.")
+        w("")
     w("")
     w(f"Table 1's gains have T_max = {g(ti['max_s'])} s, so they are infeasible under every bound above; each "
       "constrained run still starts from them (evaluation 1) and its global stage searches the whole box.")
@@ -243,7 +251,7 @@ def main():
       "experiments/tuning/results/paper --resume` replays the NLopt stages from it without simulating; the "
       "refinement's residual store `residuals.bin` is not kept in git for its size, so from a fresh checkout the "
       "refinement is simulated again), `tuning_setup.json`.")
-    w("- `results/tmax_<bound>/`: `best.yaml` and `report.json` of each constrained run.")
+    w("- `results/tmax_<bound>/`: `best.yaml` and `report.json` of each constrained run (when the trade-off was run).")
     w("- `results/flight_{table1,tuned}/summary.json`: the nominal flights.")
     open(out, "w").write("\n".join(L) + "\n")
 

@@ -114,10 +114,12 @@ def three_bounds(out):
              "Per gain set and subsystem: Lemma 4's T_max as printed, the corrected T_max (Lemma 6 applied "
              "twice: ρ̃_h = 3^(2(1−μ)) ρ_h) and T*, the least upper bound of the same comparison inequality "
              "(Aldana-López et al. 2019), against the largest settling time measured over the box and shell "
-             "samples that settled. Violations count box samples against each bound (`by_bound` in report.json); "
-             "'from' is the smallest initial position error of a violating box sample.", "",
+             "samples that settled. Violations count the box samples whose subsystem violates each bound "
+             "(`by_bound` in report.json: settled later than the bound, or not settled although the horizon "
+             "exceeds it, or diverged); 'from' is the smallest initial position error of a box sample that "
+             "violates the bound in either subsystem.", "",
              "| gain set | subsystem | T_max printed [s] | T_max corrected [s] | T* [s] | max t_s box [s] (settled) | "
-             "max t_s shells [s] (settled) | box violations printed / corrected / T* | box: violated from ‖ξ1(0)‖ [m], printed / corrected / T* |",
+             "max t_s shells [s] (settled) | box violations of this subsystem, printed / corrected / T* | box: a sample violated from ‖ξ1(0)‖ [m], printed / corrected / T* |",
              "|---|---|---|---|---|---|---|---|---|"]
     words = []
     for key, label, _ in CASES:
@@ -131,7 +133,7 @@ def three_bounds(out):
             viol, first = "–", "–"
             if box and "by_bound" in box[0]:
                 bb = box[0]["by_bound"]
-                viol = " / ".join(str(bb[k]["violations"]) for k, _, _ in BOUNDS)
+                viol = " / ".join(str(bb[k][sub + "_violations"]) for k, _, _ in BOUNDS)
                 first = " / ".join(g(bb[k]["first_violation_initial_error"], 3) for k, _, _ in BOUNDS)
             lines.append(f"| {label.split(' (')[0]} | {sub} | {g(b[sub]['T_max'], 6)} | {g(b[sub]['T_max_corrected'], 6)} | "
                          f"{g(b[sub]['T_star'], 5)} | {g(mb)} ({nb}) | {g(ms)} ({ns}) | {viol} | {first} |")
@@ -161,6 +163,13 @@ def three_bounds(out):
             else:
                 sentence += (f"; the box verdicts are the same against all three bounds "
                              f"({bb['printed']['violations']} violations, {bb['printed']['inconclusive']} inconclusive)")
+        if box and "by_bound" in box[0]:
+            bb = box[0]["by_bound"]
+            for sub in ("position", "attitude"):
+                counts = [bb[k][sub + "_violations"] for k, _, _ in BOUNDS]
+                if len(set(counts)) > 1:
+                    sentence += (f"; the {sub} subsystem alone violates printed / corrected / T* in "
+                                 f"{counts[0]} / {counts[1]} / {counts[2]} of the {box[0]['samples']} box samples")
         words.append(sentence + ".")
     return lines + [""] + words + [""]
 

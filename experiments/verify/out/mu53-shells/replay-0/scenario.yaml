@@ -30,7 +30,21 @@ gains:
   eps2: 0.10000000000000001
   a: 1
   a_tilde: 1
+pid:
+  kp_pos: [4, 4, 4]
+  kd_pos: [3, 3, 3]
+  ki_pos: [0.5, 0.5, 0.5]
+  kp_att: [400, 400, 100]
+  kd_att: [36, 36, 18]
+  ki_att: [0, 0, 0]
+se3:
+  kx: [2, 2, 2]
+  kv: [1.5, 1.5, 1.5]
+  kr: [1.8500000000000001, 1.8500000000000001, 0.59999999999999998]
+  komega: [0.17000000000000001, 0.17000000000000001, 0.11]
 controller:
+  type: ftbnn
+  network: true
   switching: component
   safeguard: true
   kappa: 0.10000000000000001
