@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "ftq/limits.h"
 
@@ -72,6 +73,23 @@ size_t InvalidUtf8(std::string_view s) {
   return std::string_view::npos;
 }
 
+/// Counts the documents of a YAML stream (the event parser's view) and where the second starts.
+struct DocumentCounter : YAML::EventHandler {
+  int documents = 0;
+  YAML::Mark second = YAML::Mark::null_mark();
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++documents == 2) second = m;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 /// Rejects a repeated key in any mapping of the tree, at the line of the repetition.
 void CheckUniqueKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
   if (node.IsSequence()) {
@@ -111,9 +129,16 @@ YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
   if (bad != std::string_view::npos) {
     RequireUtf8(text, file + ":" + std::to_string(LineOf(text, bad)), "");
   }
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
+  DocumentCounter counter;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    // Count the documents with the event parser, at most two: YAML::LoadAll loops for ever on a
+    // stray ',' at the top level (a fuzzer found it), the bounded count cannot.
+    std::stringstream in(text);
+    YAML::Parser parser(in);
+    for (int k = 0; k < 2 && parser.HandleNextDocument(counter); ++k) {
+    }
   } catch (const YAML::DeepRecursion& e) {
     throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
                       "nesting deeper than " + std::to_string(e.depth() - 1) +
@@ -122,20 +147,23 @@ YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
     throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
                       "YAML syntax error: " + e.msg);
   }
-  if (docs.size() > 1) {
-    // the line of the "---" that starts the second document: the last marker before its content
-    const long long content = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : LineOf(text, text.size());
-    long long line = 1, at_line = 1;
-    for (size_t i = 0; i < text.size() && at_line <= content; i = text.find('\n', i) + 1, ++at_line) {
+  if (counter.documents > 1) {
+    // the line of the "---" that starts the second document: the last marker up to its start
+    const long long content = counter.second.line + 1;
+    long long line = content, at_line = 1;
+    for (size_t i = 0; i < text.size() && at_line <= content; ++at_line) {
       if (text.compare(i, 3, "---") == 0) line = at_line;
-      if (text.find('\n', i) == std::string::npos) break;
+      const size_t nl = text.find('\n', i);
+      if (nl == std::string::npos) break;
+      i = nl + 1;
     }
     throw ConfigError(file + ":" + std::to_string(line), "",
-                      "a second YAML document ('---'): a configuration file holds one document");
+                      "a second YAML document ('---', or text that does not continue the first): "
+                      "a configuration file holds one document");
   }
-  if (docs.empty() || !docs[0] || docs[0].IsNull()) return YAML::Node(YAML::NodeType::Map);
-  CheckUniqueKeys(docs[0], "", file);
-  return docs[0];
+  if (!root || root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  CheckUniqueKeys(root, "", file);
+  return root;
 }
 
 YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlText(ReadTextFile(path), path); }

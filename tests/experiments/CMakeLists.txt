@@ -31,3 +31,12 @@ add_test(NAME cli.bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_cli_test.sh $<TARGET_FILE:ftquad>
                  ${CMAKE_CURRENT_BINARY_DIR}/bad_input_cli)
 set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 600)
+
+# Seeded mutation fuzzing of the scenario, tuning, study and verify-option readers: a fixed budget
+# (1000 mutants per shipped file), deterministic; bad input must be std::invalid_argument, nothing else.
+if(TARGET ftq::tuning AND TARGET ftq::verify)
+  add_executable(config_fuzz_tests config_fuzz_test.cc)
+  target_link_libraries(config_fuzz_tests PRIVATE ftq::core ftq::tuning ftq::verify GTest::gtest_main)
+  target_compile_definitions(config_fuzz_tests PRIVATE FTQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(config_fuzz_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

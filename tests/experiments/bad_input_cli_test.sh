@@ -41,7 +41,7 @@ bad "duplicate key in a study" "dupstudy.yaml:2: duplicate key 'samples'" montec
 printf 'refine: {enabled: false}\nrefine: {enabled: true}\n' > "$work/duptuning.yaml"
 bad "duplicate key in a tuning file" "duptuning.yaml:2: duplicate key 'refine'" tune --tuning "$work/duptuning.yaml"
 printf 'name: a\n---\nname: b\n' > "$work/docs.yaml"
-bad "second document" "docs.yaml:2: a second YAML document ('---')" simulate --scenario "$work/docs.yaml"
+bad "second document" "docs.yaml:2: a second YAML document ('---'" simulate --scenario "$work/docs.yaml"
 printf 'samples: 3\n---\nsamples: [\n' > "$work/docs2.yaml"
 bad "second document with a syntax error" "docs2.yaml:" verify --config "$work/docs2.yaml"
 python3 -c "print('a: ' + '[' * 3000)" > "$work/deep.yaml"
