@@ -3,6 +3,7 @@
 add_library(ftq_core
   src/params.cc
   src/trajectory.cc
+  src/kernel_params.cc
   src/simulate.cc
   src/scenario_io.cc
   src/yaml_fields.cc

@@ -11,86 +11,13 @@
 #include <utility>
 
 #include "ftq/baselines.h"
-#include "ftq/counter_rng.h"
+#include "block_runner.h"
 #include "ftq/trajectory.h"
 
 namespace ftq {
 
 const char* const kRecordHeader =
     "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,xd,yd,zd,phid,thetad,psid,U1,U2,U3,U4";
-
-KernelParams<double> MakeKernelParams(const PlantParams& pl, const Gains& g,
-                                      const ControllerOptions& c, const PlantParams& model) {
-  KernelParams<double> k{};
-  k.model_mass = model.mass;
-  for (int i = 0; i < 3; ++i) k.model_inertia[i] = model.inertia[i];
-  k.mass = pl.mass;
-  k.inv_mass = 1.0 / pl.mass;
-  k.gravity = pl.gravity;
-  const auto& J = pl.inertia;
-  for (int i = 0; i < 3; ++i) {
-    k.inertia[i] = J[i];
-    k.inv_inertia[i] = 1.0 / J[i];
-  }
-  k.coriolis[0] = (J[1] - J[2]) / J[0];
-  k.coriolis[1] = (J[2] - J[0]) / J[1];
-  k.coriolis[2] = (J[0] - J[1]) / J[2];
-  k.rotor_inertia = pl.rotor_inertia;
-  // The flight controller mixes U into rotor speeds with the coefficients it believes in; the truth
-  // rotors turn those speeds into forces with theirs. Equal coefficients: the identity, exactly.
-  k.inv_4ct = 1.0 / (4.0 * model.thrust_coefficient);
-  k.inv_2lct = 1.0 / (2.0 * model.arm_length * model.thrust_coefficient);
-  k.inv_4cq = 1.0 / (4.0 * model.torque_coefficient);
-  k.mixer_mismatch = (model.thrust_coefficient != pl.thrust_coefficient ||
-                      model.torque_coefficient != pl.torque_coefficient ||
-                      model.arm_length != pl.arm_length)
-                         ? 1.0
-                         : 0.0;
-  k.thrust_coefficient = pl.thrust_coefficient;
-  k.arm_ct = pl.arm_length * pl.thrust_coefficient;
-  k.torque_coefficient = pl.torque_coefficient;
-  k.drag_over_mass = pl.drag_coefficient / pl.mass;
-  k.gyro_paper = pl.gyro == GyroModel::kPaper ? 1.0 : 0.0;
-  k.actuator_limits = pl.actuator_limits ? 1.0 : 0.0;
-  k.max_rotor_speed_sq = pl.max_rotor_speed * pl.max_rotor_speed;
-  for (int i = 0; i < 3; ++i) {
-    k.wind_accel[i] = pl.wind_force[i] / pl.mass;
-    k.body_torque[i] = pl.body_torque[i];
-  }
-  const double nu = g.nu;
-  for (int i = 0; i < 3; ++i) {
-    k.rho11[i] = g.rho11[i];
-    k.rho12[i] = g.rho12[i];
-    k.rho21[i] = g.rho21[i];
-    k.rho22[i] = g.rho22[i];
-    k.lambda11[i] = g.lambda11[i];
-    k.lambda12[i] = g.lambda12[i];
-    k.lambda21[i] = g.lambda21[i];
-    k.lambda22[i] = g.lambda22[i];
-    k.beta_att[i] = g.beta_att[i];
-    k.beta_pos[i] = g.beta_pos[i];
-    // eq. (19): β̄1 = −(2−ν) ε1^(2ν−2) ρ12, β̄2 = −(ν−1) ε1^(2ν−4) ρ12; eq. (43) likewise with ε2, λ12
-    k.att_beta1[i] = -(2.0 - nu) * std::pow(g.eps1, 2 * nu - 2) * g.rho12[i];
-    k.att_beta2[i] = -(nu - 1.0) * std::pow(g.eps1, 2 * nu - 4) * g.rho12[i];
-    k.pos_beta1[i] = -(2.0 - nu) * std::pow(g.eps2, 2 * nu - 2) * g.lambda12[i];
-    k.pos_beta2[i] = -(nu - 1.0) * std::pow(g.eps2, 2 * nu - 4) * g.lambda12[i];
-  }
-  k.exp_mu = 2.0 * g.mu - 1.0;
-  k.exp_nu = 2.0 * g.nu - 1.0;
-  k.eps1 = g.eps1;
-  k.eps2 = g.eps2;
-  k.inv_2a = 1.0 / (2.0 * g.a);
-  k.inv_2a_tilde = 1.0 / (2.0 * g.a_tilde);
-  k.norm_switching = c.switching == Switching::kNorm ? 1.0 : 0.0;
-  k.network = c.network ? 1.0 : 0.0;
-  k.safeguard = c.safeguard ? 1.0 : 0.0;
-  k.kappa_g = c.kappa * pl.gravity;
-  k.tan_tilt_max = std::tan(c.tilt_max);
-  k.filter_s = c.filter_bandwidth;
-  k.filter_2s = 2.0 * c.filter_bandwidth;
-  k.filter_2s2 = 2.0 * c.filter_bandwidth * c.filter_bandwidth;
-  return k;
-}
 
 const char* CauseName(DivergenceCause c) {
   switch (c) {
@@ -125,407 +52,11 @@ std::string DescribeCause(const InstanceResult& r, const SimOptions& sim) {
 
 namespace {
 
-template <class T>
-using MaskOf = decltype(std::declval<T>() < std::declval<T>());
-inline void SetLaneMask(bool& m, int, bool value) { m = value; }
-template <int L>
-inline void SetLaneMask(Mask<L>& m, int lane, bool value) {
-  m.c[lane / Mask<L>::kW][lane % Mask<L>::kW] = value ? -1 : 0;
-}
-
-/// The metric sums of every lane of a block, updated once per step with lane-parallel arithmetic
-/// (no loop over lanes). Each lane's sums see exactly the operations of a scalar accumulation.
-template <class T>
-struct LaneMetrics {
-  T ise_pos{0.0}, iae_pos{0.0}, itae_pos{0.0};
-  T ise_att{0.0}, iae_att{0.0}, itae_att{0.0};
-  T effort_thrust{0.0}, effort_torque{0.0}, max_thrust{0.0};
-  T max_pos_sq{0.0}, max_att_sq{0.0}, min_cos_tilt{1.0};
-  T last_pos_above{-1.0}, last_att_above{-1.0};  ///< last step index above the settling tolerance
-
-  void Add(double step, double t_rel, double w, const T& pos_sq, const T& att_sq, const T* u,
-           const T& cos_tilt, double tol_pos_sq, double tol_att_sq) {
-    last_pos_above = Select(pos_sq > tol_pos_sq, T(step), last_pos_above);
-    last_att_above = Select(att_sq > tol_att_sq, T(step), last_att_above);
-    const T ep = Sqrt(pos_sq), ea = Sqrt(att_sq);
-    const double wt = w * t_rel;
-    ise_pos = ise_pos + w * pos_sq;
-    iae_pos = iae_pos + w * ep;
-    itae_pos = itae_pos + wt * ep;
-    ise_att = ise_att + w * att_sq;
-    iae_att = iae_att + w * ea;
-    itae_att = itae_att + wt * ea;
-    effort_thrust = effort_thrust + w * (u[0] * u[0]);
-    effort_torque = effort_torque + w * (u[1] * u[1] + u[2] * u[2] + u[3] * u[3]);
-    max_thrust = Max(max_thrust, u[0]);
-    max_pos_sq = Max(max_pos_sq, pos_sq);
-    max_att_sq = Max(max_att_sq, att_sq);
-    min_cos_tilt = Min(min_cos_tilt, cos_tilt);
-  }
-
-  /// Lane `l`'s Metrics over `duration` = `last_step`·dt. `diverged`: the run did not reach t_end,
-  /// so nothing settled.
-  void Finish(int l, Metrics& m, double duration, double t0, double dt, long long last_step,
-              bool diverged) const {
-    m.ise_position = LaneOf(ise_pos, l);
-    m.iae_position = LaneOf(iae_pos, l);
-    m.itae_position = LaneOf(itae_pos, l);
-    m.ise_attitude = LaneOf(ise_att, l);
-    m.iae_attitude = LaneOf(iae_att, l);
-    m.itae_attitude = LaneOf(itae_att, l);
-    m.control_effort_thrust = LaneOf(effort_thrust, l);
-    m.control_effort_torque = LaneOf(effort_torque, l);
-    m.max_thrust = LaneOf(max_thrust, l);
-    m.duration = duration;
-    // the last sample (t_end) is at or below the tolerance iff the last step above it came earlier
-    const double pos_above = LaneOf(last_pos_above, l), att_above = LaneOf(last_att_above, l);
-    m.position_settled = !diverged && pos_above < static_cast<double>(last_step);
-    m.attitude_settled = !diverged && att_above < static_cast<double>(last_step);
-    m.settling_time_position = t0 + (pos_above + 1.0) * dt;
-    m.settling_time_attitude = t0 + (att_above + 1.0) * dt;
-    m.rms_position = duration > 0 ? std::sqrt(m.ise_position / duration) : 0.0;
-    m.rms_attitude = duration > 0 ? std::sqrt(m.ise_attitude / duration) : 0.0;
-    m.max_position = std::sqrt(LaneOf(max_pos_sq, l));
-    m.max_attitude = std::sqrt(LaneOf(max_att_sq, l));
-    m.max_tilt = std::acos(std::clamp(LaneOf(min_cos_tilt, l), -1.0, 1.0));
-  }
-};
-
-/// The random processes of DisturbanceParams (params.h) for every lane of a block, advanced once
-/// per step with lane-parallel arithmetic (issue 13: drawn lane by lane with libm, they cost more
-/// than the closed loop). Deviates come from the counter-based generator of ftq/counter_rng.h: the
-/// draw of step s uses normals 18·s + j of the lane's stream (seed, noise_stream) — j = 0..11 the
-/// sensor noise of (p, v, Θ, Ω), 12..14 the gust drive, 15..17 the torque drive — and s = 0 gives
-/// the stationary start of the two coloured processes (j = 0..2 gust, 3..5 torque). Every value is
-/// a pure function of (seed, stream, step): any block width, thread count or replay of one
-/// instance draws the same bits, and the reference path (T = double) too. A zero σ gives +0.
-template <class T>
-struct BlockNoise {
-  static constexpr int kPairsPerStep = 9;  ///< 18 normal deviates per step
-  Exogenous<T> exo;                        ///< this step's values, read by the closed loop
-  crng::LaneKeys<T> key;
-  T sigma[12];                   ///< σ of the sensor noise of (p, v, Θ, Ω) [m, m/s, rad, rad/s]
-  T gust[3], torque[3];          ///< Ornstein–Uhlenbeck states: force [N], torque [N m]
-  T gust_drive[3], torque_drive[3];  ///< σ·sqrt(1 − decay²): the stationary σ is kept
-  T gust_decay, torque_decay;    ///< exp(−dt/τ)
-  T inv_mass;                    ///< of the truth plant [1/kg]
-  bool pair_used[kPairsPerStep] = {};  ///< some lane has a non-zero σ in the pair
-  std::uint64_t draws = 0;       ///< steps drawn so far
-
-  /// Lane l's parameters (gust and torque hold their stationary σ until Start()).
-  void SetLane(int l, const DisturbanceParams& d, std::uint64_t stream, double dt, double mass) {
-    key.Set(l, crng::StreamKey(static_cast<std::uint64_t>(d.seed), stream));
-    const Vec3* sig[4] = {&d.noise_position, &d.noise_velocity, &d.noise_attitude,
-                          &d.noise_body_rates};
-    for (int g = 0; g < 4; ++g) {
-      for (int i = 0; i < 3; ++i) LaneRef(sigma[3 * g + i], l) = (*sig[g])[i];
-    }
-    const double gd = std::exp(-dt / d.gust_time_constant);
-    const double td = std::exp(-dt / d.torque_time_constant);
-    LaneRef(gust_decay, l) = gd;
-    LaneRef(torque_decay, l) = td;
-    LaneRef(inv_mass, l) = 1.0 / mass;
-    for (int i = 0; i < 3; ++i) {
-      LaneRef(gust[i], l) = d.gust_sigma[i];
-      LaneRef(torque[i], l) = d.torque_sigma[i];
-      LaneRef(gust_drive[i], l) = d.gust_sigma[i] * std::sqrt(1.0 - gd * gd);
-      LaneRef(torque_drive[i], l) = d.torque_sigma[i] * std::sqrt(1.0 - td * td);
-    }
-    const double sd[18] = {d.noise_position[0],   d.noise_position[1],   d.noise_position[2],
-                           d.noise_velocity[0],   d.noise_velocity[1],   d.noise_velocity[2],
-                           d.noise_attitude[0],   d.noise_attitude[1],   d.noise_attitude[2],
-                           d.noise_body_rates[0], d.noise_body_rates[1], d.noise_body_rates[2],
-                           d.gust_sigma[0],       d.gust_sigma[1],       d.gust_sigma[2],
-                           d.torque_sigma[0],     d.torque_sigma[1],     d.torque_sigma[2]};
-    for (int p = 0; p < kPairsPerStep; ++p) {
-      pair_used[p] = pair_used[p] || sd[2 * p] > 0.0 || sd[2 * p + 1] > 0.0;
-    }
-  }
-
-  /// After every lane is set: the stationary start of the coloured processes, then the values of
-  /// the first step (t_0).
-  void Start() {
-    T z[6];
-    for (int p = 0; p < 3; ++p) crng::NormalPair(key, p, z[2 * p], z[2 * p + 1]);
-    for (int i = 0; i < 3; ++i) {
-      gust[i] = Select(gust[i] > 0.0, gust[i] * z[i], T(0.0));
-      torque[i] = Select(torque[i] > 0.0, torque[i] * z[3 + i], T(0.0));
-    }
-    draws = 0;
-    Draw();
-  }
-
-  /// Fills `exo` with this step's values, then advances the coloured processes.
-  void Draw() {
-    const std::uint64_t first_pair = kPairsPerStep * ++draws;
-    T z[2 * kPairsPerStep];
-    for (int p = 0; p < kPairsPerStep; ++p) {
-      if (pair_used[p]) {
-        crng::NormalPair(key, first_pair + p, z[2 * p], z[2 * p + 1]);
-      } else {
-        z[2 * p] = z[2 * p + 1] = T(0.0);
-      }
-    }
-    for (int i = 0; i < 12; ++i) exo.noise[i] = Select(sigma[i] > 0.0, sigma[i] * z[i], T(0.0));
-    for (int i = 0; i < 3; ++i) {
-      exo.force_accel[i] = gust[i] * inv_mass;
-      exo.torque[i] = torque[i];
-      gust[i] = Select(gust_drive[i] > 0.0, gust_decay * gust[i] + gust_drive[i] * z[12 + i], gust[i]);
-      torque[i] = Select(torque_drive[i] > 0.0, torque_decay * torque[i] + torque_drive[i] * z[15 + i],
-                         torque[i]);
-    }
-  }
-};
-
-/// kLanesOf<T> instances flown together by one control law `Law` (FtbnnLaw, PidLaw, Se3Law: the law
-/// is a compile-time choice, so the step has no dispatch): parameters, state, the integrator's
-/// scratch, metric sums, and where their results go. Everything a noise-free step touches lives
-/// here (no allocation, no other per-instance memory), so sizeof(Block) / lanes is the memory per
-/// instance.
-template <class T, class Law = FtbnnLaw>
-struct Block {
-  static constexpr int L = kLanesOf<T>;
-  KernelParams<T> k;
-  [[no_unique_address]] typename Law::template Params<T> g;  ///< the law's own gains (none for ftbnn)
-  T x[kStateSize];        ///< state at t_k (initial state on entry, final state on exit)
-  T x_other[kStateSize];  ///< state at t_{k−1} between steps; the RK4 stage state within a step
-  T k_stage[kStateSize];  ///< derivative of the current RK4 stage
-  T k_sum[kStateSize];    ///< k1 + 2 k2 + 2 k3 so far
-  T held[4], applied[4];
-  ControlOutput<T> out;
-  DesiredT<T> d;
-  LaneMetrics<T> sums;
-  int active = 0;                        ///< lanes [0, active) are real instances
-  const TrajectorySpec* traj[L] = {};    ///< distinct trajectories of the block
-  int n_traj = 0;
-  int lane_traj[L] = {};                 ///< index into traj per lane
-  InstanceResult* result[L] = {};
-  Recording* recording[L] = {};
-  bool any_recording = false;            ///< some lane is recorded
-  BlockNoise<T>* noise = nullptr;        ///< set when some lane has random disturbances
-
-  void DesiredAt(double t, DesiredT<T>& d) const {
-    if (n_traj == 1) {
-      const ftq::Desired v = EvaluateTrajectory(*traj[0], t);
-      for (int i = 0; i < 3; ++i) {
-        d.p[i] = T(v.p[i]);
-        d.v[i] = T(v.v[i]);
-        d.a[i] = T(v.a[i]);
-      }
-      d.yaw = T(v.yaw);
-      return;
-    }
-    ftq::Desired values[L];
-    for (int u = 0; u < n_traj; ++u) values[u] = EvaluateTrajectory(*traj[u], t);
-    for (int l = 0; l < L; ++l) {
-      const ftq::Desired& v = values[lane_traj[l]];
-      for (int i = 0; i < 3; ++i) {
-        LaneRef(d.p[i], l) = v.p[i];
-        LaneRef(d.v[i], l) = v.v[i];
-        LaneRef(d.a[i], l) = v.a[i];
-      }
-      LaneRef(d.yaw, l) = v.yaw;
-    }
-  }
-};
-
-/// When the controller acts (SPEC §4): inside every RK4 stage (continuous), or at the ticks
-/// t_c = t_0 + k·T_c of a zero-order hold, every `every` steps.
-struct ControlSchedule {
-  bool hold = false;    ///< zero-order hold (controller.control_rate > 0)
-  long long every = 1;  ///< steps per controller period T_c
-  double period = 0.0;  ///< T_c = every·dt [s]
-};
-
-ControlSchedule ScheduleOf(const ControllerOptions& c, const SimOptions& sim) {
-  ControlSchedule s;
-  s.hold = c.control_rate > 0.0;
-  s.every = ControlEvery(c, sim);
-  s.period = sim.dt * static_cast<double>(s.every);
-  return s;
-}
-
-template <class Math, class T, class Law>
-void RunBlock(Block<T, Law>& b, const SimOptions& sim, const ControlSchedule& control,
-              const SettlingTolerances& settle) {
-  using M = MaskOf<T>;
-  constexpr int L = kLanesOf<T>;
-  const long long n_steps = sim.steps();
-  const long long rec_every = sim.record_every();
-  const double dt = sim.dt, t0 = sim.t_start;
-  const double angle_limit = sim.divergence_angle_deg * M_PI / 180.0;
-  const double pos_limit_sq = sim.max_position_error * sim.max_position_error;
-  const double tol_pos_sq = settle.position * settle.position;
-  const double tol_att_sq = settle.attitude * settle.attitude;
-  const bool hold = control.hold;
-
-  M alive;
-  for (int l = 0; l < L; ++l) SetLaneMask(alive, l, l < b.active);
-  int n_alive = b.active;
-  b.sums = LaneMetrics<T>{};
-  T* x = b.x;            // t_k
-  T* other = b.x_other;  // t_{k−1}, then the stage state
-  T* const ks = b.k_stage;
-  T* const ksum = b.k_sum;
-  T* const held = b.held;
-  T* const applied = b.applied;
-  ControlOutput<T>& out = b.out;
-  DesiredT<T>& d = b.d;
-  T stage_asin_ok = T(1.0);
-  Exogenous<T>* exo = nullptr;
-  if (b.noise != nullptr) exo = &b.noise->exo;  // holds the values of t_0 (BlockNoise::Start)
-
-  // Command filter starts at the first command: ζ1 = Θ_d(t0), ζ2 = 0 (SPEC §4).
-  b.DesiredAt(t0, d);
-  {
-    const AttitudeTrig<T> tr(x + kAtt);
-    Law::template Evaluate<Math>(b.k, b.g, x, tr, d, ks, out);  // noise-free: the filter's start
-    if constexpr (Law::kCommandFilter) {
-      for (int j = 0; j < 3; ++j) {
-        x[kZeta1 + j] = out.att_d[j];
-        x[kZeta2 + j] = T(0.0);
-      }
-    }
-    for (int i = 0; i < 4; ++i) held[i] = out.u[i];
-  }
-  for (int i = 0; i < kStateSize; ++i) other[i] = x[i];
-
-  long long last_step = 0;
-  for (long long step = 0;; ++step) {
-    const double t = t0 + static_cast<double>(step) * dt;
-    b.DesiredAt(t, d);
-    if (exo != nullptr && step > 0) b.noise->Draw();
-    if (!hold) {
-      EvaluateClosedLoop<Math, Law>(b.k, x, d, exo, ks, out, applied, b.g);  // k1
-    } else {
-      if (step % control.every == 0) {
-        // Tick of the zero-order hold (SPEC §4): the controller reads the (measured) plant state,
-        // computes U1..U4 and the derivatives of its own states, holds U for the period, and
-        // advances its states by one forward-Euler step x_c ← x_c + T_c·ẋ_c(t_c).
-        EvaluateMeasuredController<Math, Law>(b.k, x, AttitudeTrig<T>(x + kAtt), d, exo, ks, out, b.g);
-        for (int i = 0; i < 4; ++i) held[i] = out.u[i];
-        for (int i = kVarthetaHat; i < kStateSize; ++i) x[i] = x[i] + control.period * ks[i];
-      }
-      EvaluateHeldPlant(b.k, x, held, exo, ks, applied);  // k1
-    }
-
-    // ---- checks: lane-parallel; the per-lane cause only when some lane failed ----
-    T finite_probe = applied[0] + applied[1] + applied[2] + applied[3];
-    for (int i = 0; i < kStateSize; ++i) finite_probe = finite_probe + x[i];
-    // true tracking errors (the controller's ξ1, Z1 are of the measured state when there is noise)
-    T pos_sq = T(0.0), att_sq = T(0.0);
-    for (int i = 0; i < 3; ++i) {
-      const T ep = x[kPos + i] - d.p[i];
-      const T ea = i < 2 ? x[kAtt + i] - out.att_d[i] : WrapAngle(x[kAtt + i] - out.att_d[i]);
-      pos_sq = pos_sq + ep * ep;
-      att_sq = att_sq + ea * ea;
-    }
-    const M failed =
-        alive && (!(IsFinite(finite_probe) && IsFinite(pos_sq) && IsFinite(att_sq)) ||
-                  (out.asin_ok == 0.0) || (stage_asin_ok == 0.0) ||
-                  (Abs(x[kAtt]) >= angle_limit) || (Abs(x[kAtt + 1]) >= angle_limit) ||
-                  (pos_sq > pos_limit_sq));
-    if (AnyLane(failed)) [[unlikely]] {
-      for (int l = 0; l < L; ++l) {
-        if (!LaneOf(failed, l)) continue;
-        DivergenceCause cause = DivergenceCause::kNone;
-        double value = 0;
-        const double phi = LaneOf(x[kAtt], l), theta = LaneOf(x[kAtt + 1], l);
-        if (!std::isfinite(LaneOf(finite_probe, l)) || !std::isfinite(LaneOf(pos_sq, l)) ||
-            !std::isfinite(LaneOf(att_sq, l))) {
-          cause = DivergenceCause::kNonFinite;
-        } else if (LaneOf(out.asin_ok, l) == 0.0 || LaneOf(stage_asin_ok, l) == 0.0) {
-          cause = DivergenceCause::kArcsinDomain;
-          value = LaneOf(out.u[0], l);
-        } else if (std::fabs(phi) >= angle_limit || std::fabs(theta) >= angle_limit) {
-          cause = DivergenceCause::kAttitudeLimit;
-          value = std::max(std::fabs(phi), std::fabs(theta)) * 180.0 / M_PI;
-        } else {
-          cause = DivergenceCause::kPositionError;
-          value = std::sqrt(LaneOf(pos_sq, l));
-        }
-        InstanceResult& r = *b.result[l];
-        r.status = Status::kDiverged;
-        r.diverged_at = t;
-        r.cause = cause;
-        r.cause_value = value;
-        b.sums.Finish(l, r.metrics, t - t0, t0, dt, step, /*diverged=*/true);
-        for (int i = 0; i < kStateSize; ++i) {
-          r.final_state[i] = LaneOf(other[i], l);
-          LaneRef(x[i], l) = LaneOf(other[i], l);  // freeze the lane at its last good state
-        }
-        SetLaneMask(alive, l, false);
-        --n_alive;
-      }
-      if (n_alive == 0) break;
-    }
-
-    // ---- metrics and recording at t_k ----
-    const double weight = step < n_steps ? dt : 0.0;
-    b.sums.Add(static_cast<double>(step), t - t0, weight, pos_sq, att_sq, applied,
-               Cos(x[kAtt]) * Cos(x[kAtt + 1]), tol_pos_sq, tol_att_sq);
-    if (b.any_recording && step % rec_every == 0) {
-      for (int l = 0; l < L; ++l) {
-        if (!LaneOf(alive, l) || b.recording[l] == nullptr) continue;
-        RecordRow row;
-        row[0] = t;
-        for (int i = 0; i < 12; ++i) row[1 + i] = LaneOf(x[i], l);
-        for (int i = 0; i < 3; ++i) {
-          row[13 + i] = LaneOf(d.p[i], l);
-          row[16 + i] = LaneOf(out.att_d[i], l);
-        }
-        for (int i = 0; i < 4; ++i) row[19 + i] = LaneOf(applied[i], l);
-        b.recording[l]->rows.push_back(row);  // capacity reserved: no allocation here
-      }
-    }
-    last_step = step;
-    if (step == n_steps) break;
-
-    // ---- classical RK4; `other` (t_{k−1}, no longer needed) holds the stage states ----
-    const double half = 0.5 * dt;
-    for (int i = 0; i < kStateSize; ++i) {
-      ksum[i] = ks[i];
-      other[i] = x[i] + half * ks[i];
-    }
-    if (!hold) b.DesiredAt(t + half, d);
-    const auto stage = [&](const T* xs) {
-      if (hold) {
-        EvaluateHeldPlant(b.k, xs, held, exo, ks, applied);
-        return;
-      }
-      EvaluateClosedLoop<Math, Law>(b.k, xs, d, exo, ks, out, applied, b.g);
-      stage_asin_ok = Min(stage_asin_ok, out.asin_ok);
-    };
-    stage_asin_ok = T(1.0);
-    stage(other);  // k2
-    for (int i = 0; i < kStateSize; ++i) {
-      ksum[i] = ksum[i] + 2.0 * ks[i];
-      other[i] = x[i] + half * ks[i];
-    }
-    stage(other);  // k3
-    for (int i = 0; i < kStateSize; ++i) {
-      ksum[i] = ksum[i] + 2.0 * ks[i];
-      other[i] = x[i] + dt * ks[i];
-    }
-    if (!hold) b.DesiredAt(t0 + static_cast<double>(step + 1) * dt, d);
-    stage(other);  // k4
-    const double sixth = dt / 6.0;
-    for (int i = 0; i < kStateSize; ++i) other[i] = x[i] + sixth * (ksum[i] + ks[i]);
-    if (n_alive < L) {  // stopped lanes (and padding) stay at their frozen state
-      for (int i = 0; i < kStateSize; ++i) other[i] = Select(alive, other[i], x[i]);
-    }
-    std::swap(x, other);  // x: t_{k+1}; other: t_k
-  }
-
-  for (int l = 0; l < L; ++l) {
-    if (!LaneOf(alive, l)) continue;
-    InstanceResult& r = *b.result[l];
-    r.status = Status::kOk;
-    b.sums.Finish(l, r.metrics, static_cast<double>(last_step) * dt, t0, dt, last_step,
-                  /*diverged=*/false);
-    for (int i = 0; i < kStateSize; ++i) r.final_state[i] = LaneOf(x[i], l);
-  }
-}
+using internal::Block;
+using internal::BlockNoise;
+using internal::BlockRunner;
+using internal::ControlSchedule;
+using internal::ScheduleOf;
 
 /// The initial closed-loop state; the controller states [12, 24) are the law's own (baselines.h):
 /// ϑ̂(0), θ̂(0) and the filter for ftbnn, zero integrators (and unused zeros) for the others.
@@ -538,7 +69,7 @@ void LoadInitialState(const InitialState& s, ControllerType type, double* x) {
     x[kRate + i] = s.body_rates[i];
     x[kVarthetaHat + i] = ftbnn ? s.vartheta_hat[i] : 0.0;
     x[kThetaHat + i] = ftbnn ? s.theta_hat[i] : 0.0;
-    x[kZeta1 + i] = 0.0;  // set from Θ_d(t0) by RunBlock
+    x[kZeta1 + i] = 0.0;  // set from Θ_d(t0) by StartControllerStates
     x[kZeta2 + i] = 0.0;
   }
 }
@@ -562,19 +93,9 @@ void WithLaw(ControllerType type, F&& f) {
   }
 }
 
-constexpr int kKernelFields = sizeof(KernelParams<double>) / sizeof(double);
-
-template <int L>
-void SetLane(KernelParams<Pack<L>>& dst, int lane, const KernelParams<double>& src) {
-  static_assert(sizeof(KernelParams<Pack<L>>) == kKernelFields * sizeof(Pack<L>),
-                "KernelParams must be a flat array of P");
-  const double* s = reinterpret_cast<const double*>(&src);
-  Pack<L>* d = reinterpret_cast<Pack<L>*>(&dst);
-  for (int i = 0; i < kKernelFields; ++i) d[i][lane] = s[i];
-}
-
+/// Lane `lane` of the law's own gains, through the law's field list.
 template <class Law, int L>
-void SetLane(typename Law::template Params<Pack<L>>& dst, int lane,
+void SetLawLane(typename Law::template Params<Pack<L>>& dst, int lane,
              typename Law::template Params<double>& src) {
   Law::ForEachField(dst, src, [lane](Pack<L>* d, const double* s) {
     for (int i = 0; i < 3; ++i) d[i][lane] = s[i];
@@ -617,9 +138,9 @@ void FlyBlock(const BatchProblem& pb, BatchResult& res, const std::vector<Record
     // padding lanes repeat the block's first instance and are never reported
     const int idx = order[first + (l < b.active ? l : 0)];
     const Instance& in = pb.instances[idx];
-    SetLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
+    SetKernelLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
     auto g = MakeLawParams<Law>(in);
-    SetLane<Law, L>(b.g, l, g);
+    SetLawLane<Law, L>(b.g, l, g);
     double x0[kStateSize];
     LoadInitialState(in.initial, Law::kType, x0);
     for (int i = 0; i < kStateSize; ++i) b.x[i][l] = x0[i];
@@ -640,7 +161,7 @@ void FlyBlock(const BatchProblem& pb, BatchResult& res, const std::vector<Record
     }
     noise.Start();
   }
-  RunBlock<FastMath>(b, pb.simulation, control, pb.settling);
+  BlockRunner<FastMath, Law, Pack<L>>(b, pb.simulation, control, pb.settling).Run();
 }
 
 /// One block of the batch: instances order[first, first + active), all of one controller type.
@@ -779,6 +300,8 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
 }
 
 std::size_t BatchBytesPerInstance(bool with_noise) {
+  using internal::Block;
+  using internal::BlockNoise;
   return (sizeof(Block<Pack<kLanes>>) + (with_noise ? sizeof(BlockNoise<Pack<kLanes>>) : 0)) /
          kLanes;
 }
@@ -807,7 +330,7 @@ void FlyReference(Block<double, Law>& b, const Instance& in, const TrajectorySpe
     noise.Start();
     b.noise = &noise;
   }
-  RunBlock<ReferenceMath>(b, sim, ScheduleOf(in.controller, sim), settling);
+  BlockRunner<ReferenceMath, Law, double>(b, sim, ScheduleOf(in.controller, sim), settling).Run();
 }
 
 }  // namespace

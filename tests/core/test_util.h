@@ -8,6 +8,7 @@
 
 #include "ftq/closed_loop.h"
 #include "ftq/metric_table.h"
+#include "ftq/rk4.h"
 #include "ftq/simulate.h"
 
 namespace ftq::test {
@@ -19,26 +20,20 @@ inline KernelParams<double> PlantKernel(const PlantParams& p) {
   return MakeKernelParams(p, Gains{}, ControllerOptions{}, p);
 }
 
-/// Integrates the plant alone (states 0..12) under constant controls u with classical RK4 —
+/// Integrates the plant alone (states 0..12) under constant controls u with core's RK4 step —
 /// for closed-form checks of the truth model without the controller.
 inline State IntegratePlant(const KernelParams<double>& k, State x, const double u[4], double t_end,
                             double dt) {
   const long long n = std::llround(t_end / dt);
-  auto f = [&](const State& s, State& d) {
+  const auto plant = [&](double, const double* s, double* d) {
     double applied[4];
-    d.fill(0.0);
-    EvaluatePlant(k, s.data(), AttitudeTrig<double>(s.data() + kAtt), u, d.data(), applied);
+    EvaluatePlant(k, s, AttitudeTrig<double>(s + kAtt), u, d, applied);  // writes d[0..12)
   };
-  State k1, k2, k3, k4, xs;
+  State k1{}, k_stage{}, ksum{}, next = x;
   for (long long i = 0; i < n; ++i) {
-    f(x, k1);
-    for (int j = 0; j < 12; ++j) xs[j] = x[j] + 0.5 * dt * k1[j];
-    f(xs, k2);
-    for (int j = 0; j < 12; ++j) xs[j] = x[j] + 0.5 * dt * k2[j];
-    f(xs, k3);
-    for (int j = 0; j < 12; ++j) xs[j] = x[j] + dt * k3[j];
-    f(xs, k4);
-    for (int j = 0; j < 12; ++j) x[j] += dt / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    plant(0.0, x.data(), k1.data());
+    Rk4Step<12>(plant, 0.0, dt, dt, x.data(), k1.data(), next.data(), k_stage.data(), ksum.data());
+    std::copy(next.begin(), next.begin() + 12, x.begin());
   }
   return x;
 }

@@ -28,10 +28,10 @@ void RandomState(Rng& rng, double* x) {
   }
 }
 
-// α1 (eq. 18) and α2 (eq. 42) are not outputs of core; ours must reproduce core's U of eq. (31)
-// (through Z2) and U1, Θ_d of eqs. (44), (3) (through ξ2). Same formulas in a different order of
-// operations: agreement to 1e-9 relative.
-TEST(Lyapunov, VirtualControlsAgreeWithCoreControlLaw) {
+// The check reads ξ2, Z2 (and α1, α2) from core's ControlOutput. They must be the values that drive
+// core's U of eq. (31) (through Z2) and U1, Θ_d of eqs. (44), (3) (through ξ2), with ξ2 = v − α2 and
+// Z2 = Ω − α1: the law written again here from SPEC §4, agreement to 1e-9 relative.
+TEST(Lyapunov, ExposedVirtualControlsDriveCoreControlLaw) {
   for (Switching sw : {Switching::kPerComponent, Switching::kNorm}) {
     Gains g;
     g.mu = 5.0 / 3.0;  // exponents far from 1 so that a wrong sig^a would show
@@ -46,10 +46,11 @@ TEST(Lyapunov, VirtualControlsAgreeWithCoreControlLaw) {
       double x[kStateSize], dx[kStateSize];
       RandomState(rng, x);
       DesiredT<double> d{{0.1, -0.1, 0.2}, {0.3, 0.0, -0.2}, 0.1};
-      ControlOutput<double> out;
+      ControlDetail<double> out;
       EvaluateController<ReferenceMath>(k, x, AttitudeTrig<double>(x + kAtt), d, dx, out);
       const Vec3 z1{out.z1[0], out.z1[1], out.z1[2]};
-      const Vec3 z2 = AttitudeZ2(k, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}, z1, {x[21], x[22], x[23]});
+      const Vec3 z2{out.z2[0], out.z2[1], out.z2[2]};
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(z2[j], x[kRate + j] - out.alpha1[j]);
       for (int j = 0; j < 3; ++j) {
         const double s_sq = ReferenceMath::RbfNormSq(z1[j], z2[j]);
         const double u = plant.inertia[j] * (-g.rho21[j] * Sig(z2[j], 2 * g.mu - 1) -
@@ -58,7 +59,20 @@ TEST(Lyapunov, VirtualControlsAgreeWithCoreControlLaw) {
         EXPECT_NEAR(u, out.u[1 + j], 1e-9 * (1 + std::fabs(u))) << "axis " << j;
       }
       const Vec3 xi1{out.xi1[0], out.xi1[1], out.xi1[2]};
-      const Vec3 xi2 = PositionXi2(k, xi1, {x[3], x[4], x[5]}, {d.v[0], d.v[1], d.v[2]});
+      const Vec3 xi2{out.xi2[0], out.xi2[1], out.xi2[2]};
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(xi2[i], x[kVel + i] - out.alpha2[i]);
+      // α2 of eq. (42) from SPEC §4 (per-component switching only: the norm form needs ‖ξ1‖)
+      if (sw == Switching::kPerComponent) {
+        for (int i = 0; i < 3; ++i) {
+          const double e = xi1[i], eps = g.eps2, k2 = g.lambda12[i];
+          const double a_term = std::fabs(e) < eps
+                                    ? e * (-(2 - g.nu) * std::pow(eps, 2 * g.nu - 2) * k2) +
+                                          e * e * e * (-(g.nu - 1) * std::pow(eps, 2 * g.nu - 4) * k2)
+                                    : -k2 * Sig(e, 2 * g.nu - 1);
+          const double alpha2 = -g.lambda11[i] * Sig(e, 2 * g.mu - 1) + a_term + d.v[i];
+          EXPECT_NEAR(alpha2, out.alpha2[i], 1e-9 * (1 + std::fabs(alpha2))) << "axis " << i;
+        }
+      }
       double ut[3];
       for (int i = 0; i < 3; ++i) {
         const double s_sq = ReferenceMath::RbfNormSq(xi1[i], xi2[i]);

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "ftq/rk4.h"
 #include "ftq/trajectory.h"
 #include "ftq/verify/settling.h"
 
@@ -15,7 +16,6 @@ namespace {
 
 constexpr int kNodes = 25;  // 5 × 5 centres of core's RBF grid
 
-double Norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 double NormSq(const Vec3& v) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; }
 
 /// s_k(X) = exp(−‖X − c_k‖²/η²), in the node order of ReferenceMath::RbfNormSq.
@@ -44,7 +44,7 @@ DesiredT<double> DesiredAt(const TrajectorySpec& spec, double t) {
 
 /// One closed-loop right-hand side as the simulator evaluates it, continuous control, no noise.
 void ClosedLoopRhs(const KernelParams<double>& k, const double* x, const DesiredT<double>& d, double* dx,
-                   ControlOutput<double>& out) {
+                   ControlDetail<double>& out) {
   double applied[4];
   const Exogenous<double>* exo = nullptr;     // no noise (RunLyapunovCheck refuses it)
   EvaluateClosedLoop<ReferenceMath>(k, x, d, exo, dx, out, applied);
@@ -171,55 +171,12 @@ DecayCheck CheckDecay(const std::vector<const SubsystemSeries*>& series,
   return c;
 }
 
-namespace {
-
-/// The error feedback shared by α1 (eq. 18) and α2 (eq. 42), per axis:
-/// −k1 sig^(2μ−1)(e) + A(e; ε, k2), the switched term on |e_i| or on ‖e‖ as the controller does.
-Vec3 ErrorFeedback(const KernelParams<double>& k, const Vec3& e, const double* k1, const double* k2,
-                   const double* beta1, const double* beta2, double eps) {
-  const double norm = Norm(e);
-  const bool norm_switching = IsSet(k.norm_switching);
-  Vec3 out{};
-  for (int i = 0; i < 3; ++i) {
-    double s_mu, s_nu;
-    ReferenceMath::SigPair(e[i], k.exp_mu, k.exp_nu, s_mu, s_nu);
-    const double region = norm_switching ? norm : std::fabs(e[i]);
-    out[i] = -k1[i] * s_mu + SwitchedTerm(e[i], s_nu, k2[i], beta1[i], beta2[i], region < eps);
-  }
-  return out;
-}
-
-}  // namespace
-
-Vec3 PositionXi2(const KernelParams<double>& k, const Vec3& xi1, const Vec3& v, const Vec3& vd) {
-  const Vec3 fb = ErrorFeedback(k, xi1, k.lambda11, k.lambda12, k.pos_beta1, k.pos_beta2, k.eps2);
-  Vec3 xi2{};
-  for (int i = 0; i < 3; ++i) xi2[i] = v[i] - (fb[i] + vd[i]);  // eq. (42): α2 = fb + Ẋ_d
-  return xi2;
-}
-
-Vec3 AttitudeZ2(const KernelParams<double>& k, const Vec3& att, const Vec3& rate, const Vec3& z1,
-                const Vec3& zeta2) {
-  const AttitudeTrig<double> tr(att.data());
-  const double q_s_r_c = rate[1] * tr.sphi + rate[2] * tr.cphi;
-  const double f1[3] = {tr.ttheta * q_s_r_c, -rate[2] * tr.sphi, tr.sphi / tr.ctheta * rate[1]};  // F1, eq. (4)
-  const double lambda1_inv[3] = {1.0, 1.0 / tr.cphi, tr.ctheta / tr.cphi};  // Λ1⁻¹
-  const Vec3 fb = ErrorFeedback(k, z1, k.rho11, k.rho12, k.att_beta1, k.att_beta2, k.eps1);
-  Vec3 z2{};
-  for (int j = 0; j < 3; ++j) {
-    // eq. (18): α1 = −ρ11 sig^(2μ−1)(Z1) + A1 − Λ1⁻¹F1 + Λ1⁻¹Θ̇_d, Θ̇_d := ζ2
-    const double alpha1 = fb[j] - lambda1_inv[j] * f1[j] + lambda1_inv[j] * zeta2[j];
-    z2[j] = rate[j] - alpha1;
-  }
-  return z2;
-}
-
 RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, const SimOptions& sim,
                               const Recording& rec, const InstanceResult& result) {
   if (sim.record_every() != 1) {
     throw std::invalid_argument("Reconstruct needs a recording at every step (record_interval = dt)");
   }
-  if (ControlEvery(in.controller, sim) != 1) {
+  if (in.controller.control_rate > 0.0) {
     throw std::invalid_argument("Reconstruct supports continuous control only (control_rate = 0)");
   }
   const KernelParams<double> k = MakeKernelParams(in.plant, in.gains, in.controller, in.model());
@@ -230,7 +187,7 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
   const size_t n = rows.size();
   if (n == 0) return out;
 
-  double c[12];  // ϑ̂, θ̂, ζ1, ζ2: the controller part of the 24-state
+  double c[12] = {};  // ϑ̂, θ̂, ζ1, ζ2: the controller part of the 24-state
   for (int i = 0; i < 3; ++i) {
     c[i] = in.initial.vartheta_hat[i];
     c[3 + i] = in.initial.theta_hat[i];
@@ -240,12 +197,11 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
     for (int i = 0; i < 12; ++i) x[12 + i] = ctrl[i];
   };
   double x[kStateSize], dx[kStateSize];
-  ControlOutput<double> o;
-  {  // command filter starts at the first command (as the driver does)
-    for (int i = 6; i < 12; ++i) c[i] = 0.0;
+  ControlDetail<double> o;  // with ξ2, Z2
+  {  // the controller's states at t_0, as the driver sets them (command filter at Θ_d(t_0))
     full_state(rows[0], c, x);
-    ClosedLoopRhs(k, x, DesiredAt(traj, rows[0][0]), dx, o);
-    for (int j = 0; j < 3; ++j) c[6 + j] = o.att_d[j];
+    StartControllerStates<ReferenceMath>(k, {}, x, DesiredAt(traj, rows[0][0]), dx, o);
+    for (int i = 0; i < 12; ++i) c[i] = x[12 + i];
   }
   SubsystemSeries& ps = out.position;
   SubsystemSeries& as = out.attitude;
@@ -269,27 +225,20 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
     const Vec3 z1{o.z1[0], o.z1[1], o.z1[2]};
     ps.t[r] = as.t[r] = t;
     ps.e1[r] = xi1;
-    ps.e2[r] = PositionXi2(k, xi1, {row[4], row[5], row[6]}, {d.v[0], d.v[1], d.v[2]});
+    ps.e2[r] = {o.xi2[0], o.xi2[1], o.xi2[2]};  // ξ2 = v − α2, as the controller computed it
     ps.estimate[r] = {c[0], c[1], c[2]};
     as.e1[r] = z1;
-    as.e2[r] = AttitudeZ2(k, {row[7], row[8], row[9]}, {row[10], row[11], row[12]}, z1, {c[9], c[10], c[11]});
+    as.e2[r] = {o.z2[0], o.z2[1], o.z2[2]};  // Z2 = Ω − α1
     as.estimate[r] = {c[3], c[4], c[5]};
     if (r + 1 == n) break;
-    // One RK4 step of the closed loop from the recorded plant state; keep the controller part.
-    const double h = rows[r + 1][0] - t;
-    double k1[kStateSize], k2[kStateSize], k3[kStateSize], k4[kStateSize], xs[kStateSize];
-    for (int i = 0; i < kStateSize; ++i) k1[i] = dx[i];
-    const DesiredT<double> d_half = DesiredAt(traj, t + 0.5 * h);
-    for (int i = 0; i < kStateSize; ++i) xs[i] = x[i] + 0.5 * h * k1[i];
-    ClosedLoopRhs(k, xs, d_half, k2, o);
-    for (int i = 0; i < kStateSize; ++i) xs[i] = x[i] + 0.5 * h * k2[i];
-    ClosedLoopRhs(k, xs, d_half, k3, o);
-    for (int i = 0; i < kStateSize; ++i) xs[i] = x[i] + h * k3[i];
-    ClosedLoopRhs(k, xs, DesiredAt(traj, rows[r + 1][0]), k4, o);
-    for (int i = 0; i < 12; ++i) {
-      const int s = 12 + i;
-      c[i] = x[s] + h / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]);
-    }
+    // One RK4 step of the closed loop from the recorded plant state (core's step, as the
+    // simulator takes it); keep the controller part.
+    const auto rhs = [&](double ts, const double* xs, double* dxs) {
+      ClosedLoopRhs(k, xs, DesiredAt(traj, ts), dxs, o);
+    };
+    double next[kStateSize], k_stage[kStateSize], k_sum[kStateSize];
+    Rk4Step<kStateSize>(rhs, t, sim.dt, rows[r + 1][0], x, dx, next, k_stage, k_sum);
+    for (int i = 0; i < 12; ++i) c[i] = next[12 + i];
   }
   for (int i = 0; i < 12; ++i) {
     out.controller_state_error = std::max(out.controller_state_error, std::fabs(c[i] - result.final_state[12 + i]));

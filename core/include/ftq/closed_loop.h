@@ -1,6 +1,8 @@
 // The closed loop of SPEC §2–§4, written once for any scalar-like type T.
 //
-//   T = double (or ceres::Jet)  → the reference path, one instance;
+//   T = double (or ceres::Jet) → the reference path, one instance (tests/core/jet_test.cc checks
+//                                its Jet derivatives, in the states and in the gains, against
+//                                finite differences);
 //   T = Pack<kLanes>            → the batched path, kLanes instances per evaluation.
 //
 // Closed-loop state, 24 numbers per instance:
@@ -18,6 +20,7 @@
 
 #include <cmath>
 
+#include "ftq/kernel_params.h"
 #include "ftq/pack.h"
 #include "ftq/params.h"
 
@@ -27,49 +30,6 @@ inline constexpr int kStateSize = 24;
 enum StateIndex : int {
   kPos = 0, kVel = 3, kAtt = 6, kRate = 9, kVarthetaHat = 12, kThetaHat = 15, kZeta1 = 18, kZeta2 = 21
 };
-
-/// Parameters as the equations consume them: every field a P (double, or one value per lane), with
-/// the constants of the control law precomputed (MakeKernelParams). Flags are 1.0 / 0.0.
-/// The struct is a flat array of P (static_assert in batch.cc), which is how lanes are filled.
-template <class P>
-struct KernelParams {
-  // plant (SPEC §2)
-  P mass, inv_mass, gravity;
-  P inertia[3], inv_inertia[3];
-  P coriolis[3];  ///< ((Jy − Jz)/Jx, (Jz − Jx)/Jy, (Jx − Jy)/Jz), eq. (4)
-  P rotor_inertia;
-  P inv_4ct, inv_2lct, inv_4cq;  ///< the mixer, eq. (46), with the controller model's C_T, l, C_Q
-  P thrust_coefficient, arm_ct, torque_coefficient;  ///< the truth rotors' C_T, l C_T, C_Q
-  P mixer_mismatch;  ///< flag: the model's C_T, C_Q or l differ from the truth's
-  P drag_over_mass;
-  P gyro_paper;       ///< flag: Ω_r = Σϖi instead of ϖ1 − ϖ2 + ϖ3 − ϖ4
-  P actuator_limits;  ///< flag
-  P max_rotor_speed_sq;
-  P wind_accel[3];      ///< wind force / m
-  P body_torque[3];
-  // what the controller believes of the plant (the nominal model; differs under uncertainty)
-  P model_mass, model_inertia[3];
-  // controller (SPEC §4)
-  P rho11[3], rho12[3], rho21[3], rho22[3];
-  P lambda11[3], lambda12[3], lambda21[3], lambda22[3];
-  P beta_att[3], beta_pos[3];
-  P exp_mu, exp_nu;  ///< 2μ − 1 and 2ν − 1
-  P eps1, eps2;
-  P att_beta1[3], att_beta2[3];  ///< β̄1, β̄2 of eq. (19) per attitude axis
-  P pos_beta1[3], pos_beta2[3];  ///< β̃1, β̃2 of eq. (43) per position axis
-  P inv_2a, inv_2a_tilde;
-  P norm_switching;  ///< flag
-  P network;         ///< flag: 0 = the `network: off` ablation (‖S‖² terms and ϑ̂, θ̂ dropped, SPEC §7)
-  P safeguard;       ///< flag
-  P kappa_g;         ///< κ g
-  P tan_tilt_max;
-  P filter_s, filter_2s, filter_2s2;
-};
-
-/// `model` is the plant the controller was designed for (mass and inertia enter eqs. (3), (31));
-/// the truth model integrated is `plant`.
-KernelParams<double> MakeKernelParams(const PlantParams& plant, const Gains& gains,
-                                      const ControllerOptions& controller, const PlantParams& model);
 
 /// Desired signals as the equations consume them (trajectory already evaluated at the stage time).
 template <class T>
@@ -82,11 +42,25 @@ struct DesiredT {
 template <class T>
 struct ControlOutput {
   T u[4];          ///< U1..U4 commanded (before actuator limits)
-  T xi1[3];        ///< position error ξ1 [m]
-  T z1[3];         ///< attitude error Z1 [rad], yaw wrapped
+  T xi1[3];        ///< position error ξ1 [m] (network input, with ξ2 of ControlDetail)
+  T z1[3];         ///< attitude error Z1 [rad], yaw wrapped (network input, with Z2)
   T att_d[3];      ///< (φ_d, θ_d, ψ_d) [rad], unfiltered
   T asin_ok;       ///< 1 where the eq. (3) arcsin argument was in [−1, 1] up to rounding, else 0
 };
+
+/// ControlOutput and the law's intermediate signals, for callers that read them (the Lyapunov
+/// check): pass it where a ControlOutput is asked for and the controller fills these too. The
+/// simulator's blocks keep the plain ControlOutput, so the batched path stores none of them.
+template <class T>
+struct ControlDetail : ControlOutput<T> {
+  T xi2[3];     ///< ξ2 = v − α2 [m/s] (network input, with ξ1)
+  T alpha2[3];  ///< virtual control α2 of eq. (42) [m/s]
+  T z2[3];      ///< Z2 = Ω − α1 [rad/s] (network input, with Z1)
+  T alpha1[3];  ///< virtual control α1 of eq. (18) [rad/s]
+};
+/// True for an output type that carries ControlDetail's signals.
+template <class Out>
+inline constexpr bool kHasControlDetail = requires(Out& o) { o.alpha1[0]; };
 
 // ---- numerical policies -------------------------------------------------------------------------
 
@@ -119,7 +93,7 @@ struct ReferenceMath {
 };
 
 struct FastMath {
-  /// One logarithm for both exponents: sign(x)·exp(a·log|x|) (SigPowPair in pack.h: one log2 and
+  /// One logarithm for both exponents: sign(x)·exp(a·log|x|) (SigPowPair in simd/exp_log.h: one log2 and
   /// two exp2 vector kernels for Pack; std::log / std::exp for double). sig(0) = 0 without a branch.
   template <class T, class P>
   static void SigPair(const T& x, const P& a_mu, const P& a_nu, T& s_mu, T& s_nu) {
@@ -221,9 +195,10 @@ inline void ThrustAndDesiredAngles(const KernelParams<P>& k, T* ut, const T& yaw
 }
 
 /// Controller of SPEC §4: writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2) into dx[12..24).
-template <class Math, class T, class P>
+/// `out` is a ControlOutput<T>, or a ControlDetail<T> that also receives ξ2, α2, Z2, α1.
+template <class Math, class T, class P, class Out>
 inline void EvaluateController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
-                               const DesiredT<T>& d, T* dx, ControlOutput<T>& out) {
+                               const DesiredT<T>& d, T* dx, Out& out) {
   // ---- position loop, eqs. (42)–(45) ----
   T ut[3];
   const T* pos = x + kPos;
@@ -240,6 +215,10 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
                                   region < k.eps2);
     const T alpha2 = -k.lambda11[i] * s1_mu + a_term + d.v[i];  // eq. (42)
     const T xi2 = vel[i] - alpha2;
+    if constexpr (kHasControlDetail<Out>) {
+      out.alpha2[i] = alpha2;
+      out.xi2[i] = xi2;
+    }
     T s2_mu, s2_nu;
     Math::SigPair(xi2, k.exp_mu, k.exp_nu, s2_mu, s2_nu);
     const T s_sq = Math::RbfNormSq(xi1, xi2) * k.network;  // network off: ‖S‖² = 0, ϑ̂ = 0 (SPEC §7)
@@ -278,6 +257,10 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
     // eq. (18): virtual control α1
     const T alpha1 = -k.rho11[j] * s1_mu + a_term - lambda1_inv[j] * f1[j] + lambda1_inv[j] * zeta2[j];
     const T z2 = rate[j] - alpha1;
+    if constexpr (kHasControlDetail<Out>) {
+      out.alpha1[j] = alpha1;
+      out.z2[j] = z2;
+    }
     T s2_mu, s2_nu;
     Math::SigPair(z2, k.exp_mu, k.exp_nu, s2_mu, s2_nu);
     const T s_sq = Math::RbfNormSq(z1, z2) * k.network;  // network off: ‖S‖² = 0, θ̂ = 0 (SPEC §7)
@@ -303,10 +286,9 @@ struct FtbnnLaw {
   struct Params {};
   template <class A, class B, class F>
   static void ForEachField(A&, B&, F&&) {}
-  template <class Math, class T, class P>
+  template <class Math, class T, class P, class Out>
   static void Evaluate(const KernelParams<P>& k, const Params<P>&, const T* x,
-                       const AttitudeTrig<T>& tr, const DesiredT<T>& d, T* dx,
-                       ControlOutput<T>& out) {
+                       const AttitudeTrig<T>& tr, const DesiredT<T>& d, T* dx, Out& out) {
     EvaluateController<Math>(k, x, tr, d, dx, out);
   }
 };
@@ -349,7 +331,9 @@ inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTr
   const auto reallocated = limited || IsSet(k.mixer_mismatch);
   for (int i = 0; i < 4; ++i) applied[i] = Select(reallocated, allocated[i], u[i]);
   T w[4];
-  for (int i = 0; i < 4; ++i) w[i] = Sqrt(Max(w_sq[i], T(0.0)));
+  // ϖ = sqrt(max(ϖ², 0)) as a select, so that an autodiff T (ceres::Jet) gets the slope 0, not
+  // inf·0, where a rotor is at or below zero speed; the same values for double and Pack
+  for (int i = 0; i < 4; ++i) w[i] = Select(w_sq[i] > 0.0, Sqrt(w_sq[i]), T(0.0));
   const T omega_r = Select(IsSet(k.gyro_paper), w[0] + w[1] + w[2] + w[3], w[0] - w[1] + w[2] - w[3]);
 
   const T* vel = x + kVel;
@@ -388,10 +372,10 @@ inline void EvaluatePlant(const KernelParams<P>& k, const T* x, const AttitudeTr
 /// plant integrates the true x), else on x. Writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2)
 /// into dx[12..24); `tr` is the trigonometry of the true attitude x[6..9).
 /// `Law` is the control law (FtbnnLaw here, PidLaw / Se3Law of baselines.h) and `g` its gains.
-template <class Math, class Law = FtbnnLaw, class T, class P>
+template <class Math, class Law = FtbnnLaw, class T, class P, class Out>
 inline void EvaluateMeasuredController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
                                        const DesiredT<T>& d, const Exogenous<T>* exo, T* dx,
-                                       ControlOutput<T>& out,
+                                       Out& out,
                                        const typename Law::template Params<P>& g = {}) {
   if (exo == nullptr) {
     Law::template Evaluate<Math>(k, g, x, tr, d, dx, out);
@@ -403,12 +387,28 @@ inline void EvaluateMeasuredController(const KernelParams<P>& k, const T* x, con
   Law::template Evaluate<Math>(k, g, xm, AttitudeTrig<T>(xm + kAtt), d, dx, out);
 }
 
+/// The controller's own states at t_0, as the simulator sets them: a law with the command filter
+/// (ftbnn) starts it at the first command, ζ1 = Θ_d(t_0), ζ2 = 0 (SPEC §4); every other state keeps
+/// its initial value. `out` receives the noise-free controller outputs at t_0.
+template <class Math, class Law = FtbnnLaw, class T, class P, class Out>
+inline void StartControllerStates(const KernelParams<P>& k,
+                                  const typename Law::template Params<P>& g, T* x,
+                                  const DesiredT<T>& d, T* dx_scratch, Out& out) {
+  Law::template Evaluate<Math>(k, g, x, AttitudeTrig<T>(x + kAtt), d, dx_scratch, out);
+  if constexpr (Law::kCommandFilter) {
+    for (int j = 0; j < 3; ++j) {
+      x[kZeta1 + j] = out.att_d[j];
+      x[kZeta2 + j] = T(0.0);
+    }
+  }
+}
+
 /// One right-hand side of the continuous closed loop (24 derivatives): the controller, evaluated
 /// in every RK4 stage, drives the plant and its own states. `out` receives the controller's
 /// outputs, `applied` the controls after actuator limits.
-template <class Math, class Law = FtbnnLaw, class T, class P>
+template <class Math, class Law = FtbnnLaw, class T, class P, class Out>
 inline void EvaluateClosedLoop(const KernelParams<P>& k, const T* x, const DesiredT<T>& d,
-                               const Exogenous<T>* exo, T* dx, ControlOutput<T>& out, T* applied,
+                               const Exogenous<T>* exo, T* dx, Out& out, T* applied,
                                const typename Law::template Params<P>& g = {}) {
   const AttitudeTrig<T> tr(x + kAtt);
   EvaluateMeasuredController<Math, Law>(k, x, tr, d, exo, dx, out, g);

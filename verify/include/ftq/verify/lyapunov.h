@@ -7,14 +7,14 @@
 // Z2 = Ω − α1 or ξ2 = v − α2. The check therefore
 //  1. re-runs the controller's own ODE along the recorded plant trajectory: from each recorded row
 //     (plant state) and the reconstructed controller state, one RK4 step of the closed-loop
-//     right-hand side of core (EvaluateController<ReferenceMath> + EvaluatePlant, read-only use),
-//     keeping only the controller part. With record_interval = dt this is the simulator's own step
-//     restarted from the recorded plant state, so the reconstruction differs from the true
-//     controller state only by FastMath/ReferenceMath rounding; it is compared with the run's
-//     final_state (`controller_state_error`) and the recomputed Θ_d with the recorded one
+//     right-hand side of core (EvaluateClosedLoop<ReferenceMath>, core's Rk4Step), keeping only
+//     the controller part. With record_interval = dt this is the simulator's own step restarted
+//     from the recorded plant state, so the reconstruction differs from the true controller state
+//     only by FastMath/ReferenceMath rounding; it is compared with the run's final_state
+//     (`controller_state_error`) and the recomputed Θ_d with the recorded one
 //     (`desired_attitude_error`), and both are reported;
-//  2. computes α2 (eq. 42) and α1 (eq. 18) itself, because core does not output them
-//     (PositionXi2, AttitudeZ2 below; tests hold them to core's U of eqs. (31), (44));
+//  2. reads ξ1, ξ2 = v − α2 (eq. 42) and Z1, Z2 = Ω − α1 (eq. 18) from core's ControlOutput: the
+//     values the controller computed, not a second copy of the law;
 //  3. estimates the unknown functions each network stands for by central differences on the
 //     recorded grid: attitude f_j = ż2_j − U_{j+1}/J_j (eq. 26: S1F2 + Bτ − α̇1, with J the
 //     controller's model), position f_i = ξ̇2_i − Ũ_i with Ũ = U1 R(Θ) e3 / m − g e3 of eq. (2)
@@ -60,13 +60,6 @@ struct RunReconstruction {
   double controller_state_error = 0.0;  ///< max |reconstructed − final_state| over the 12 controller states
   double desired_attitude_error = 0.0;  ///< max |Θ_d recomputed − Θ_d recorded| [rad]
 };
-
-/// ξ2 = v − α2 with α2 of eq. (42) (switching as the controller options say).
-Vec3 PositionXi2(const KernelParams<double>& k, const Vec3& xi1, const Vec3& velocity,
-                 const Vec3& desired_velocity);
-/// Z2 = Ω − α1 with α1 of eq. (18); ζ2 is the command filter's Θ̇_d.
-Vec3 AttitudeZ2(const KernelParams<double>& k, const Vec3& attitude, const Vec3& body_rates,
-                const Vec3& z1, const Vec3& zeta2);
 
 /// Requires a recording at record_interval = dt and control_rate = 0 (throws std::invalid_argument).
 RunReconstruction Reconstruct(const Instance& instance, const TrajectorySpec& trajectory,
