@@ -1,4 +1,4 @@
-// The batched path's vector kernels (pack.h) against the C library, and the batched path against
+// The batched path's vector kernels (pack.h, simd/) against the C library, and the batched path against
 // the reference path on whole flights: the bounds docs/performance.md documents.
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ std::function<double(Rng&)> LogUniform(double lo, double hi, bool signed_values)
   };
 }
 
-// Bounds measured against glibc and documented in pack.h and docs/performance.md.
+// Bounds measured against glibc and documented in simd/exp_log.h, simd/trig.h and docs/performance.md.
 constexpr double kExpMaxUlp = 1.0;     // Exp, ExpFinite
 constexpr double kLogMaxUlp = 1.0;
 constexpr double kTrigMaxUlp = 1.0;    // Sin, Cos for |x| ≤ π; Atan everywhere
@@ -63,7 +63,7 @@ constexpr double kSigMaxUlp = 2.0;     // SigPowPair against pow: 1 measured (ex
 #if defined(__FMA__)
 constexpr double kSigUlpPerExponent = 0.0;  // the exponent's product error is exact by FMA
 #else
-constexpr double kSigUlpPerExponent = 0.75;  // without FMA: + ln2·|a·log2|x|| ulp (pack.h)
+constexpr double kSigUlpPerExponent = 0.75;  // without FMA: + ln2·|a·log2|x|| ulp (simd/exp_log.h)
 #endif
 
 TEST(FastMathKernels, ExpAndLogWithinOneUlpOfTheLibrary) {
