@@ -25,3 +25,10 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)
 add_executable(core_alloc_tests alloc_test.cc)
 target_link_libraries(core_alloc_tests PRIVATE ftq::core GTest::gtest_main)
 gtest_discover_tests(core_alloc_tests DISCOVERY_TIMEOUT 60)
+
+# The reference path instantiated with ceres::Jet (closed_loop.h's autodiff claim). Tests may link
+# Ceres; core does not.
+find_package(Ceres REQUIRED)
+add_executable(core_jet_tests jet_test.cc)
+target_link_libraries(core_jet_tests PRIVATE ftq::core Ceres::ceres GTest::gtest_main)
+gtest_discover_tests(core_jet_tests DISCOVERY_TIMEOUT 60)

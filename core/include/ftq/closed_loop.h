@@ -194,13 +194,11 @@ inline void ThrustAndDesiredAngles(const KernelParams<P>& k, T* ut, const T& yaw
   out.u[0] = u1;
 }
 
-/// Controller of SPEC §4: writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2) into dx[12..24).
-/// `out` is a ControlOutput<T>, or a ControlDetail<T> that also receives ξ2, α2, Z2, α1.
+/// Position loop, eqs. (42)–(45): ξ1 (and ξ2, α2 for a ControlDetail) into `out`, the commanded
+/// Ũ into `ut`, dϑ̂/dt into dx[12..15).
 template <class Math, class T, class P, class Out>
-inline void EvaluateController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
-                               const DesiredT<T>& d, T* dx, Out& out) {
-  // ---- position loop, eqs. (42)–(45) ----
-  T ut[3];
+inline void EvaluatePositionLoop(const KernelParams<P>& k, const T* x, const DesiredT<T>& d, T* dx,
+                                 Out& out, T* ut) {
   const T* pos = x + kPos;
   const T* vel = x + kVel;
   for (int i = 0; i < 3; ++i) out.xi1[i] = pos[i] - d.p[i];
@@ -230,11 +228,15 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
     Math::SigPair(vh, k.exp_mu, k.exp_nu, v_mu, v_nu);
     dx[kVarthetaHat + i] = k.beta_pos[i] * (s_sq * xi2 * xi2 * k.inv_2a_tilde - v_mu - v_nu);  // (45)
   }
+}
 
-  // ---- thrust-direction safeguard (SPEC §4), then eq. (3) ----
-  ThrustAndDesiredAngles(k, ut, d.yaw, out);
-
-  // ---- attitude loop, eqs. (15)–(19), (31), (33) ----
+/// Attitude loop, eqs. (15)–(19), (31), (33), with the command filter of Remark 3: Z1 (and Z2, α1
+/// for a ControlDetail) and U2..U4 into `out` (Θ_d already there), dθ̂/dt, dζ1/dt, dζ2/dt into
+/// dx[15..24).
+template <class Math, class T, class P, class Out>
+inline void EvaluateAttitudeLoop(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
+                                 T* dx, Out& out) {
+  const auto norm_sw = IsSet(k.norm_switching);
   const T* att = x + kAtt;
   const T* rate = x + kRate;
   const T* zeta1 = x + kZeta1;
@@ -275,6 +277,17 @@ inline void EvaluateController(const KernelParams<P>& k, const T* x, const Attit
     dx[kZeta1 + j] = zeta2[j];
     dx[kZeta2 + j] = -k.filter_2s * zeta2[j] - k.filter_2s2 * (zeta1[j] - out.att_d[j]);
   }
+}
+
+/// Controller of SPEC §4: writes U1..U4 and the derivatives of (ϑ̂, θ̂, ζ1, ζ2) into dx[12..24).
+/// `out` is a ControlOutput<T>, or a ControlDetail<T> that also receives ξ2, α2, Z2, α1.
+template <class Math, class T, class P, class Out>
+inline void EvaluateController(const KernelParams<P>& k, const T* x, const AttitudeTrig<T>& tr,
+                               const DesiredT<T>& d, T* dx, Out& out) {
+  T ut[3];  // Ũ of eq. (44)
+  EvaluatePositionLoop<Math>(k, x, d, dx, out, ut);
+  ThrustAndDesiredAngles(k, ut, d.yaw, out);  // safeguard (SPEC §4), then eq. (3)
+  EvaluateAttitudeLoop<Math>(k, x, tr, dx, out);
 }
 
 /// The FTBNN law as a policy of the block runner (the baselines' policies are in baselines.h): one

@@ -11,8 +11,9 @@ namespace ftq {
 /// m ? a : b for a scalar condition: double (with conversions), and any other T (ceres::Jet).
 inline double Select(bool m, double a, double b) { return m ? a : b; }
 template <typename T> inline T Select(bool m, const T& a, const T& b) { return m ? a : b; }
-/// Mask from a flag stored as a number (0 = false).
+/// Mask from a flag stored as a number (0 = false); also for parameters held as ceres::Jet.
 inline bool IsSet(double flag) { return flag != 0.0; }
+template <typename T> inline bool IsSet(const T& flag) { return flag != T(0.0); }
 /// True when the mask is set (the one lane of a scalar).
 inline bool AnyLane(bool m) { return m; }
 /// Finite (neither NaN nor ±inf).
