@@ -1,7 +1,7 @@
 // Simulation of the closed loop: one instance on the reference path, or N instances on the batched
-// structure-of-arrays path spread over cores with TBB. Both run the same driver (RunBlock in
-// simulate.cc) on the same equations (closed_loop.h); they differ in the lane type and the
-// numerical policy.
+// structure-of-arrays path spread over cores with TBB. Both run the same driver (BlockRunner in
+// core/src/block_runner.h) on the same equations (closed_loop.h, baselines.h); they differ in the
+// lane type and the numerical policy.
 //
 // Integration (SPEC §4): classical RK4, stage times t_k, t_k + dt/2, t_k + dt with t_k = t_0 + k·dt.
 // With controller.control_rate > 0 the controller runs as a zero-order hold (SPEC §4): at each tick
