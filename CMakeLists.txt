@@ -14,6 +14,15 @@ option(FTQ_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FTQ_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# Sanitizer build (docs/outputs.md#sanitizers): AddressSanitizer and UndefinedBehaviorSanitizer on
+# every target, errors fatal. Under mpirun set LSAN_OPTIONS=suppressions=<src>/tests/lsan.supp for
+# Open MPI's own leaks at exit.
+option(FTQ_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(FTQ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(FTQ_NATIVE)
   add_compile_options(-march=native)
 endif()
