@@ -84,24 +84,6 @@ std::string CheckpointHeader(const MontecarloArgs& a, const Sampler& sampler) {
   return h.dump();
 }
 
-/// The streamed results as the reduction's ResultStore: read back in blocks, never all held.
-class CheckpointStore : public robustness::ResultStore {
- public:
-  explicit CheckpointStore(const Checkpoint<InstanceResult>& c) : c_(c) {}
-  long long size() const override { return c_.done(); }
-  InstanceResult At(long long i) const override {
-    InstanceResult r;
-    c_.Read(i, 1, &r);
-    return r;
-  }
-  void ForEach(const std::function<void(long long, const InstanceResult&)>& f) const override {
-    c_.ForEach(f);
-  }
-
- private:
-  const Checkpoint<InstanceResult>& c_;
-};
-
 /// --replay I: sample I alone, with its trajectory recorded.
 int RunReplay(const MontecarloArgs& a, const Sampler& sampler, long long index) {
   BatchProblem pb = sampler.MakeProblem(index, index + 1);
@@ -246,7 +228,7 @@ int RunMontecarlo(const MontecarloArgs& a) {
 
   try {
     checkpoint->Close();
-    const CheckpointStore store(*checkpoint);
+    const CheckpointRecords<InstanceResult> store(*checkpoint);
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
       WriteSamplesCsv(*out, *sampler, store);
       std::cerr << "ftquad montecarlo: interrupted after " << done << " of " << n << " samples; "

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "ftq/output_files.h"
+#include "ftq/record_store.h"
 #include "ftq/yaml_fields.h"
 #include "mpi_shard.h"
 #include "output.h"
@@ -122,6 +123,23 @@ class Checkpoint {
   std::unique_ptr<AppendFile> file_;
   long long done_ = 0;
   bool resumed_ = false;
+};
+
+/// The streamed records as a reduction's RecordStore: read back in blocks, never all held.
+template <class Record>
+class CheckpointRecords : public RecordStore<Record> {
+ public:
+  explicit CheckpointRecords(const Checkpoint<Record>& c) : c_(c) {}
+  long long size() const override { return c_.done(); }
+  Record At(long long i) const override {
+    Record r;
+    c_.Read(i, 1, &r);
+    return r;
+  }
+  void ForEach(const std::function<void(long long, const Record&)>& f) const override { c_.ForEach(f); }
+
+ private:
+  const Checkpoint<Record>& c_;
 };
 
 /// Flies samples [done, n) in rounds of `chunk` samples per rank: `work(begin, end)` returns the

@@ -74,7 +74,7 @@ std::vector<FlagValue> FlagOverrides(const VerifyArgs& a) {
 
 std::string Cell(double x) { return FormatDouble(x); }
 
-void WriteSamplesCsv(OutputDir& out, const std::vector<SampleOutcome>& outs) {
+void WriteSamplesCsv(OutputDir& out, const verify::OutcomeStore& outs) {
   std::string header = "index,shell";
   for (const char* n : verify::kOffsetNames) header += std::string(",") + n;
   header +=
@@ -82,7 +82,7 @@ void WriteSamplesCsv(OutputDir& out, const std::vector<SampleOutcome>& outs) {
       "attitude_settling_time,verdict,score,diverged_at,cause";
   for (BoundKind b : kBoundKinds) header += std::string(",verdict_") + BoundKindName(b);
   CsvWriter csv(out, "samples.csv", header);
-  for (const SampleOutcome& o : outs) {
+  outs.ForEach([&](long long, const SampleOutcome& o) {
     std::vector<std::string> c{std::to_string(o.index), o.shell >= 0 ? std::to_string(o.shell) : ""};
     for (double d : o.offsets) c.push_back(Cell(d));
     c.push_back(Cell(o.initial_position_error));
@@ -98,7 +98,7 @@ void WriteSamplesCsv(OutputDir& out, const std::vector<SampleOutcome>& outs) {
     c.push_back(div ? CauseName(o.cause) : "");
     for (verify::Verdict v : o.verdicts) c.push_back(verify::VerdictName(v));
     csv.Row(c);
-  }
+  });
   csv.Commit();
 }
 
@@ -323,10 +323,9 @@ int RunVerify(const VerifyArgs& a) {
     if (done < 0) return kExitFailure;
     if (!root) return done < n ? kExitFailure : kExitOk;
     checkpoint->Close();
-    // The reduction, the falsifier's starts and the Lyapunov check's runs read every outcome:
-    // verify reads the streamed outcomes back (montecarlo's reduction streams them instead).
-    std::vector<SampleOutcome> outcomes(static_cast<size_t>(done));
-    if (done > 0) checkpoint->Read(0, done, outcomes.data());
+    // The reduction, the falsifier's starts and the Lyapunov check's runs stream the outcomes
+    // from the checkpoint (a few doubles per sample held, never every outcome), as montecarlo's.
+    const CheckpointRecords<SampleOutcome> outcomes(*checkpoint);
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
       WriteSamplesCsv(*out, outcomes);
       std::cerr << "ftquad verify: interrupted after " << done << " of " << n << " samples; "
@@ -355,16 +354,16 @@ int RunVerify(const VerifyArgs& a) {
     out->WriteJson("report.json", report);
     out->WriteJson("run.json", verify::TimingToJson(timing));
     WriteSamplesCsv(*out, outcomes);
+    const SampleOutcome worst = summary.worst >= 0 ? outcomes.At(summary.worst) : SampleOutcome{};
     checkpoint->Remove();
     // The worst case found (falsification if it beat the Monte Carlo) as a plain scenario.
     const bool fals_wins = fals.best_run >= 0 && summary.worst >= 0 &&
-                           fals.runs[fals.best_run].best.score > outcomes[summary.worst].score;
+                           fals.runs[fals.best_run].best.score > worst.score;
     if (summary.worst >= 0) {
-      const verify::OffsetVector& worst =
-          fals_wins ? fals.runs[fals.best_run].best.offsets : outcomes[summary.worst].offsets;
-      out->Write("worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, worst)));
+      const verify::OffsetVector& offsets = fals_wins ? fals.runs[fals.best_run].best.offsets : worst.offsets;
+      out->Write("worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, offsets)));
     }
-    PrintSummary(p, summary, summary.worst >= 0 ? outcomes[summary.worst].score : 0.0, fals, timing);
+    PrintSummary(p, summary, worst.score, fals, timing);
     if (!a.no_plots) {
       RunPlotScript(*out, "verify_settling.py", {"{in}", "{out}"}, {"settling_vs_initial_error.png"});
       RunPlotScript(*out, "verify_hist.py", {"{in}", "{out}"}, {"settling_hist.png"});

@@ -91,7 +91,7 @@ TEST(Falsify, SettlingSearchReplaysItsBestPoint) {
   o.lyapunov.runs = 0;
   const VerifyProblem p = VerifyProblem::Make(s, o);
   const std::vector<SampleOutcome> mc = RunMonteCarlo(p);
-  const FalsificationResult f = FalsifySettling(p, mc);
+  const FalsificationResult f = FalsifySettling(p, VectorRecords<SampleOutcome>(mc));
   ASSERT_EQ(f.runs.size(), 2u);
   EXPECT_EQ(f.dims.size(), 6u);  // Δp and ΔΘ; Δv, ΔΩ have zero width
   EXPECT_GE(f.best_run, 0);

@@ -239,7 +239,7 @@ TEST(Lyapunov, RunLyapunovCheckEndToEnd) {
   o.falsification.starts = 0;
   const VerifyProblem p = VerifyProblem::Make(s, o);
   const std::vector<SampleOutcome> mc = RunMonteCarlo(p);
-  const LyapunovReport r = RunLyapunovCheck(p, mc);
+  const LyapunovReport r = RunLyapunovCheck(p, VectorRecords<SampleOutcome>(mc));
   ASSERT_TRUE(r.ran);
   ASSERT_EQ(r.runs.size(), 2u);
   for (const RunReconstruction& run : r.runs) EXPECT_LT(run.controller_state_error, 1e-6);

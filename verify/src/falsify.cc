@@ -95,20 +95,26 @@ std::vector<BoxSearchRun> MaximizeFromStarts(const BoxObjective& objective,
   return MaximizeFromStarts(std::vector<BoxObjective>(starts.size(), objective), starts, options, threads);
 }
 
-FalsificationResult FalsifySettling(const VerifyProblem& p, const std::vector<SampleOutcome>& mc) {
+FalsificationResult FalsifySettling(const VerifyProblem& p, const OutcomeStore& mc) {
   FalsificationResult result;
   const FalsificationOptions& fo = p.options.falsification;
-  if (fo.starts == 0 || mc.empty()) return result;
+  if (fo.starts == 0 || mc.size() == 0) return result;
   const OffsetVector h = p.options.sampling.HalfWidths();
   for (int i = 0; i < kOffsetDims; ++i) {
     if (h[i] > 0.0) result.dims.push_back(i);
   }
-  // The worst samples: largest score first, ties by index (a deterministic order).
-  std::vector<size_t> order(mc.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t a, size_t b) { return mc[a].score > mc[b].score; });
-  order.resize(std::min(order.size(), static_cast<size_t>(fo.starts)));
+  // The worst samples: largest score first, ties by index (a deterministic order); one (score,
+  // index) pair per sample is held, and the starts' outcomes alone are read back.
+  std::vector<std::pair<double, long long>> ranked;
+  mc.ForEach([&](long long i, const SampleOutcome& o) { ranked.emplace_back(o.score, i); });
+  const size_t count = std::min(ranked.size(), static_cast<size_t>(fo.starts));
+  const auto worse = [](const auto& a, const auto& b) {
+    return a.first > b.first || (a.first == b.first && a.second < b.second);
+  };
+  std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(count), ranked.end(), worse);
+  std::vector<SampleOutcome> worst;
+  for (size_t k = 0; k < count; ++k) worst.push_back(mc.At(ranked[k].second));
+  ranked = {};
 
   auto to_offsets = [&](const std::vector<double>& u) {
     OffsetVector d{};
@@ -116,15 +122,15 @@ FalsificationResult FalsifySettling(const VerifyProblem& p, const std::vector<Sa
     return d;
   };
   std::vector<std::vector<double>> starts;
-  for (size_t idx : order) {
+  for (const SampleOutcome& o : worst) {
     std::vector<double> u;
-    for (int dim : result.dims) u.push_back(mc[idx].offsets[dim] / h[dim]);
+    for (int dim : result.dims) u.push_back(o.offsets[dim] / h[dim]);
     starts.push_back(std::move(u));
   }
   // Each search keeps the disturbance stream of the sample it starts from: it varies the initial
   // condition, not the noise realisation.
   std::vector<std::uint64_t> streams;
-  for (size_t idx : order) streams.push_back(mc[idx].stream);
+  for (const SampleOutcome& o : worst) streams.push_back(o.stream);
   std::vector<BoxObjective> objectives;
   for (std::uint64_t stream : streams) {
     objectives.push_back([&, stream](const std::vector<double>& u) {
@@ -140,7 +146,7 @@ FalsificationResult FalsifySettling(const VerifyProblem& p, const std::vector<Sa
   double best = -1e300;
   for (size_t i = 0; i < runs.size(); ++i) {
     FalsificationRun fr;
-    fr.start_sample = mc[order[i]].index;
+    fr.start_sample = worst[i].index;
     fr.search = runs[i];
     fr.best = confirmed[i];
     fr.best.index = -1;

@@ -331,10 +331,10 @@ RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const Lyap
   return fit;
 }
 
-LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<SampleOutcome>& mc) {
+LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& mc) {
   LyapunovReport rep;
   const LyapunovOptions& lo = p.options.lyapunov;
-  if (lo.runs == 0 || mc.empty()) {
+  if (lo.runs == 0 || mc.size() == 0) {
     rep.skipped = "lyapunov.runs = 0";
     return rep;
   }
@@ -355,22 +355,26 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<Sample
     }
   }
   // Runs spread over the initial position error: the quantiles (i + 1/2)/runs of the outcomes.
-  std::vector<size_t> order(mc.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return mc[a].initial_position_error < mc[b].initial_position_error;
-  });
-  std::vector<size_t> chosen;
-  const size_t runs = std::min(mc.size(), static_cast<size_t>(lo.runs));
+  // One (error, index) pair per sample is held (ties by index: a deterministic order), and the
+  // chosen runs' outcomes alone are read back.
+  std::vector<std::pair<double, long long>> order;
+  mc.ForEach([&](long long i, const SampleOutcome& o) { order.emplace_back(o.initial_position_error, i); });
+  std::sort(order.begin(), order.end());
+  std::vector<long long> picked;
+  const size_t n = order.size();
+  const size_t runs = std::min(n, static_cast<size_t>(lo.runs));
   for (size_t i = 0; i < runs; ++i) {
-    const size_t pos = std::min(mc.size() - 1, (2 * i + 1) * mc.size() / (2 * runs));
-    if (chosen.empty() || chosen.back() != order[pos]) chosen.push_back(order[pos]);
+    const long long c = order[std::min(n - 1, (2 * i + 1) * n / (2 * runs))].second;
+    if (picked.empty() || picked.back() != c) picked.push_back(c);
   }
+  order = {};
+  std::vector<SampleOutcome> chosen;
+  for (long long c : picked) chosen.push_back(mc.At(c));
   std::vector<OffsetVector> offsets;
   std::vector<std::uint64_t> streams;
-  for (size_t c : chosen) {
-    offsets.push_back(mc[c].offsets);
-    streams.push_back(mc[c].stream);
+  for (const SampleOutcome& c : chosen) {
+    offsets.push_back(c.offsets);
+    streams.push_back(c.stream);
   }
   BatchProblem batch = MakeBatch(p, offsets, streams);
   batch.simulation.record_interval = batch.simulation.dt;
@@ -382,7 +386,7 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<Sample
   for (size_t i = 0; i < chosen.size(); ++i) {
     RunReconstruction r = Reconstruct(batch.instances[i], batch.trajectories[0], batch.simulation,
                                       res.recordings[i], res.instances[i]);
-    r.sample = mc[chosen[i]].index;
+    r.sample = chosen[i].index;
     samples.push_back(r.sample);
     rep.runs.push_back(std::move(r));
   }

@@ -205,17 +205,20 @@ std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long 
 }
 
 VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes) {
+  return Summarize(p, VectorRecords<SampleOutcome>(outcomes));
+}
+
+VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes) {
   VerifySummary s;
   s.bound = p.options.bound;
-  s.samples = static_cast<long long>(outcomes.size());
+  s.samples = outcomes.size();
   s.confidence = p.options.statistics.confidence;
   s.epsilon = p.options.statistics.epsilon;
   s.position.T_max = p.bounds.position.T_max;
   s.attitude.T_max = p.bounds.attitude.T_max;
   std::vector<double> both, pos, att;
   double worst_score = -1.0;
-  for (size_t i = 0; i < outcomes.size(); ++i) {
-    const SampleOutcome& o = outcomes[i];
+  outcomes.ForEach([&](long long i, const SampleOutcome& o) {
     switch (o.status) {
       case SampleStatus::kSettled: ++s.settled; break;
       case SampleStatus::kNotSettled: ++s.not_settled; break;
@@ -239,7 +242,7 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
         // strict: of equal errors the first (lowest index) names the threshold
         if (!b.first_violation_initial_error || o.initial_position_error < *b.first_violation_initial_error) {
           b.first_violation_initial_error = o.initial_position_error;
-          b.first_violation = static_cast<long long>(i);
+          b.first_violation = i;
         }
         if (o.shell >= 0 && (b.first_violation_shell < 0 || o.shell < b.first_violation_shell)) {
           b.first_violation_shell = o.shell;
@@ -259,9 +262,9 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
     if (o.status == SampleStatus::kSettled) both.push_back(o.score);
     if (o.score > worst_score) {  // strict: the first of equal scores (lowest index) is the worst
       worst_score = o.score;
-      s.worst = static_cast<long long>(i);
+      s.worst = i;
     }
-  }
+  });
   s.settling = Describe(std::move(both));
   s.position.settling = Describe(std::move(pos));
   s.attitude.settling = Describe(std::move(att));
@@ -274,10 +277,10 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
     b.violation_lower_bound = ClopperPearsonLower(b.violations, s.samples - b.inconclusive, s.confidence);
     b.violation_upper_bound_conservative =
         ClopperPearsonUpper(b.violations + b.inconclusive, s.samples, s.confidence);
-    if (b.first_violation_initial_error) {
-      for (const SampleOutcome& o : outcomes) {
+    if (b.first_violation_initial_error) {  // a second pass over the stream
+      outcomes.ForEach([&](long long, const SampleOutcome& o) {
         if (o.initial_position_error >= *b.first_violation_initial_error) ++b.samples_from_first_violation;
-      }
+      });
     }
   }
   // The summary counts are those of the selected bound.

@@ -23,7 +23,7 @@ nlohmann::json SubsystemOutcomeToJson(const SubsystemOutcome& s) {
           {"verdicts", VerdictsToJson(s.verdicts)}};
 }
 
-nlohmann::json BoundSummaryToJson(const BoundSummary& b, const std::vector<SampleOutcome>& outcomes) {
+nlohmann::json BoundSummaryToJson(const BoundSummary& b, const OutcomeStore& outcomes) {
   const auto opt = [](bool has, auto v) { return has ? nlohmann::json(v) : nlohmann::json(nullptr); };
   const bool any = b.first_violation_initial_error.has_value();
   return {{"position_s", b.position_s},
@@ -37,7 +37,7 @@ nlohmann::json BoundSummaryToJson(const BoundSummary& b, const std::vector<Sampl
           {"violation_upper_bound_conservative", b.violation_upper_bound_conservative},
           {"violation_lower_bound", b.violation_lower_bound},
           {"first_violation_initial_error", opt(any, b.first_violation_initial_error.value_or(0.0))},
-          {"first_violation_sample", opt(any, any ? outcomes[b.first_violation].index : 0)},
+          {"first_violation_sample", opt(any, any ? outcomes.At(b.first_violation).index : 0)},
           {"first_violation_shell", opt(b.first_violation_shell >= 0, b.first_violation_shell)},
           {"samples_from_first_violation", opt(any, b.samples_from_first_violation)}};
 }
@@ -153,6 +153,11 @@ nlohmann::json TimingToJson(const Timing& t) {
 nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
                             const VerifySummary& s, const FalsificationResult* falsification,
                             const LyapunovReport* lyapunov) {
+  return ReportToJson(p, VectorRecords<SampleOutcome>(outcomes), s, falsification, lyapunov);
+}
+
+nlohmann::json ReportToJson(const VerifyProblem& p, const OutcomeStore& outcomes, const VerifySummary& s,
+                            const FalsificationResult* falsification, const LyapunovReport* lyapunov) {
   nlohmann::json causes = nlohmann::json::object();
   for (const auto& [name, count] : s.divergence_causes) causes[name] = count;
   nlohmann::json by_bound = nlohmann::json::object();
@@ -193,7 +198,7 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutc
       {"epsilon", s.epsilon},
       {"samples_needed", s.samples_needed},
       {"divergence_causes", causes},
-      {"worst", s.worst >= 0 ? OutcomeToJson(p, outcomes[s.worst]) : nlohmann::json(nullptr)},
+      {"worst", s.worst >= 0 ? OutcomeToJson(p, outcomes.At(s.worst)) : nlohmann::json(nullptr)},
       {"falsification", falsification ? FalsificationToJson(p, *falsification) : nlohmann::json(nullptr)},
       {"lyapunov", lyapunov ? LyapunovReportToJson(*lyapunov) : nlohmann::json(nullptr)},
       {"options", options},

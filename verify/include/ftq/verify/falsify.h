@@ -57,6 +57,6 @@ struct FalsificationResult {
 };
 
 /// Starts from the `options.falsification.starts` largest scores of `monte_carlo`.
-FalsificationResult FalsifySettling(const VerifyProblem& p, const std::vector<SampleOutcome>& monte_carlo);
+FalsificationResult FalsifySettling(const VerifyProblem& p, const OutcomeStore& monte_carlo);
 
 }  // namespace ftq::verify

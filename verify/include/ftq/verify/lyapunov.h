@@ -134,7 +134,7 @@ struct LyapunovReport {
 
 /// Re-simulates `options.lyapunov.runs` samples spread over the initial position error (quantiles
 /// of the Monte-Carlo outcomes), reconstructs, fits and checks.
-LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const std::vector<SampleOutcome>& monte_carlo);
+LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& monte_carlo);
 nlohmann::json LyapunovReportToJson(const LyapunovReport& r);
 
 }  // namespace ftq::verify

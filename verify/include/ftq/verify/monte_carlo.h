@@ -32,6 +32,7 @@
 #include "ftq/fixed_time_bound.h"
 #include "ftq/monte_carlo.h"
 #include "ftq/params.h"
+#include "ftq/record_store.h"
 #include "ftq/simulate.h"
 #include "ftq/verify/sampling.h"
 #include "ftq/statistics.h"
@@ -125,6 +126,9 @@ std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressF
 std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long begin, long long end,
                                               const ProgressFn& progress = {});
 static_assert(std::is_trivially_copyable_v<SampleOutcome>, "outcomes are gathered across ranks as bytes");
+/// The outcomes of a run, in memory or streamed from the checkpoint (ftq/record_store.h): the
+/// reductions below read them in index order and keep a few doubles per sample, never every outcome.
+using OutcomeStore = RecordStore<SampleOutcome>;
 
 /// The verdicts against one bound, over all samples.
 struct BoundSummary {
@@ -174,6 +178,7 @@ struct VerifySummary {
   long long worst = -1;          ///< position in the outcome list of the largest score
   std::map<std::string, long long> divergence_causes;  ///< CauseName → count
 };
+VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes);
 VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes);
 
 }  // namespace ftq::verify

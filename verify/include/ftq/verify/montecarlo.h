@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ftq/metric_table.h"
+#include "ftq/record_store.h"
 #include "ftq/verify/sampler.h"
 #include "ftq/statistics.h"
 #include "ftq/simulate.h"
@@ -32,32 +33,9 @@ struct RunOptions {
 std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, long long end,
                                        const RunOptions& options = {});
 
-/// The per-sample results of a run, read in index order as often as the reduction needs: a
-/// vector, or (ftquad montecarlo) the checkpoint file on disk, so that the reduction never holds
-/// every result: it keeps at most a few doubles per sample (one metric column and one draw column
-/// at a time) and the worst samples.
-class ResultStore {
- public:
-  virtual ~ResultStore() = default;
-  virtual long long size() const = 0;
-  virtual InstanceResult At(long long index) const = 0;
-  /// f(index, result) for every sample, in index order.
-  virtual void ForEach(const std::function<void(long long, const InstanceResult&)>& f) const = 0;
-};
-
-/// A ResultStore over results held in memory (results[i] is sample i).
-class VectorStore : public ResultStore {
- public:
-  explicit VectorStore(const std::vector<InstanceResult>& results) : results_(results) {}
-  long long size() const override { return static_cast<long long>(results_.size()); }
-  InstanceResult At(long long index) const override { return results_[static_cast<size_t>(index)]; }
-  void ForEach(const std::function<void(long long, const InstanceResult&)>& f) const override {
-    for (size_t i = 0; i < results_.size(); ++i) f(static_cast<long long>(i), results_[i]);
-  }
-
- private:
-  const std::vector<InstanceResult>& results_;
-};
+/// The per-sample results of a run (ftq/record_store.h): a vector, or the checkpoint on disk.
+using ResultStore = RecordStore<InstanceResult>;
+using VectorStore = VectorRecords<InstanceResult>;
 
 /// Did sample r meet Study::success (not diverged, every bound, the required settling)?
 bool Succeeded(const InstanceResult& r, const SuccessCriteria& c);

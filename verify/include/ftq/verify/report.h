@@ -31,6 +31,8 @@ struct Timing {
 
 /// The whole report; `falsification` and `lyapunov` may be null (not run). It holds no wall time,
 /// so it is byte-identical for any thread or MPI rank count (timings: TimingToJson, run.json).
+nlohmann::json ReportToJson(const VerifyProblem& p, const OutcomeStore& outcomes, const VerifySummary& s,
+                            const FalsificationResult* falsification, const LyapunovReport* lyapunov);
 nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
                             const VerifySummary& s, const FalsificationResult* falsification,
                             const LyapunovReport* lyapunov);
