@@ -222,34 +222,28 @@ std::string Describe(const YAML::Node& n) {
   return "null";
 }
 
+namespace {
+/// A scalar converted by yaml-cpp, or the error `path = value: expected <what>`.
+template <class T>
+T ReadScalar(const YAML::Node& n, const std::string& path, const YamlSource& src, const char* what) {
+  if (n.IsScalar()) {
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+    }
+  }
+  src.Fail(n, path, path + " = " + Describe(n) + ": expected " + what);
+}
+}  // namespace
+
 double ReadDouble(const YAML::Node& n, const std::string& path, const YamlSource& src) {
-  if (n.IsScalar()) {
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-    }
-  }
-  src.Fail(n, path, path + " = " + Describe(n) + ": expected a number");
+  return ReadScalar<double>(n, path, src, "a number");
 }
-
 long long ReadInteger(const YAML::Node& n, const std::string& path, const YamlSource& src) {
-  if (n.IsScalar()) {
-    try {
-      return n.as<long long>();
-    } catch (const YAML::Exception&) {
-    }
-  }
-  src.Fail(n, path, path + " = " + Describe(n) + ": expected a whole number");
+  return ReadScalar<long long>(n, path, src, "a whole number");
 }
-
 bool ReadBool(const YAML::Node& n, const std::string& path, const YamlSource& src) {
-  if (n.IsScalar()) {
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-    }
-  }
-  src.Fail(n, path, path + " = " + Describe(n) + ": expected true or false");
+  return ReadScalar<bool>(n, path, src, "true or false");
 }
 
 std::string ReadString(const YAML::Node& n, const std::string& path, const YamlSource& src) {

@@ -1,6 +1,7 @@
 #include "ftq/tuning/tuning_spec.h"
 
 #include "ftq/format.h"
+#include "ftq/json_fields.h"
 #include "ftq/limits.h"
 
 #include <nlopt.h>
@@ -549,13 +550,11 @@ nlohmann::json TuningToJson(const TuningSpec& spec) {
   json trajectories = nullptr;
   if (set.trajectories) {
     trajectories = json::array();
-    for (const TrajectorySpec& t : *set.trajectories) {
-      trajectories.push_back({{"type", kTrajectoryNames[static_cast<int>(t.type)]},
-                              {"position", t.position},
-                              {"yaw", t.yaw},
-                              {"radius", t.radius},
-                              {"angular_rate", t.angular_rate},
-                              {"climb_rate", t.climb_rate}});
+    for (const TrajectorySpec& t : *set.trajectories) {  // through the field list that reads them
+      json j = json::object();
+      JsonWriter w(j);
+      VisitTrajectory(w, t);
+      trajectories.push_back(j);
     }
   }
   const InitialPerturbation& ip = set.initial;
