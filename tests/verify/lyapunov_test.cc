@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ftq/random.h"
+#include "ftq/rk4.h"
 #include "ftq/scenario_io.h"
 #include "ftq/verify/lyapunov.h"
 
@@ -202,12 +203,16 @@ TEST(Lyapunov, DecayCheckCountsSlowDecay) {
       s.e2.push_back({0.0, 0.0, 0.0});
       s.estimate.push_back({0.0, 0.0, 0.0});
       s.unknown.push_back({0.0, 0.0, 0.0});
-      // RK4 on the planted law, 10 substeps per sample
+      // core's RK4 step on the planted law, 10 substeps per sample
+      const auto f = [&](double, const double* x, double* dx) {
+        dx[0] = -rate * (b.rho_h_tilde * std::pow(x[0], g.mu) + b.rho_l * std::pow(x[0], g.nu));
+      };
       for (int sub = 0; sub < 10; ++sub) {
-        auto f = [&](double x) { return -rate * (b.rho_h_tilde * std::pow(x, g.mu) + b.rho_l * std::pow(x, g.nu)); };
         const double hh = h / 10;
-        const double k1 = f(v), k2 = f(v + hh / 2 * k1), k3 = f(v + hh / 2 * k2), k4 = f(v + hh * k3);
-        v += hh / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        double k1, k, ksum, next;
+        f(0.0, &v, &k1);
+        Rk4Step<1>(f, 0.0, hh, hh, &v, &k1, &next, &k, &ksum);
+        v = next;
       }
     }
     DecaySpec spec;
