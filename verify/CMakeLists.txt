@@ -15,6 +15,7 @@ add_library(ftq_verify
   src/falsify.cc
   src/lyapunov.cc
   src/report.cc
+  src/run.cc
   src/study.cc
   src/sampler.cc
   src/montecarlo.cc

@@ -5,19 +5,22 @@
 
 #include "ftq/json_fields.h"
 #include "ftq/metric_table.h"
+#include "ftq/result_record.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq {
 
 Scenario DefaultScenario() { return Scenario{}; }
 
-Scenario ParseScenario(const std::string& text, const std::string& file,
-                       const std::vector<std::string>& overrides, const ScenarioCheck& check) {
+namespace {
+
+/// `s` with the keys of `text` and then `overrides` read on top, validated and checked.
+Scenario ReadOnto(Scenario s, const std::string& text, const std::string& file,
+                  const std::vector<std::string>& overrides, const ScenarioCheck& check) {
   YamlSource src{file, {}};
   YAML::Node root = LoadYamlText(text, file);
   RequireMap(root, "", src);
   for (const auto& o : overrides) ApplyOverride(root, o, src);
-  Scenario s = DefaultScenario();
   YamlReader reader(root, "", src);
   VisitScenario(reader, s);
   reader.Finish();
@@ -28,6 +31,18 @@ Scenario ParseScenario(const std::string& text, const std::string& file,
     src.Fail(NodeAt(root, e.path()), e.path(), e.what());
   }
   return s;
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& text, const std::string& file,
+                       const std::vector<std::string>& overrides, const ScenarioCheck& check) {
+  return ReadOnto(DefaultScenario(), text, file, overrides, check);
+}
+
+Scenario OverrideScenario(const Scenario& base, const std::vector<std::string>& overrides,
+                          const std::string& file, const ScenarioCheck& check) {
+  return ReadOnto(base, "", file, overrides, check);
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides,
@@ -64,6 +79,19 @@ nlohmann::json MetricsToJson(const Metrics& m) {
   j["position_settled"] = m.position_settled;
   j["attitude_settled"] = m.attitude_settled;
   return j;
+}
+
+nlohmann::json SimulationSummaryToJson(const Scenario& s, const InstanceResult& r,
+                                       const std::string& scenario_file,
+                                       const std::vector<std::string>& overrides) {
+  std::string replay = "ftquad simulate";
+  if (!scenario_file.empty()) replay += " --scenario " + ShellWord(scenario_file);
+  for (const std::string& o : overrides) replay += " --set " + ShellWord(o);
+  nlohmann::json summary = ResultRecordJson(r, s.simulation, {replay + " --out DIR", {}, {}});
+  summary["format"] = "ftquad-simulate-summary/2";
+  summary["final_state"] = r.final_state;
+  summary["scenario"] = ScenarioToJson(s);
+  return summary;
 }
 
 }  // namespace ftq

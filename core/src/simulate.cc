@@ -190,11 +190,12 @@ std::vector<BlockSpan> GroupBlocks(const BatchProblem& pb, int lanes, std::vecto
 
 template <int L>
 void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recording*>& rec_of,
-               const ControlSchedule& control, int threads) {
+               const ControlSchedule& control, int threads, const std::atomic<bool>* cancel) {
   std::vector<int> order;
   const std::vector<BlockSpan> blocks = GroupBlocks(pb, L, order);
   auto run_blocks = [&](const tbb::blocked_range<int>& range) {
     for (int blk = range.begin(); blk != range.end(); ++blk) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
       const BlockSpan& s = blocks[blk];
       WithLaw(s.type, [&](auto law) {
         FlyBlock<decltype(law), L>(pb, res, rec_of, order, s.first, s.active, control);
@@ -292,9 +293,9 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
   const ControlSchedule control = ScheduleOf(pb.instances[0].controller, pb.simulation);
   const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
   if (UseWideBlocks(n, threads)) {
-    FlyBlocks<kLanes>(pb, res, rec_of, control, threads);
+    FlyBlocks<kLanes>(pb, res, rec_of, control, threads, options.cancel);
   } else {
-    FlyBlocks<kNarrowLanes>(pb, res, rec_of, control, threads);
+    FlyBlocks<kNarrowLanes>(pb, res, rec_of, control, threads, options.cancel);
   }
   return res;
 }

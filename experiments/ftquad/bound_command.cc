@@ -26,21 +26,13 @@ struct BoundArgs {
 
 int RunBound(const BoundArgs& a) {
   FixedTimeBounds b;
-  if (!(a.eta > 0.0 && a.eta < 1.0)) {
-    std::cerr << "ftquad bound: --eta " << a.eta << " violates 0 < eta < 1\n";
-    return kExitBadInput;
-  }
   try {
-    // The bound is computed inside the scenario check, so that a bound that is not a number
-    // (FieldError from ComputeFixedTimeBounds) points at the line of the key that drives it.
-    LoadScenario(a.scenario, a.overrides, [&](const Scenario& s) {
-      // pid and se3 have no bound (SPEC §7); μ = ν = 1 is refused by ComputeFixedTimeBounds
-      if (s.controller.type != ControllerType::kFtbnn) {
-        throw FieldError("controller.type", NoBoundReason(s.controller.type, s.gains));
-      }
-      b = ComputeFixedTimeBounds(s.gains, a.eta);
-    });
+    b = verify::ScenarioBounds(
+        [&](const ScenarioCheck& check) { return LoadScenario(a.scenario, a.overrides, check); }, a.eta);
   } catch (const ConfigError& e) {
+    std::cerr << "ftquad bound: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // --eta outside (0, 1)
     std::cerr << "ftquad bound: " << e.what() << '\n';
     return kExitBadInput;
   }

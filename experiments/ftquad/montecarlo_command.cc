@@ -42,14 +42,9 @@ struct MontecarloArgs {
   bool resume = false;
 };
 
-/// The command line that replays one sample, minus " --replay I --out DIR": everything that
-/// determines a sample and nothing that differs between equivalent runs.
+/// The command line that replays one sample, minus " --replay I --out DIR".
 std::string ReplayPrefix(const MontecarloArgs& a, std::uint64_t seed) {
-  std::string s = "ftquad montecarlo";
-  if (!a.scenario.empty()) s += " --scenario " + ShellWord(a.scenario);
-  s += " --study " + ShellWord(a.study) + " --seed " + std::to_string(seed);
-  for (const std::string& o : a.overrides) s += " --set " + ShellWord(o);
-  return s;
+  return robustness::ReplayPrefix(a.scenario, a.study, seed, a.overrides);
 }
 
 void WriteSamplesCsv(OutputDir& out, const Sampler& sampler, const robustness::ResultStore& results) {
@@ -59,13 +54,7 @@ void WriteSamplesCsv(OutputDir& out, const Sampler& sampler, const robustness::R
   }
   CsvWriter csv(out, "samples.csv", header);
   results.ForEach([&](long long i, const InstanceResult& r) {
-    std::vector<std::string> cells{std::to_string(i), r.diverged() ? "diverged" : "ok",
-                                   robustness::Succeeded(r, sampler.study().success) ? "1" : "0",
-                                   CauseName(r.cause)};
-    for (const auto& x : robustness::SamplesCsvNumbers(sampler, i, r)) {
-      cells.push_back(x ? FormatDouble(*x) : std::string());
-    }
-    csv.Row(cells);
+    csv.Row(robustness::SamplesCsvCells(sampler, i, r));
   });
   csv.Commit();
 }

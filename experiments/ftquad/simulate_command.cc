@@ -31,13 +31,7 @@ int RunSimulate(const SimulateArgs& a) {
     out->RecordInput(a.scenario);
     const BatchResult res = SimulateBatch(ProblemFromScenario(s, /*record=*/true));
     const InstanceResult& r = res.instances[0];
-    std::string replay = "ftquad simulate";
-    if (!a.scenario.empty()) replay += " --scenario " + ShellWord(a.scenario);
-    for (const std::string& o : a.overrides) replay += " --set " + ShellWord(o);
-    nlohmann::json summary = ResultRecordJson(r, s.simulation, {replay + " --out DIR", {}, {}});
-    summary["format"] = "ftquad-simulate-summary/2";
-    summary["final_state"] = r.final_state;
-    summary["scenario"] = ScenarioToJson(s);
+    const nlohmann::json summary = SimulationSummaryToJson(s, r, a.scenario, a.overrides);
     out->WriteJson("summary.json", summary);
     CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
     for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);

@@ -121,7 +121,7 @@ class Run {
     current_stage_ = "initial";
     result_.initial = EvaluatePoints({initial}, nullptr).front();
     ++result_.objective_calls;
-    Progress();
+    Progress(result_.initial.result.cost);
     for (size_t i = 0; i < spec_.algorithm.stages.size() && !stop_; ++i) RunStage(i);
     if (spec_.refine.enabled && !stop_ && space_.size() > 0) RunRefine();
 
@@ -221,9 +221,10 @@ class Run {
     }
   }
 
-  void Progress() {
+  void Progress(double cost) {
     if (!options_.on_progress) return;
     TuneProgress p;
+    p.cost = cost;
     p.objective_calls = result_.objective_calls;
     p.budget = budget_;
     p.evaluations = static_cast<long long>(journal_.entries().size());
@@ -265,7 +266,7 @@ class Run {
     ++result_.objective_calls;
     if (current_summary_ != nullptr) ++current_summary_->objective_calls;
     try {
-      Progress();
+      Progress(last_cost_);
     } catch (...) {
     }
     return last_cost_;
@@ -397,6 +398,7 @@ class Run {
           ++result_.objective_calls;
           ++current_summary_->objective_calls;
           Consider(*entry, p.u);
+          Progress(entry->result.cost);  // once per point of the path, as sequential calls report
           return entry->result.cost;
         }
         on_path_ = false;  // the first unknown point: the values from here on are placeholders
@@ -464,7 +466,6 @@ class Run {
       for (size_t i = 0; i < pending_.size(); ++i) {
         ahead_.emplace(Journal::Key(pending_[i].values), std::move(scored[i]));
       }
-      Progress();
     }
   }
 
@@ -478,7 +479,7 @@ class Run {
       std::vector<std::vector<double>> residuals;
       const std::vector<JournalEntry> entries = EvaluatePoints(points, &residuals);
       result_.objective_calls += static_cast<long long>(us.size());
-      Progress();
+      Progress(entries.empty() ? best_.result.cost : entries.back().result.cost);
       std::vector<RefinePoint> out(us.size());
       for (size_t i = 0; i < us.size(); ++i) {
         out[i].ok = entries[i].result.feasible();

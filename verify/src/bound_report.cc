@@ -1,6 +1,8 @@
 #include "ftq/verify/bound_report.h"
 
 #include <cstdio>
+#include <sstream>
+#include <stdexcept>
 
 namespace ftq::verify {
 
@@ -63,6 +65,25 @@ std::string FormatBoundTable(const FixedTimeBounds& b) {
     out += line;
   }
   return out;
+}
+
+FixedTimeBounds ScenarioBounds(const std::function<Scenario(const ScenarioCheck&)>& load, double eta) {
+  if (!(eta > 0.0 && eta < 1.0)) {
+    std::ostringstream m;
+    m << "--eta " << eta << " violates 0 < eta < 1";
+    throw std::invalid_argument(m.str());
+  }
+  FixedTimeBounds b;
+  // The bound is computed inside the scenario check, so that a bound that is not a number
+  // (FieldError from ComputeFixedTimeBounds) points at the line of the key that drives it.
+  load([&](const Scenario& s) {
+    // pid and se3 have no bound (SPEC §7); μ = ν = 1 is refused by ComputeFixedTimeBounds
+    if (s.controller.type != ControllerType::kFtbnn) {
+      throw FieldError("controller.type", NoBoundReason(s.controller.type, s.gains));
+    }
+    b = ComputeFixedTimeBounds(s.gains, eta);
+  });
+  return b;
 }
 
 }  // namespace ftq::verify

@@ -5,9 +5,11 @@
 #include <numeric>
 #include <tuple>
 
+#include "ftq/format.h"
 #include "ftq/json_fields.h"
 #include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
+#include "ftq/yaml_fields.h"
 
 namespace ftq::robustness {
 namespace {
@@ -297,6 +299,32 @@ std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, lon
   v.push_back(r.metrics.position_settled ? 1.0 : 0.0);
   v.push_back(r.metrics.attitude_settled ? 1.0 : 0.0);
   return v;
+}
+
+std::vector<std::string> SamplesCsvCells(const Sampler& sampler, long long index,
+                                         const InstanceResult& r) {
+  std::vector<std::string> cells{std::to_string(index), r.diverged() ? "diverged" : "ok",
+                                 Succeeded(r, sampler.study().success) ? "1" : "0", CauseName(r.cause)};
+  for (const auto& x : SamplesCsvNumbers(sampler, index, r)) {
+    cells.push_back(x ? FormatRoundTrip(*x) : std::string());
+  }
+  return cells;
+}
+
+void SetSamplesAndSeed(Study& study, std::optional<long long> samples,
+                       std::optional<std::uint64_t> seed) {
+  if (samples) study.samples = *samples;
+  if (seed) study.seed = *seed;
+  if (study.samples < 1) throw ConfigError("--samples", "samples", "--samples must be >= 1");
+}
+
+std::string ReplayPrefix(const std::string& scenario_file, const std::string& study_file,
+                         std::uint64_t seed, const std::vector<std::string>& overrides) {
+  std::string s = "ftquad montecarlo";
+  if (!scenario_file.empty()) s += " --scenario " + ShellWord(scenario_file);
+  s += " --study " + ShellWord(study_file) + " --seed " + std::to_string(seed);
+  for (const std::string& o : overrides) s += " --set " + ShellWord(o);
+  return s;
 }
 
 }  // namespace ftq::robustness

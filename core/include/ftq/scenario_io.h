@@ -26,6 +26,11 @@ using ScenarioCheck = std::function<void(const Scenario&)>;
 Scenario ParseScenario(const std::string& text, const std::string& file,
                        const std::vector<std::string>& overrides = {},
                        const ScenarioCheck& check = {});
+/// `base` with "key.path=value" overrides on top: the same rules and messages as ParseScenario's
+/// (ParseScenario(ScenarioToYaml(base), file, overrides) gives the same scenario, slower). `file`
+/// names the scenario in messages that are not about an override.
+Scenario OverrideScenario(const Scenario& base, const std::vector<std::string>& overrides,
+                          const std::string& file, const ScenarioCheck& check = {});
 /// Reads a file, or the default scenario when `path` is empty.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {},
                       const ScenarioCheck& check = {});
@@ -33,5 +38,11 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 std::string ScenarioToYaml(const Scenario& s);
 nlohmann::json ScenarioToJson(const Scenario& s);
 nlohmann::json MetricsToJson(const Metrics& m);
+/// summary.json of `ftquad simulate` (docs/scenario-reference.md): the result record
+/// (result_record.h) with the replay command of `scenario_file` (empty: the built-in scenario) and
+/// `overrides`, its format, final_state and the resolved scenario.
+nlohmann::json SimulationSummaryToJson(const Scenario& s, const InstanceResult& r,
+                                       const std::string& scenario_file,
+                                       const std::vector<std::string>& overrides);
 
 }  // namespace ftq

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -119,6 +120,9 @@ struct BatchProblem {
 
 struct BatchOptions {
   int threads = 0;  ///< worker threads; 0 = all cores. Results do not depend on it.
+  /// When set and true, blocks not yet started are skipped (their results stay default): lets a
+  /// caller (the Python module on Ctrl-C) stop a long batch within one block's flight.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct BatchResult {

@@ -27,6 +27,7 @@ struct TuneProgress {
   long long budget = 0;           ///< 1 + Σ stage max_evaluations (+ refinement estimate)
   long long evaluations = 0;      ///< rows in history.csv
   double best_cost = 0;
+  double cost = 0;                ///< of the candidate this call evaluated (a refinement batch: its last)
   double elapsed_s = 0;           ///< this process
   std::string stage;
 };

@@ -8,9 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 
 #include "ftq/fixed_time_bound.h"
+#include "ftq/scenario_io.h"
 
 namespace ftq::verify {
 
@@ -22,5 +24,11 @@ nlohmann::json SubsystemBoundToJson(const SubsystemBound& b);
 nlohmann::json FixedTimeBoundsToJson(const FixedTimeBounds& b);
 /// A fixed-width table: one row per constant, one column per subsystem, a header line per bound.
 std::string FormatBoundTable(const FixedTimeBounds& b);
+
+/// What `ftquad bound` reports for a scenario: its bounds at Lemma 4's η. `load(check)` reads the
+/// scenario with `check` (ParseScenario's ScenarioCheck), so a bound that is not a finite number
+/// is a ConfigError at the line (or --set) of its key. Throws std::invalid_argument ("--eta 1.5
+/// violates 0 < eta < 1") for η outside (0, 1).
+FixedTimeBounds ScenarioBounds(const std::function<Scenario(const ScenarioCheck&)>& load, double eta);
 
 }  // namespace ftq::verify

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -74,6 +75,17 @@ nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
 nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
                           const Summary& summary, const std::string& replay_prefix);
 
+/// `ftquad montecarlo`'s --samples and --seed on top of the study file's values (absent: keep
+/// them). Throws ConfigError for samples < 1.
+void SetSamplesAndSeed(Study& study, std::optional<long long> samples,
+                       std::optional<std::uint64_t> seed);
+
+/// The replay prefix of ReportJson for a run of `ftquad montecarlo` on these inputs (an empty
+/// scenario file is the built-in scenario): "ftquad montecarlo [--scenario F] --study F --seed S
+/// [--set A ...]", each word shell-quoted when it is not plain.
+std::string ReplayPrefix(const std::string& scenario_file, const std::string& study_file,
+                         std::uint64_t seed, const std::vector<std::string>& overrides);
+
 /// The JSON of one sample: the result record (ftq/result_record.h; replay = replay_prefix +
 /// " --replay I --out replay-I", seed, index), `index`, `success`, `draws` and `truth_plant`.
 nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r,
@@ -85,5 +97,9 @@ nlohmann::json SampleJson(const Sampler& sampler, long long index, const Instanc
 std::vector<std::string> SamplesCsvHeader(const Sampler& sampler);
 std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, long long index,
                                       const InstanceResult& r);
+/// Every cell of one samples.csv row: the four text columns, then SamplesCsvNumbers in their
+/// shortest round-trip form (empty where absent).
+std::vector<std::string> SamplesCsvCells(const Sampler& sampler, long long index,
+                                         const InstanceResult& r);
 
 }  // namespace ftq::robustness

@@ -1,0 +1,162 @@
+#include "ftq/tuning/report.h"
+
+#include <algorithm>
+
+#include "ftq/fixed_time_bound.h"
+#include "ftq/scenario_io.h"
+#include "ftq/tuning/cost.h"
+
+namespace ftq::tuning {
+namespace {
+
+nlohmann::json BoundsJson(const Scenario& base, const Gains& g) {
+  const std::string no_bound = NoBoundReason(base.controller.type, g);
+  if (!no_bound.empty()) return {{"none", no_bound}};
+  try {
+    const FixedTimeBounds b = ComputeFixedTimeBounds(g);
+    const auto one = [&](BoundKind k) {
+      return nlohmann::json{{"attitude_s", b.attitude.Time(k)}, {"position_s", b.position.Time(k)},
+                            {"max_s", std::max(b.attitude.Time(k), b.position.Time(k))}};
+    };
+    // the printed T_max at the top level (as before), the other two bounds of SPEC §5a beside it
+    nlohmann::json j = one(BoundKind::kPrinted);
+    j["corrected"] = one(BoundKind::kCorrected);
+    j["tight"] = one(BoundKind::kTight);
+    return j;
+  } catch (const std::exception& e) {
+    return {{"error", e.what()}};
+  }
+}
+
+/// The mean metrics of a candidate; null where a mean has no value (SPEC §6: a settling time that
+/// some instance did not reach).
+nlohmann::json MetricOrNull(const CandidateResult& c, int k) {
+  const auto v = c.Mean(k);
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+nlohmann::json MetricsJson(const CandidateResult& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int k = 0; k < kMetricCount; ++k) j[MetricTable()[k].name] = MetricOrNull(c, k);
+  return j;
+}
+
+nlohmann::json EntryJson(const JournalEntry& e) {
+  return {{"evaluation", e.evaluation},
+          {"stage", e.stage},
+          {"cost", e.result.cost},
+          {"status", kCandidateStatusNames[static_cast<int>(e.result.status)]},
+          {"diverged_instances", e.result.diverged},
+          {"first_divergence_s", e.result.diverged ? nlohmann::json(e.result.first_divergence_s)
+                                                   : nlohmann::json(nullptr)}};
+}
+
+}  // namespace
+
+nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
+                                const std::string& scenario_file, const std::string& tuning_file) {
+  using nlohmann::json;
+  std::string algorithm;
+  for (const auto& s : spec.algorithm.stages) {
+    algorithm += (algorithm.empty() ? "" : " -> ") + std::string(s.algorithm);
+  }
+  if (spec.refine.enabled) algorithm += " -> ceres";
+  json stages = json::array();
+  for (const auto& s : r.stages) {
+    stages.push_back({{"algorithm", s.algorithm},
+                      {"result", s.result},
+                      {"objective_calls", s.objective_calls},
+                      {"simulated", s.simulated},
+                      {"best_cost", s.best_cost}});
+  }
+  json params = json::object();
+  for (size_t i = 0; i < r.parameter_names.size(); ++i) {
+    const auto& p = spec.parameters[i];
+    params[p.name] = {{"initial", r.initial.values[i]},
+                      {"best", r.best.values[i]},
+                      {"lower", p.lower},
+                      {"upper", p.upper},
+                      {"scale", kScaleNames[static_cast<int>(p.scale)]}};
+  }
+  json cost_metrics = json::object();
+  for (const auto& [name, w] : spec.cost.weights) {
+    const int k = MetricIndex(name);
+    cost_metrics[name] = {{"weight", w},
+                          {"before", MetricOrNull(r.initial.result, k)},
+                          {"after", MetricOrNull(r.best.result, k)}};
+  }
+  Scenario tuned = base;
+  r.best_gains.ApplyTo(tuned);
+  Scenario start = base;
+  r.initial_gains.ApplyTo(start);
+  // the gain block of the tuned controller type: gains (ftbnn), pid or se3
+  const char* block = GainBlockKey(base.controller.type);
+  const long long steps = base.simulation.steps();
+  json report{
+      {"format", "ftquad-tune-report/1"},
+      {"algorithm", algorithm},
+      {"stages", stages},
+      {"evaluations", r.evaluations},
+      {"objective_calls", r.objective_calls},
+      {"simulated_this_run", r.simulated},
+      {"journal_hits_this_run", r.journal_hits},
+      {"resimulated_for_residuals_this_run", r.resimulated_for_residuals},
+      {"speculative_unused_this_run", r.speculative_unused},
+      {"simulate_batch_calls_this_run", r.batch_calls},
+      {"initial_cost", r.initial.result.cost},
+      {"best_cost", r.best.result.cost},
+      {"relative_improvement",
+       r.initial.result.cost > 0 ? 1.0 - r.best.result.cost / r.initial.result.cost : 0.0},
+      {"initial", EntryJson(r.initial)},
+      {"best", EntryJson(r.best)},
+      {"best_feasible", r.best_feasible},
+      {"free_parameters", params},
+      {"controller_type", kControllerTypeNames[static_cast<int>(base.controller.type)]},
+      {"best_gains", ScenarioToJson(tuned)[block]},
+      {"initial_gains", ScenarioToJson(start)[block]},
+      {"t_max",
+       {{"initial", BoundsJson(base, r.initial_gains.gains)}, {"best", BoundsJson(base, r.best_gains.gains)}}},
+      {"t_max_bound_s", spec.constraint.bound_s ? json(*spec.constraint.bound_s) : json(nullptr)},
+      {"cost_metrics", cost_metrics},
+      {"metrics_before", MetricsJson(r.initial.result)},
+      {"metrics_after", MetricsJson(r.best.result)},
+      {"instances", r.instances},
+      {"steps_per_instance", steps},
+      {"instance_steps", r.instance_steps},
+      {"stop_reason", r.stop_reason},
+      {"interrupted", r.interrupted},
+      {"scenario_file", scenario_file.empty() ? json(nullptr) : json(scenario_file)},
+      {"tuning_file", tuning_file},
+      {"tuning", TuningToJson(spec)},
+  };
+  if (r.refine.ran) {
+    report["refine"] = {{"termination", r.refine.termination},
+                        {"iterations", r.refine.iterations},
+                        {"least_squares_cost_before", r.refine.ls_cost_before},
+                        {"least_squares_cost_after", r.refine.ls_cost_after},
+                        {"cost_before", r.refine_cost_before},
+                        {"cost_after", r.refine_cost_after},
+                        {"batched_calls", r.refine.oracle_calls},
+                        {"jacobians", r.refine.jacobians}};
+  } else {
+    report["refine"] = nullptr;
+  }
+  return report;
+}
+
+nlohmann::json TuneRunJson(const TuneResult& r) {
+  return {{"simulation_s", r.simulation_s},
+          {"instance_steps_per_s", r.simulation_s > 0 ? r.instance_steps / r.simulation_s : 0.0},
+          {"evaluations_per_s", r.run_s > 0 ? r.simulated / r.run_s : 0.0},
+          {"run_s", r.run_s},
+          {"elapsed_s", r.elapsed_s}};
+}
+
+Scenario TunedScenario(const Scenario& base, const TuneResult& r) {
+  Scenario tuned = base;
+  r.best_gains.ApplyTo(tuned);
+  tuned.name = base.name + "-tuned";
+  return tuned;
+}
+
+}  // namespace ftq::tuning

@@ -1,0 +1,66 @@
+// The parts of `ftquad verify` that are not command-line plumbing, shared by the command and the
+// Python module: the default scenario, the flags as option overrides, everything after the Monte
+// Carlo (statistics, falsification, Lyapunov check, report.json, worst case), samples.csv rows.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ftq/params.h"
+#include "ftq/yaml_fields.h"
+#include "ftq/verify/falsify.h"
+#include "ftq/verify/lyapunov.h"
+#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/report.h"
+
+namespace ftq::verify {
+
+/// The scenario file at `path` with `overrides`, or (empty path) what `ftquad verify` checks
+/// without --scenario: regulation to the origin for 20 s, "(built-in regulation scenario)".
+/// Throws ConfigError.
+Scenario LoadVerifyScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The flags of `ftquad verify` that set a verify option; each given one is an option override.
+struct VerifyFlags {
+  std::optional<long long> samples, seed;
+  std::optional<int> shells, falsify, lyapunov_runs, threads;
+  std::optional<std::string> mode, bound;
+  std::optional<double> position_tol, attitude_tol, confidence;
+};
+/// The given flags as the option keys they set, each with the flag's name, so that one rule set
+/// judges them and a message names the flag the user typed (LoadVerifyOptions).
+std::vector<FlagValue> FlagOverrides(const VerifyFlags& flags);
+
+/// The replay commands of the report (VerifyProblem::replay_prefix, simulate_prefix) for a run of
+/// `ftquad verify` on these inputs (empty files: the built-in scenario, no options file); the
+/// thread count, which changes no sample, is left out.
+void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const std::string& config_file,
+                       const std::vector<std::string>& overrides,
+                       const std::vector<std::string>& option_overrides);
+
+/// What follows the Monte Carlo.
+struct Verification {
+  VerifySummary summary;
+  FalsificationResult falsification;
+  LyapunovReport lyapunov;
+  nlohmann::json report;  ///< report.json (ReportToJson)
+  /// Offsets of the worst case found: the falsifier's when it beat the Monte Carlo's worst
+  /// sample; absent when there were no samples. ReplayScenario(p, *worst) is worst_scenario.yaml.
+  std::optional<OffsetVector> worst;
+  double falsification_s = 0, lyapunov_s = 0;  ///< wall times [s]
+};
+
+/// Statistics, falsification and Lyapunov check of the Monte-Carlo outcomes (in sample order) and
+/// the report. `note` receives one line before each long phase ("verify: falsification, ...").
+Verification CompleteVerification(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
+                                  const std::function<void(const std::string&)>& note = {});
+
+/// samples.csv: its header and one row's cells (round-trip numbers, empty where not applicable).
+std::string SamplesCsvHeader();
+std::vector<std::string> SamplesCsvCells(const SampleOutcome& o);
+
+}  // namespace ftq::verify

@@ -1,0 +1,133 @@
+#include "ftq/verify/run.h"
+
+#include <chrono>
+
+#include "ftq/format.h"
+#include "ftq/result_record.h"
+#include "ftq/scenario_io.h"
+
+namespace ftq::verify {
+namespace {
+
+/// Regulation to the origin for 20 s: what `ftquad verify` checks when no scenario is given.
+constexpr const char* kBuiltinRegulation =
+    "name: regulation\n"
+    "trajectory: {type: setpoint, position: [0, 0, 0]}\n"
+    "simulation: {t_end: 20}\n";
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+Scenario LoadVerifyScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (path.empty()) return ParseScenario(kBuiltinRegulation, "(built-in regulation scenario)", overrides);
+  return LoadScenario(path, overrides);
+}
+
+std::vector<FlagValue> FlagOverrides(const VerifyFlags& f) {
+  std::vector<FlagValue> o;
+  auto add = [&](const char* flag, const char* key, const auto& v) {
+    if (v) o.push_back({flag, std::string(key) + "=" + nlohmann::json(*v).dump()});
+  };
+  add("--samples", "samples", f.samples);
+  add("--seed", "seed", f.seed);
+  add("--shells", "sampling.shells", f.shells);
+  add("--falsify", "falsification.starts", f.falsify);
+  add("--lyapunov-runs", "lyapunov.runs", f.lyapunov_runs);
+  add("--threads", "threads", f.threads);
+  add("--position-tol", "settling.position", f.position_tol);
+  add("--attitude-tol", "settling.attitude", f.attitude_tol);
+  add("--confidence", "statistics.confidence", f.confidence);
+  if (f.mode) o.push_back({"--mode", "sampling.mode=" + *f.mode});
+  if (f.bound) o.push_back({"--bound", "bound=" + *f.bound});
+  return o;
+}
+
+void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const std::string& config_file,
+                       const std::vector<std::string>& overrides,
+                       const std::vector<std::string>& option_overrides) {
+  p.replay_prefix = "ftquad verify";
+  p.simulate_prefix = "ftquad simulate";
+  if (!scenario_file.empty()) {
+    p.replay_prefix += " --scenario " + ShellWord(scenario_file);
+    p.simulate_prefix += " --scenario " + ShellWord(scenario_file);
+  } else {  // the built-in regulation scenario, spelled as overrides of simulate's default
+    p.simulate_prefix +=
+        " --set name=regulation --set trajectory.type=setpoint --set 'trajectory.position=[0,0,0]'"
+        " --set simulation.t_end=20";
+  }
+  if (!config_file.empty()) p.replay_prefix += " --config " + ShellWord(config_file);
+  for (const std::string& set : overrides) {
+    p.replay_prefix += " --set " + ShellWord(set);
+    p.simulate_prefix += " --set " + ShellWord(set);
+  }
+  for (const std::string& opt : option_overrides) {
+    // the thread count changes no sample: equivalent runs print the same replay
+    if (opt.rfind("threads=", 0) != 0) p.replay_prefix += " --option " + ShellWord(opt);
+  }
+}
+
+Verification CompleteVerification(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
+                                  const std::function<void(const std::string&)>& note) {
+  Verification v;
+  v.summary = Summarize(p, outcomes);
+
+  auto t0 = std::chrono::steady_clock::now();
+  if (note && p.options.falsification.starts > 0) {
+    note("verify: falsification, " + std::to_string(p.options.falsification.starts) +
+         " searches of up to " + std::to_string(p.options.falsification.evaluations) + " simulations");
+  }
+  v.falsification = FalsifySettling(p, outcomes);
+  v.falsification_s = Seconds(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  if (note && p.options.lyapunov.runs > 0) {
+    note("verify: Lyapunov check on " + std::to_string(p.options.lyapunov.runs) + " runs");
+  }
+  v.lyapunov = RunLyapunovCheck(p, outcomes);
+  v.lyapunov_s = Seconds(t0);
+
+  v.report = ReportToJson(p, outcomes, v.summary, &v.falsification, &v.lyapunov);
+  const FalsificationResult& f = v.falsification;
+  if (v.summary.worst >= 0) {
+    const bool falsifier_wins =
+        f.best_run >= 0 && f.runs[f.best_run].best.score > outcomes[v.summary.worst].score;
+    v.worst = falsifier_wins ? f.runs[f.best_run].best.offsets : outcomes[v.summary.worst].offsets;
+  }
+  return v;
+}
+
+std::string SamplesCsvHeader() {
+  std::string header = "index,shell";
+  for (const char* n : kOffsetNames) header += std::string(",") + n;
+  return header +
+         ",initial_position_error,status,position_settled,position_settling_time,attitude_settled,"
+         "attitude_settling_time,verdict,score,diverged_at,cause" + [] {
+           std::string verdicts;
+           for (BoundKind b : kBoundKinds) verdicts += std::string(",verdict_") + BoundKindName(b);
+           return verdicts;
+         }();
+}
+
+std::vector<std::string> SamplesCsvCells(const SampleOutcome& o) {
+  auto cell = [](double x) { return FormatRoundTrip(x); };
+  std::vector<std::string> c{std::to_string(o.index), o.shell >= 0 ? std::to_string(o.shell) : ""};
+  for (double d : o.offsets) c.push_back(cell(d));
+  c.push_back(cell(o.initial_position_error));
+  c.push_back(StatusName(o.status));
+  c.push_back(o.position.settled ? "1" : "0");
+  c.push_back(o.position.settled ? cell(o.position.settling_time) : "");
+  c.push_back(o.attitude.settled ? "1" : "0");
+  c.push_back(o.attitude.settled ? cell(o.attitude.settling_time) : "");
+  c.push_back(VerdictName(o.verdict));
+  c.push_back(cell(o.score));
+  const bool div = o.status == SampleStatus::kDiverged;
+  c.push_back(div ? cell(o.diverged_at) : "");
+  c.push_back(div ? CauseName(o.cause) : "");
+  for (Verdict v : o.verdicts) c.push_back(VerdictName(v));
+  return c;
+}
+
+}  // namespace ftq::verify
