@@ -39,6 +39,28 @@ if(FTQ_MPI)
 endif()
 set(FTQ_WITH_MPI ${MPI_CXX_FOUND})
 
+# The Python module (python/): built when pybind11 and the Python headers are found, for Debian's
+# /usr/bin/python3 unless Python_EXECUTABLE says otherwise. Static libraries linked into a module
+# must be position-independent.
+option(FTQ_PYTHON "Build the Python module ftquad when pybind11 and python3-dev are found" ON)
+set(FTQ_WITH_PYTHON OFF)
+if(FTQ_PYTHON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the module")
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(FTQ_WITH_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "Python module: off (needs python3-dev and python3-pybind11, see scripts/setup)")
+  endif()
+endif()
+
 # Libraries, dependencies one way: core <- tuning, verify <- experiments, bench, tests.
 # FTQ_SKIP_DIRS (e.g. "tuning;verify") leaves libraries out of a build, with their commands and
 # tests; a developer working on one library need not build the others.
@@ -50,6 +72,9 @@ foreach(dir tuning verify)
   endif()
 endforeach()
 add_subdirectory(experiments)
+if(FTQ_WITH_PYTHON AND TARGET ftq::tuning AND TARGET ftq::verify)
+  add_subdirectory(python)
+endif()
 include(cmake/ftquadInstall.cmake)
 if(FTQ_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

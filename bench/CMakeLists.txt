@@ -3,7 +3,7 @@
 find_package(benchmark REQUIRED)
 find_package(Boost REQUIRED)  # header-only boost::numeric::odeint, the C++ baseline
 
-foreach(topic rhs step workload)
+foreach(topic rhs step workload batch_call)
   add_executable(${topic}_bench ${topic}_bench.cc)
   target_link_libraries(${topic}_bench PRIVATE ftq::core benchmark::benchmark)
 endforeach()

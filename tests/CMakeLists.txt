@@ -9,3 +9,7 @@ endforeach()
 if(TARGET ftq::tuning AND TARGET ftq::verify)
   add_subdirectory(install)
 endif()
+# The Python module's pytest suite.
+if(TARGET ftquad_python)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,132 @@
+"""bound, verify, montecarlo and tune against the commands: the same report.json, the same CSV."""
+import os
+
+import numpy as np
+import pytest
+
+import ftquad
+from conftest import DATA, command_error, read_csv, read_json
+
+STUDY = os.path.join(DATA, "small.study.yaml")
+TUNING = os.path.join(DATA, "small.tuning.yaml")
+
+
+def assert_columns_equal_csv(columns, csv):
+    header, rows = csv
+    assert list(columns) == header
+    for k, name in enumerate(header):
+        col = columns[name]
+        cells = [r[k] for r in rows]
+        if col.dtype.kind in "iu":
+            assert [int(c) for c in cells] == col.tolist(), name
+        elif col.dtype.kind == "f":
+            expected = np.array([float(c) if c else np.nan for c in cells])
+            assert np.array_equal(col, expected, equal_nan=True), name
+        else:
+            assert col.tolist() == cells, name
+
+
+def test_bound_equals_command(run_cmd):
+    import json
+
+    expected = json.loads(run_cmd("bound", "--json", "--set", "gains.mu=1.2").stdout)
+    assert ftquad.bound(set="gains.mu=1.2").to_dict() == expected
+    b = ftquad.bound(ftquad.Scenario.paper())
+    assert b.position.T_max == pytest.approx(4388.8, abs=0.1) or b.attitude.T_max == pytest.approx(4388.8, abs=0.1)
+
+
+def test_bound_errors_are_the_command_messages(run_cmd):
+    expected = command_error(run_cmd("bound", "--eta", "1.5", check=False), "bound")
+    with pytest.raises(ValueError) as e:
+        ftquad.bound(eta=1.5)
+    assert str(e.value) == expected
+    expected = command_error(run_cmd("bound", "--set", "gains.nu=1.2", check=False), "bound")
+    with pytest.raises(ftquad.ConfigError) as e:
+        ftquad.bound(set="gains.nu=1.2")
+    assert str(e.value) == expected
+
+
+VERIFY_FLAGS = dict(samples=24, seed=5, falsify=1, lyapunov_runs=1, threads=2)
+VERIFY_SET = ["simulation.t_end=4"]
+VERIFY_OPTIONS = ["falsification.evaluations=12"]
+
+
+def test_verify_equals_command(run_cmd, tmp_path):
+    run_cmd("verify", "--out", tmp_path, "--samples", 24, "--seed", 5, "--falsify", 1, "--lyapunov-runs", 1,
+            "--threads", 2, "--no-plots", "--set", VERIFY_SET[0], "--option", VERIFY_OPTIONS[0])
+    r = ftquad.verify(set=VERIFY_SET, options=VERIFY_OPTIONS, **VERIFY_FLAGS)
+    assert r.to_dict() == read_json(tmp_path / "report.json")
+    assert_columns_equal_csv(r.per_sample, read_csv(tmp_path / "samples.csv"))
+    assert r.worst_scenario.to_yaml() == (tmp_path / "worst_scenario.yaml").read_text()
+    assert set(r.timing.to_dict()) <= set(read_json(tmp_path / "run.json"))
+
+
+def test_verify_bad_option_is_the_command_message(run_cmd, tmp_path):
+    expected = command_error(run_cmd("verify", "--out", tmp_path, "--samples", 0, check=False), "verify")
+    with pytest.raises(ValueError) as e:
+        ftquad.verify(samples=0)
+    assert str(e.value) == expected
+
+
+def test_montecarlo_equals_command(run_cmd, tmp_path):
+    run_cmd("montecarlo", "--study", STUDY, "--out", tmp_path, "--no-plots", "--threads", 2,
+            "--set", "simulation.t_end=3")
+    r = ftquad.montecarlo(study=STUDY, set=["simulation.t_end=3"], threads=2)
+    assert r.to_dict() == read_json(tmp_path / "report.json")
+    assert_columns_equal_csv(r.per_sample, read_csv(tmp_path / "samples.csv"))
+    assert 0 <= r.success_rate <= 1
+
+
+def test_montecarlo_samples_and_seed_override(run_cmd, tmp_path):
+    expected = command_error(run_cmd("montecarlo", "--study", STUDY, "--out", tmp_path, "--samples", 0,
+                                     check=False), "montecarlo")
+    with pytest.raises(ftquad.ConfigError) as e:
+        ftquad.montecarlo(study=STUDY, samples=0)
+    assert str(e.value) == expected
+    r = ftquad.montecarlo(study=STUDY, samples=5, seed=9, set="simulation.t_end=1")
+    assert len(r.per_sample["index"]) == 5
+
+
+def test_tune_equals_command(run_cmd, tmp_path):
+    run_cmd("tune", "--tuning", TUNING, "--out", tmp_path / "cmd", "--set", "simulation.t_end=2")
+    seen = []
+    r = ftquad.tune(TUNING, out=tmp_path / "py", set="simulation.t_end=2", callback=seen.append)
+    expected = read_json(tmp_path / "cmd" / "report.json")
+    assert r.to_dict() == expected  # timings are in run.json
+    assert set(r.timing.to_dict()) == set(read_json(tmp_path / "cmd" / "run.json"))
+    assert (tmp_path / "py" / "history.csv").read_text().count("\n") == expected["evaluations"] + 1
+    assert len(seen) == r.objective_calls
+    assert seen[0].stage == "initial" and seen[0].cost == r.initial_cost
+    assert min(p.cost for p in seen) == r.best_cost
+    assert r.best_scenario["gains.lambda11"] == r.best_gains.lambda11
+
+
+def test_tune_callback_stops_early(tmp_path):
+    calls = []
+
+    def stop_after_three(p):
+        calls.append(p.evaluations)
+        return len(calls) < 3
+
+    r = ftquad.tune(TUNING, out=tmp_path, set="simulation.t_end=2", callback=stop_after_three)
+    assert r.interrupted and r.stop_reason == "interrupted"
+    assert len(calls) == 3  # no callback after the stop
+    # a DIRECT stage journals the points of its batch already simulated, then stops
+    full = ftquad.tune(TUNING, out=tmp_path / "full", set="simulation.t_end=2")
+    assert 3 <= r.evaluations < full.evaluations
+
+
+def test_tune_callback_exception_is_raised(tmp_path):
+    def boom(p):
+        raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        ftquad.tune(TUNING, out=tmp_path, set="simulation.t_end=2", callback=boom)
+
+
+def test_tune_bad_file_is_the_command_message(run_cmd, tmp_path):
+    expected = command_error(run_cmd("tune", "--tuning", TUNING, "--out", tmp_path, "--tuning-set",
+                                     "cost.divergence_penalty=-1", check=False), "tune")
+    with pytest.raises(ftquad.ConfigError) as e:
+        ftquad.tune(TUNING, out=tmp_path, tuning_set="cost.divergence_penalty=-1")
+    assert str(e.value) == expected
