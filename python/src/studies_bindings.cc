@@ -3,6 +3,7 @@
 
 #include "bindings.h"
 #include "ftq/fixed_time_bound.h"
+#include "ftq/limits.h"
 #include "ftq/scenario_io.h"
 #include "ftq/tuning/report.h"
 #include "ftq/tuning/tuner.h"
@@ -50,11 +51,13 @@ py::object Verify(const py::object& scenario, const py::object& config, const py
   const Scenario s = ResolveScenario(scenario, Assignments(set),
                                      [](const std::string& path, const std::vector<std::string>& o,
                                         const ScenarioCheck&) { return verify::LoadVerifyScenario(path, o); });
-  const verify::VerifyOptions o =
-      verify::LoadVerifyOptions(ScenarioPath(config), verify::FlagOverrides(flags, Assignments(options)));
+  const std::vector<FlagValue> flag_values = verify::FlagOverrides(flags);
+  const verify::VerifyOptions o = verify::LoadVerifyOptions(ScenarioPath(config), Assignments(options), flag_values);
+  RequireStudySize(static_cast<double>(o.samples), static_cast<double>(s.simulation.steps()));
   verify::VerifyProblem p = verify::VerifyProblem::Make(s, o);
-  verify::SetReplayPrefixes(p, ReplayScenarioFile(scenario), ScenarioPath(config), Assignments(set),
-                            verify::FlagOverrides(flags, Assignments(options)));
+  std::vector<std::string> assignments = Assignments(options);
+  for (const FlagValue& f : flag_values) assignments.push_back(f.assignment);
+  verify::SetReplayPrefixes(p, ReplayScenarioFile(scenario), ScenarioPath(config), Assignments(set), assignments);
 
   Cancellation cancel;
   struct Out {
@@ -95,6 +98,7 @@ py::object Montecarlo(const py::object& scenario, const py::object& study_path, 
   const std::string study_file = ScenarioPath(study_path);
   robustness::Study study = robustness::LoadStudy(study_file, s);
   robustness::SetSamplesAndSeed(study, Opt<long long>(samples), Opt<unsigned long long>(seed));
+  RequireStudySize(static_cast<double>(study.samples), static_cast<double>(s.simulation.steps()));
   const std::string scenario_file = ReplayScenarioFile(scenario);
   const robustness::Sampler sampler(std::move(s), std::move(study));
   Cancellation cancel;

@@ -79,7 +79,7 @@ def test_montecarlo_equals_command(run_cmd, tmp_path):
 
 def test_montecarlo_samples_and_seed_override(run_cmd, tmp_path):
     expected = command_error(run_cmd("montecarlo", "--study", STUDY, "--out", tmp_path, "--samples", 0,
-                                     check=False), "montecarlo")
+                                     check=False), "montecarlo").splitlines()[0]  # then CLI11's --help hint
     with pytest.raises(ftquad.ConfigError) as e:
         ftquad.montecarlo(study=STUDY, samples=0)
     assert str(e.value) == expected

@@ -7,6 +7,7 @@
 
 #include "ftq/format.h"
 #include "ftq/json_fields.h"
+#include "ftq/limits.h"
 #include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 #include "ftq/yaml_fields.h"
@@ -315,7 +316,13 @@ void SetSamplesAndSeed(Study& study, std::optional<long long> samples,
                        std::optional<std::uint64_t> seed) {
   if (samples) study.samples = *samples;
   if (seed) study.seed = *seed;
-  if (study.samples < 1) throw ConfigError("--samples", "samples", "--samples must be >= 1");
+  // the rule and wording of the command's --samples check
+  const auto limit = static_cast<long long>(LimitValue(kMaxSamples));
+  if (study.samples < 1 || study.samples > limit) {
+    throw ConfigError("--samples", "samples",
+                      "samples = " + std::to_string(study.samples) + " violates 1 <= samples <= " +
+                          std::to_string(limit));
+  }
 }
 
 std::string ReplayPrefix(const std::string& scenario_file, const std::string& study_file,

@@ -76,7 +76,7 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
                           const Summary& summary, const std::string& replay_prefix);
 
 /// `ftquad montecarlo`'s --samples and --seed on top of the study file's values (absent: keep
-/// them). Throws ConfigError for samples < 1.
+/// them). Throws ConfigError for samples outside [1, FTQ_MAX_SAMPLES], as the command's flag check.
 void SetSamplesAndSeed(Study& study, std::optional<long long> samples,
                        std::optional<std::uint64_t> seed);
 
