@@ -72,24 +72,25 @@ void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const
 Verification CompleteVerification(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
                                   const std::function<void(const std::string&)>& note) {
   Verification v;
-  v.summary = Summarize(p, outcomes);
+  const VectorRecords<SampleOutcome> store(outcomes);
+  v.summary = Summarize(p, store);
 
   auto t0 = std::chrono::steady_clock::now();
   if (note && p.options.falsification.starts > 0) {
     note("verify: falsification, " + std::to_string(p.options.falsification.starts) +
          " searches of up to " + std::to_string(p.options.falsification.evaluations) + " simulations");
   }
-  v.falsification = FalsifySettling(p, outcomes);
+  v.falsification = FalsifySettling(p, store);
   v.falsification_s = Seconds(t0);
 
   t0 = std::chrono::steady_clock::now();
   if (note && p.options.lyapunov.runs > 0) {
     note("verify: Lyapunov check on " + std::to_string(p.options.lyapunov.runs) + " runs");
   }
-  v.lyapunov = RunLyapunovCheck(p, outcomes);
+  v.lyapunov = RunLyapunovCheck(p, store);
   v.lyapunov_s = Seconds(t0);
 
-  v.report = ReportToJson(p, outcomes, v.summary, &v.falsification, &v.lyapunov);
+  v.report = ReportToJson(p, store, v.summary, &v.falsification, &v.lyapunov);
   const FalsificationResult& f = v.falsification;
   if (v.summary.worst >= 0) {
     const bool falsifier_wins =
