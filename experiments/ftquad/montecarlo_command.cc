@@ -248,14 +248,19 @@ int RunMontecarlo(const MontecarloArgs& a) {
                           : 0.0},
                {"flight_duration_s", sim.t_end - sim.t_start},
                {"dt_s", sim.dt}});
+    std::string figures;  // only the figures that were made are named as written
     if (!a.no_plots) {
-      RunPlotScript(*out, "robustness_histograms.py", {"{in}", "{out}"}, {"histograms.png"});
-      RunPlotScript(*out, "robustness_sensitivity.py", {"{in}", "{out}"}, {"sensitivity.png"});
+      if (RunPlotScript(*out, "robustness_histograms.py", {"{in}", "{out}"}, {"histograms.png"})) {
+        figures += ", histograms.png";
+      }
+      if (RunPlotScript(*out, "robustness_sensitivity.py", {"{in}", "{out}"}, {"sensitivity.png"})) {
+        figures += ", sensitivity.png";
+      }
     }
     out->Finish();
     PrintSummary(report, summary, wall_s);
     std::cout << "wrote " << (*out / "report.json").string() << ", samples.csv, run.json"
-              << (a.no_plots ? "" : ", histograms.png, sensitivity.png") << '\n';
+              << figures << '\n';
   } catch (const std::exception& e) {
     std::cerr << "ftquad montecarlo: " << e.what() << '\n';
     return kExitFailure;

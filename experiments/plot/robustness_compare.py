@@ -33,7 +33,7 @@ def main(out_dir):
         errs.append([100 * (rate - lo), 100 * (hi - rate)])
         rows = list(csv.DictReader(open(os.path.join(run_dir, "samples.csv"))))
         for ax, key in ((axes[1], "rms_position_error"), (axes[2], "max_position_error")):
-            values = sorted(float(r[key]) for r in rows if r["status"] == "ok")
+            values = sorted(float(r[key]) for r in rows if r["status"] == "ok" and r[key] != "")
             n = len(rows)
             if values:
                 ax.step(values, [(k + 1) / n for k in range(len(values))], where="post", lw=1.5,

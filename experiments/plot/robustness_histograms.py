@@ -34,11 +34,13 @@ def main(out_dir, fig_dir=None):
     fig, axes = plt.subplots(2, 4, figsize=(16, 7.5))
     axes = axes.ravel()
     for ax, (key, label) in zip(axes, PANELS):
-        values = [float(r[key]) for r in ok]
+        values = [float(r[key]) for r in ok if r[key] != ""]  # empty: not reached (SPEC §6)
         if values:
             ax.hist(values, bins=50, color="#4c72b0", alpha=0.85)
             q = report["metrics"][key]
             for name, style in (("p50", "-"), ("p95", "--")):
+                if q.get(name) is None:
+                    continue
                 ax.axvline(q[name], color="black", ls=style, lw=1, label=f"{name} {q[name]:.3g}")
             if key in bounds:
                 ax.axvline(bounds[key], color="red", lw=1.5, label=f"bound {bounds[key]:.3g}")
