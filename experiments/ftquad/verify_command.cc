@@ -22,6 +22,7 @@
 #include "ftq/verify/lyapunov.h"
 #include "ftq/verify/monte_carlo.h"
 #include "ftq/verify/report.h"
+#include "ftq/verify/run.h"
 #include "ftq/yaml_fields.h"
 #include "mpi_shard.h"
 #include "study_stream.h"
@@ -33,44 +34,16 @@ namespace {
 using verify::SampleOutcome;
 using verify::VerifyProblem;
 
-/// Regulation to the origin for 20 s: what `ftquad verify` checks when no scenario is given.
-constexpr const char* kBuiltinRegulation =
-    "name: regulation\n"
-    "trajectory: {type: setpoint, position: [0, 0, 0]}\n"
-    "simulation: {t_end: 20}\n";
 
 struct VerifyArgs {
   std::string scenario, config, out;
   std::vector<std::string> overrides, options;
-  std::optional<long long> samples, seed, replay;
-  std::optional<int> shells, falsify, lyapunov_runs, threads;
-  std::optional<std::string> mode, bound;
-  std::optional<double> position_tol, attitude_tol, confidence;
+  std::optional<long long> replay;
+  verify::VerifyFlags flags;  ///< the flags that set option keys (verify/run.h: FlagOverrides)
   bool no_plots = false;
   bool force = false;
   bool resume = false;
 };
-
-/// Command-line flags on top of the options file: applied as the keys they set, so one rule set
-/// judges them, and a message names the flag the user typed.
-std::vector<FlagValue> FlagOverrides(const VerifyArgs& a) {
-  std::vector<FlagValue> o;
-  auto add = [&](const char* flag, const char* key, const auto& v) {
-    if (v) o.push_back({flag, std::string(key) + "=" + nlohmann::json(*v).dump()});
-  };
-  add("--samples", "samples", a.samples);
-  add("--seed", "seed", a.seed);
-  add("--shells", "sampling.shells", a.shells);
-  add("--falsify", "falsification.starts", a.falsify);
-  add("--lyapunov-runs", "lyapunov.runs", a.lyapunov_runs);
-  add("--threads", "threads", a.threads);
-  add("--position-tol", "settling.position", a.position_tol);
-  add("--attitude-tol", "settling.attitude", a.attitude_tol);
-  add("--confidence", "statistics.confidence", a.confidence);
-  if (a.mode) o.push_back({"--mode", "sampling.mode=" + *a.mode});
-  if (a.bound) o.push_back({"--bound", "bound=" + *a.bound});
-  return o;
-}
 
 std::string Cell(double x) { return FormatDouble(x); }
 
@@ -224,33 +197,14 @@ int RunVerify(const VerifyArgs& a) {
   const bool root = world->root();
   VerifyProblem p;
   try {
-    const Scenario s = a.scenario.empty()
-                           ? ParseScenario(kBuiltinRegulation, "(built-in regulation scenario)", a.overrides)
-                           : LoadScenario(a.scenario, a.overrides);
-    const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, a.options, FlagOverrides(a));
+    const Scenario s = verify::LoadVerifyScenario(a.scenario, a.overrides);
+    const std::vector<FlagValue> flags = verify::FlagOverrides(a.flags);
+    const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, a.options, flags);
     RequireStudySize(static_cast<double>(o.samples), static_cast<double>(s.simulation.steps()));
     p = VerifyProblem::Make(s, o);
-    p.replay_prefix = "ftquad verify";
-    p.simulate_prefix = "ftquad simulate";
-    if (!a.scenario.empty()) {
-      p.replay_prefix += " --scenario " + ShellWord(a.scenario);
-      p.simulate_prefix += " --scenario " + ShellWord(a.scenario);
-    } else {  // the built-in regulation scenario, spelled as overrides of simulate's default
-      p.simulate_prefix +=
-          " --set name=regulation --set trajectory.type=setpoint --set 'trajectory.position=[0,0,0]'"
-          " --set simulation.t_end=20";
-    }
-    if (!a.config.empty()) p.replay_prefix += " --config " + ShellWord(a.config);
-    for (const std::string& set : a.overrides) {
-      p.replay_prefix += " --set " + ShellWord(set);
-      p.simulate_prefix += " --set " + ShellWord(set);
-    }
     std::vector<std::string> assignments = a.options;
-    for (const FlagValue& f : FlagOverrides(a)) assignments.push_back(f.assignment);
-    for (const std::string& opt : assignments) {
-      // the thread count changes no sample: equivalent runs print the same replay
-      if (opt.rfind("threads=", 0) != 0) p.replay_prefix += " --option " + ShellWord(opt);
-    }
+    for (const FlagValue& f : flags) assignments.push_back(f.assignment);
+    verify::SetReplayPrefixes(p, a.scenario, a.config, a.overrides, assignments);
   } catch (const ConfigError& e) {
     if (root) std::cerr << "ftquad verify: " << e.what() << '\n';
     return kExitBadInput;
@@ -390,23 +344,23 @@ void AddVerifyCommand(CLI::App& app, Runner& run) {
   // Integer flags are checked here for being whole numbers; their ranges are the options' rules
   // (VerifyOptions::Validate), which name the flag.
   const long long kAny = std::numeric_limits<long long>::max(), kInt = std::numeric_limits<int>::max();
-  cmd->add_option("--samples", a->samples, "Monte-Carlo samples N (default 1000)")
+  cmd->add_option("--samples", a->flags.samples, "Monte-Carlo samples N (default 1000)")
       ->check(WholeNumberIn(-kAny, kAny, "samples"));
-  cmd->add_option("--seed", a->seed, "Seed; sample i is a function of (seed, i) (default 1)")
+  cmd->add_option("--seed", a->flags.seed, "Seed; sample i is a function of (seed, i) (default 1)")
       ->check(WholeNumberIn(-kAny, kAny, "seed"));
-  cmd->add_option("--shells", a->shells, "Shell mode: K initial-error sizes on a log grid (0 = box)")
+  cmd->add_option("--shells", a->flags.shells, "Shell mode: K initial-error sizes on a log grid (0 = box)")
       ->check(WholeNumberIn(-kInt, kInt, "shells"));
-  cmd->add_option("--mode", a->mode, "Sampling: uniform or sobol");
-  cmd->add_option("--bound", a->bound,
+  cmd->add_option("--mode", a->flags.mode, "Sampling: uniform or sobol");
+  cmd->add_option("--bound", a->flags.bound,
                   "Bound of the summary and the falsifier: printed (default), corrected or tight");
-  cmd->add_option("--position-tol", a->position_tol, "Settling tolerance on |xi1| [m] (default 0.05)");
-  cmd->add_option("--attitude-tol", a->attitude_tol, "Settling tolerance on |Z1| [rad] (default 0.02)");
-  cmd->add_option("--confidence", a->confidence, "Confidence of the Clopper-Pearson bound (default 0.95)");
-  cmd->add_option("--falsify", a->falsify, "Falsification starts (0 = off, default 4)")
+  cmd->add_option("--position-tol", a->flags.position_tol, "Settling tolerance on |xi1| [m] (default 0.05)");
+  cmd->add_option("--attitude-tol", a->flags.attitude_tol, "Settling tolerance on |Z1| [rad] (default 0.02)");
+  cmd->add_option("--confidence", a->flags.confidence, "Confidence of the Clopper-Pearson bound (default 0.95)");
+  cmd->add_option("--falsify", a->flags.falsify, "Falsification starts (0 = off, default 4)")
       ->check(WholeNumberIn(-kInt, kInt, "falsification.starts"));
-  cmd->add_option("--lyapunov-runs", a->lyapunov_runs, "Runs for the Lyapunov check (0 = off, default 4)")
+  cmd->add_option("--lyapunov-runs", a->flags.lyapunov_runs, "Runs for the Lyapunov check (0 = off, default 4)")
       ->check(WholeNumberIn(-kInt, kInt, "lyapunov.runs"));
-  cmd->add_option("--threads", a->threads, "Worker threads (0 = all cores)")
+  cmd->add_option("--threads", a->flags.threads, "Worker threads (0 = all cores)")
       ->check(WholeNumberIn(0, kMaxThreads, "threads"));
   cmd->add_option("--set", a->overrides, "Override a scenario key: key.path=value (repeatable)");
   cmd->add_option("--option", a->options, "Override a verify option: key.path=value (repeatable)");
