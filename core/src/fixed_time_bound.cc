@@ -18,95 +18,107 @@ namespace {
 /// (a subnormal ρ is 0 in all but name: 1/ρ overflows).
 bool Usable(double x) { return std::isfinite(x) && x > 0.0 && std::isnormal(x); }
 
-}  // namespace
+/// The smallest of some inputs that must each be > 0, and which one it is: `arg` the input
+/// (0..3 for k11..k22, 0 for β), `comp` its component.
+struct Smallest {
+  double value = INFINITY;
+  int arg = 0, comp = 0;
+};
 
-const char* BoundKindName(BoundKind k) { return kBoundKindNames[static_cast<int>(k)]; }
+constexpr const char* kGainNames[4] = {"k11", "k12", "k21", "k22"};
 
-double SubsystemBound::Time(BoundKind k) const {
-  switch (k) {
-    case BoundKind::kPrinted: return T_max;
-    case BoundKind::kCorrected: return T_max_corrected;
-    case BoundKind::kTight: return T_star;
-  }
-  return T_max;
-}
-
-double SubsystemBound::RhoHTilde(BoundKind k) const {
-  return k == BoundKind::kPrinted ? rho_h_tilde : rho_h_tilde_corrected;
-}
-
-SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec3& k21,
-                                     const Vec3& k22, const Vec3& beta, double mu, double nu,
-                                     double epsilon, double eta, int n) {
+/// Checks the scalar inputs of Lemma 4: μ > 1, 0.5 < ν < 1, ε > 0, 0 < η < 1, n ≥ 1.
+void CheckExponents(double mu, double nu, double epsilon, double eta, int n) {
   if (!(mu > 1.0) || !std::isfinite(mu)) Invalid("mu", mu, "mu > 1");
   if (!(nu > 0.5 && nu < 1.0)) Invalid("nu", nu, "0.5 < nu < 1");
   if (!(epsilon > 0.0) || !std::isfinite(epsilon)) Invalid("epsilon", epsilon, "epsilon > 0");
   if (!(eta > 0.0 && eta < 1.0)) Invalid("eta", eta, "0 < eta < 1");
   if (n < 1) Invalid("n", n, "n >= 1 (number of axes)");
-  double k_min = INFINITY;
-  int k_arg = 0, k_comp = 0;
-  const char* names[4] = {"k11", "k12", "k21", "k22"};
-  const Vec3* gains[4] = {&k11, &k12, &k21, &k22};
+}
+
+/// min k over every component of k11, k12, k21, k22 (SPEC §5: all four gains enter ρ_h and ρ_l),
+/// after checking each is a finite number > 0.
+Smallest SmallestGain(const Vec3* const (&gains)[4]) {
+  Smallest m;
   for (int g = 0; g < 4; ++g) {
     for (int i = 0; i < 3; ++i) {
       const double v = (*gains[g])[i];
       if (!(v > 0.0) || !std::isfinite(v)) {
-        Invalid(std::string(names[g]) + "[" + std::to_string(i) + "]", v, "gain > 0");
+        Invalid(std::string(kGainNames[g]) + "[" + std::to_string(i) + "]", v, "gain > 0");
       }
-      if (v < k_min) k_min = v, k_arg = g, k_comp = i;
+      if (v < m.value) m.value = v, m.arg = g, m.comp = i;
     }
   }
-  double beta_min = INFINITY;
-  int beta_comp = 0;
+  return m;
+}
+
+/// min β over the components, after checking each is a finite number > 0.
+Smallest SmallestBeta(const Vec3& beta) {
+  Smallest m;
   for (int i = 0; i < 3; ++i) {
     if (!(beta[i] > 0.0) || !std::isfinite(beta[i])) {
       Invalid("beta[" + std::to_string(i) + "]", beta[i], "beta > 0");
     }
-    if (beta[i] < beta_min) beta_min = beta[i], beta_comp = i;
+    if (beta[i] < m.value) m.value = beta[i], m.comp = i;
   }
-  SubsystemBound r;
-  r.eta = eta;
-  const double nn = static_cast<double>(n);
+  return m;
+}
+
+/// SPEC §5, Lemma 4 as printed with eqs. (35)–(41): a_μ, c0, a_ν, d0, ρ_h, ρ_l, ρ̃_h and
+///   T_max = 1/(η ρ̃_h (μ−1)) + 1/(η ρ_l (1−ν)).
+void PrintedLemma4(double k_min, double beta_min, double mu, double nu, double eta, double nn,
+                   SubsystemBound& r) {
   r.a_mu = ((2 * mu - 1) / (2 * mu)) * std::pow(2.0, mu) * std::pow(beta_min, mu) * std::pow(nn, 1 - mu);
   r.c0 = ((2 * nu - 1) / (1 + nu)) * (1 - std::pow(2.0, nu * (nu - 1)));
   r.a_nu = r.c0 * std::pow(2.0, nu) * std::pow(beta_min, nu);
   r.d0 = (1 / (1 + nu)) *
          (1 - std::pow(2.0, 2 * nu - 1) + nu / (1 + nu) + std::pow(2.0, nu) * (1 - nu * nu) / (1 + nu));
   // 2^μ k is increasing in k, so the minimum over components is 2^μ (min k).
-  const double gain_h = std::pow(2.0, mu) * k_min, gain_l = std::pow(2.0, nu) * k_min;
-  r.rho_h = std::min(gain_h, r.a_mu);
-  r.rho_l = std::min(gain_l, r.a_nu);
+  r.rho_h = std::min(std::pow(2.0, mu) * k_min, r.a_mu);
+  r.rho_l = std::min(std::pow(2.0, nu) * k_min, r.a_nu);
   r.rho_h_tilde = std::min(std::pow(nn, 1 - mu) * r.rho_h, r.rho_h);
   r.T_max = 1 / (eta * r.rho_h_tilde * (mu - 1)) + 1 / (eta * r.rho_l * (1 - nu));
+}
 
-  // SPEC §5a, corrected Lemma 4: Lemma 6 twice (n = 3 axes, then the three terms of V).
+/// SPEC §5a, corrected Lemma 4: Lemma 6 twice (n = 3 axes, then the three terms of V),
+///   ρ̃_h,c = 3^(2(1−μ)) ρ_h,  T_max,c = 1/(η ρ̃_h,c (μ−1)) + 1/(η ρ_l (1−ν)),
+/// and C_switching = Σ_j ε^(2ν) k12_j, the term of eq. (22) the printed C omits.
+void CorrectedLemma4(const Vec3& k12, double mu, double nu, double epsilon, double eta,
+                     SubsystemBound& r) {
   r.rho_h_tilde_corrected = std::pow(3.0, 2 * (1 - mu)) * r.rho_h;
   r.T_max_corrected =
       1 / (eta * r.rho_h_tilde_corrected * (mu - 1)) + 1 / (eta * r.rho_l * (1 - nu));
   for (double k : k12) r.C_switching += std::pow(epsilon, 2 * nu) * k;  // eq. (22): e1 ε^(2ν) ρ12
+}
 
-  // SPEC §5a, least upper bound of V̇ ≤ −a V^μ − b V^ν.
+/// SPEC §5a, least upper bound of V̇ ≤ −a V^μ − b V^ν with a = η ρ̃_h,c, b = η ρ_l:
+///   T* = π / ((μ−ν) sin(π m) a^m b^(1−m)),  m = (1−ν)/(μ−ν).
+void TightBound(double mu, double nu, double eta, SubsystemBound& r) {
   r.tight_a = eta * r.rho_h_tilde_corrected;
   r.tight_b = eta * r.rho_l;
   r.tight_m = (1 - nu) / (mu - nu);
   r.T_star = M_PI / ((mu - nu) * std::sin(M_PI * r.tight_m) * std::pow(r.tight_a, r.tight_m) *
                      std::pow(r.tight_b, 1 - r.tight_m));
+}
 
-  // A bound that is not a finite positive number is an error, never an output (issue 10, part 3).
-  // Which input drives it: the branch of the minimum that set ρ_h or ρ_l.
+/// A bound that is not a finite positive number is an error, never an output (issue 10, part 3):
+/// throws BoundOverflow naming the first such constant of `r` and the input that drives it (the
+/// branch of the minimum that set ρ_h or ρ_l).
+void CheckFinite(const SubsystemBound& r, const Smallest& k, const Smallest& beta, double mu,
+                 double nu, double epsilon, double nn) {
   const auto fail = [&](const char* constant, double value, bool low_branch) {
     const std::string msg = std::string(constant) + " = " + FormatNumber(value) +
                             " is not a finite positive number (mu = " + FormatNumber(mu) +
-                            ", nu = " + FormatNumber(nu) + ", min gain = " + FormatNumber(k_min) +
-                            ", min beta = " + FormatNumber(beta_min) + ")";
+                            ", nu = " + FormatNumber(nu) + ", min gain = " + FormatNumber(k.value) +
+                            ", min beta = " + FormatNumber(beta.value) + ")";
     const double rate = low_branch ? r.a_nu : r.a_mu;
-    const double gain = low_branch ? gain_l : gain_h;
+    const double gain = (low_branch ? std::pow(2.0, nu) : std::pow(2.0, mu)) * k.value;
     if (low_branch && !Usable(r.c0)) throw BoundOverflow(msg, "nu");
     if (!std::isnormal(std::pow(2.0, mu)) || !std::isnormal(std::pow(nn, 1 - mu))) {
       throw BoundOverflow(msg, "mu");
     }
-    if (gain <= rate && Usable(rate)) throw BoundOverflow(msg, names[k_arg], k_comp);
-    throw BoundOverflow(msg, "beta", beta_comp);
+    if (gain <= rate && Usable(rate)) throw BoundOverflow(msg, kGainNames[k.arg], k.comp);
+    throw BoundOverflow(msg, "beta", beta.comp);
   };
   const struct {
     const char* name;
@@ -130,6 +142,39 @@ SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec
     if (std::isfinite(std::pow(epsilon, 2 * nu))) throw BoundOverflow(msg, "k12");
     throw BoundOverflow(msg, "epsilon");
   }
+}
+
+}  // namespace
+
+const char* BoundKindName(BoundKind k) { return kBoundKindNames[static_cast<int>(k)]; }
+
+double SubsystemBound::Time(BoundKind k) const {
+  switch (k) {
+    case BoundKind::kPrinted: return T_max;
+    case BoundKind::kCorrected: return T_max_corrected;
+    case BoundKind::kTight: return T_star;
+  }
+  return T_max;
+}
+
+double SubsystemBound::RhoHTilde(BoundKind k) const {
+  return k == BoundKind::kPrinted ? rho_h_tilde : rho_h_tilde_corrected;
+}
+
+SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec3& k21,
+                                     const Vec3& k22, const Vec3& beta, double mu, double nu,
+                                     double epsilon, double eta, int n) {
+  CheckExponents(mu, nu, epsilon, eta, n);
+  const Vec3* const gains[4] = {&k11, &k12, &k21, &k22};
+  const Smallest k_min = SmallestGain(gains);
+  const Smallest beta_min = SmallestBeta(beta);
+  const double nn = static_cast<double>(n);
+  SubsystemBound r;
+  r.eta = eta;
+  PrintedLemma4(k_min.value, beta_min.value, mu, nu, eta, nn, r);
+  CorrectedLemma4(k12, mu, nu, epsilon, eta, r);
+  TightBound(mu, nu, eta, r);
+  CheckFinite(r, k_min, beta_min, mu, nu, epsilon, nn);
   return r;
 }
 
