@@ -18,10 +18,8 @@ namespace {
 
 void RequireHalfWidths(const Vec3& v, const std::string& path) {
   for (int i = 0; i < 3; ++i) {
-    if (!(v[i] >= 0.0 && std::isfinite(v[i]))) {
-      throw FieldError(path, path + " = " + FormatNumber(v[i]) +
-                                 " violates half-width >= 0 (component " + std::to_string(i) + ")");
-    }
+    RequireField(v[i] >= 0.0 && std::isfinite(v[i]), path, v[i],
+                 "half-width >= 0 (component " + std::to_string(i) + ")");
   }
 }
 
@@ -45,18 +43,11 @@ void InitialStateSampling::Validate(const std::string& p) const {
   RequireHalfWidths(velocity, p + ".velocity");
   RequireHalfWidths(attitude, p + ".attitude");
   RequireHalfWidths(body_rates, p + ".body_rates");
-  if (shells < 0) {
-    throw FieldError(p + ".shells", p + ".shells = " + std::to_string(shells) + " violates shells >= 0");
-  }
+  RequireField(shells >= 0, p + ".shells", shells, "shells >= 0");
   if (shells > 0) {
-    if (!(shell_min > 0.0 && std::isfinite(shell_min))) {
-      throw FieldError(p + ".shell_min",
-                       p + ".shell_min = " + FormatNumber(shell_min) + " violates shell_min > 0");
-    }
-    if (!(shell_max >= shell_min && std::isfinite(shell_max))) {
-      throw FieldError(p + ".shell_max", p + ".shell_max = " + FormatNumber(shell_max) +
-                                             " violates shell_max >= shell_min");
-    }
+    RequireField(shell_min > 0.0 && std::isfinite(shell_min), p + ".shell_min", shell_min, "shell_min > 0");
+    RequireField(shell_max >= shell_min && std::isfinite(shell_max), p + ".shell_max", shell_max,
+                 "shell_max >= shell_min");
   }
 }
 

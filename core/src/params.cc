@@ -18,14 +18,13 @@ struct Rule {
   const char* tail = "";
 };
 
-/// Throws FieldError "prefix.field = value violates rule" unless ok (a NaN never passes). The
-/// strings are built only on failure: a batch of thousands of instances validates without
-/// allocating.
+/// RequireField for "prefix.field" (and a component of a vector): the path is joined only on
+/// failure, so a batch of thousands of instances validates without allocating.
 void Require(bool ok, const std::string& prefix, const char* field, double value, Rule rule,
              int component = -1) {
   if (ok && !std::isnan(value)) return;
   const std::string path = prefix + "." + field;
-  std::string message = path + " = " + Num(value) + " violates " + rule.head + rule.tail;
+  std::string message = Violation(path, Num(value), std::string(rule.head) + rule.tail);
   if (component >= 0) message += " (component " + std::to_string(component) + ")";
   throw FieldError(path, message);
 }
@@ -47,6 +46,18 @@ bool WholeMultiple(double span, double step) {
 }
 
 }  // namespace
+
+std::string Violation(const std::string& path, const std::string& value, std::string_view rule) {
+  return path + " = " + value + " violates " + std::string(rule);
+}
+
+void RequireField(bool ok, const std::string& path, double value, std::string_view rule) {
+  if (!ok || std::isnan(value)) throw FieldError(path, Violation(path, Num(value), rule));
+}
+
+void RequireFieldText(bool ok, const std::string& path, const std::string& value, std::string_view rule) {
+  if (!ok) throw FieldError(path, Violation(path, value, rule));
+}
 
 void PlantParams::Validate(const std::string& p) const {
   Require(Positive(mass), p, "mass", mass, {"mass > 0"});
@@ -141,8 +152,8 @@ void SimOptions::Validate(const std::string& p) const {
   if (!WithinLimit(kMaxSteps, n_steps)) {
     const bool long_flight = dt >= 1e-6;  // blame the key a user most likely mistyped
     const std::string path = p + (long_flight ? ".t_end" : ".dt");
-    throw FieldError(path, path + " = " + Num(long_flight ? t_end : dt) + " violates " +
-                               LimitRule(kMaxSteps, "(t_end - t_start)/dt") + "; here it is " + Num(n_steps));
+    throw FieldError(path, Violation(path, Num(long_flight ? t_end : dt),
+                                     LimitRule(kMaxSteps, "(t_end - t_start)/dt") + "; here it is " + Num(n_steps)));
   }
   // Time is t_start + k dt: far from the origin a double cannot resolve a step (t_start: 1e17 "diverges"
   // at once). Require the spacing of doubles at the largest |t| to be below dt / 1e6.
@@ -152,10 +163,10 @@ void SimOptions::Validate(const std::string& p) const {
   if (!(spacing <= dt * 1e-6)) {
     const bool start = !(spacing_at(t_start) <= dt * 1e-6);  // blame t_start when it alone fails
     const std::string path = p + (start ? ".t_start" : ".t_end");
-    throw FieldError(path, path + " = " + Num(start ? t_start : t_end) +
-                               " violates time resolution: doubles near " + Num(t_abs) + " s are " +
-                               Num(spacing) + " s apart, more than dt/1e6 = " + Num(dt * 1e-6) +
-                               " s (move the time origin closer to 0)");
+    throw FieldError(path, Violation(path, Num(start ? t_start : t_end),
+                                     "time resolution: doubles near " + Num(t_abs) + " s are " +
+                                         Num(spacing) + " s apart, more than dt/1e6 = " +
+                                         Num(dt * 1e-6) + " s (move the time origin closer to 0)"));
   }
   Require(WholeMultiple(t_end - t_start, dt), p, "dt", dt,
           {"(t_end - t_start)/dt is a whole number"});
@@ -164,9 +175,9 @@ void SimOptions::Validate(const std::string& p) const {
   const double rows = n_steps / std::round(record_interval / dt) + 1;
   if (!WithinLimit(kMaxRecordedRows, rows)) {
     const std::string path = p + ".record_interval";
-    throw FieldError(path, path + " = " + Num(record_interval) + " violates " +
-                               LimitRule(kMaxRecordedRows, "(t_end - t_start)/record_interval + 1") +
-                               "; here it is " + Num(rows));
+    throw FieldError(path, Violation(path, Num(record_interval),
+                                     LimitRule(kMaxRecordedRows, "(t_end - t_start)/record_interval + 1") +
+                                         "; here it is " + Num(rows)));
   }
   Require(Positive(max_position_error), p, "max_position_error", max_position_error,
           {"max_position_error > 0"});

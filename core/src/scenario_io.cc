@@ -17,19 +17,12 @@ namespace {
 /// `s` with the keys of `text` and then `overrides` read on top, validated and checked.
 Scenario ReadOnto(Scenario s, const std::string& text, const std::string& file,
                   const std::vector<std::string>& overrides, const ScenarioCheck& check) {
-  YamlSource src{file, {}};
-  YAML::Node root = LoadYamlText(text, file);
-  RequireMap(root, "", src);
-  for (const auto& o : overrides) ApplyOverride(root, o, src);
-  YamlReader reader(root, "", src);
-  VisitScenario(reader, s);
-  reader.Finish();
-  try {
+  const ConfigDocument doc(text, file, {overrides});
+  doc.Read(s, [](YamlReader& r, Scenario& v) { VisitScenario(r, v); });
+  doc.Check([&] {
     s.Validate();
     if (check) check(s);
-  } catch (const FieldError& e) {
-    src.Fail(NodeAt(root, e.path()), e.path(), e.what());
-  }
+  });
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -232,7 +233,7 @@ T ReadScalar(const YAML::Node& n, const std::string& path, const YamlSource& src
     } catch (const YAML::Exception&) {
     }
   }
-  src.Fail(n, path, path + " = " + Describe(n) + ": expected " + what);
+  src.Fail(n, path, Violation(path, Describe(n), path + " is " + what));
 }
 }  // namespace
 
@@ -247,7 +248,7 @@ bool ReadBool(const YAML::Node& n, const std::string& path, const YamlSource& sr
 }
 
 std::string ReadString(const YAML::Node& n, const std::string& path, const YamlSource& src) {
-  if (!n.IsScalar()) src.Fail(n, path, path + " = " + Describe(n) + ": expected a string");
+  if (!n.IsScalar()) src.Fail(n, path, Violation(path, Describe(n), path + " is a string"));
   return n.Scalar();
 }
 
@@ -257,7 +258,7 @@ Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& sr
     return {v, v, v};
   }
   if (!n.IsSequence() || n.size() != 3) {
-    src.Fail(n, path, path + " = " + Describe(n) + ": expected a number or a list of 3 numbers");
+    src.Fail(n, path, Violation(path, Describe(n), path + " is a number or a list of 3 numbers"));
   }
   Vec3 out{};
   for (size_t i = 0; i < 3; ++i) {
@@ -268,7 +269,7 @@ Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& sr
 
 void RequireMap(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   if (n && !n.IsNull() && !n.IsMap()) {
-    src.Fail(n, path, path + " = " + Describe(n) + ": expected a mapping of keys");
+    src.Fail(n, path, Violation(path, Describe(n), path + " is a mapping of keys"));
   }
 }
 
@@ -311,18 +312,20 @@ std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
 YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) {
   YAML::Node node;
   node.reset(root);
-  size_t start = 0;
-  while (start <= dotted.size()) {
-    const size_t dot = dotted.find('.', start);
-    std::string key = dotted.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    const auto bracket = key.find('[');
-    if (bracket != std::string::npos) key = key.substr(0, bracket);
+  std::stringstream parts(dotted);
+  for (std::string part; std::getline(parts, part, '.');) {
+    // "stages[1][0]": the key, then one index per bracket
+    const size_t bracket = part.find('[');
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node child = static_cast<const YAML::Node&>(node)[key];
+    const YAML::Node child = static_cast<const YAML::Node&>(node)[part.substr(0, bracket)];
     if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     node.reset(child);
-    if (dot == std::string::npos) break;
-    start = dot + 1;
+    for (size_t at = bracket; at != std::string::npos; at = part.find('[', at + 1)) {
+      const size_t i = std::strtoull(part.c_str() + at + 1, nullptr, 10);
+      if (!node.IsSequence() || i >= node.size()) return node;  // the list itself
+      const YAML::Node item = static_cast<const YAML::Node&>(node)[i];
+      node.reset(item);
+    }
   }
   return node;
 }
@@ -389,12 +392,55 @@ void YamlReader::Field(const char* key, int& v) {
   if (const auto n = Child(key)) {
     const long long x = ReadInteger(*n, Path(key), src_);
     if (x < -2147483647LL || x > 2147483647LL) {
-      src_.Fail(*n, Path(key), Path(key) + " = " + Describe(*n) + ": out of range");
+      src_.Fail(*n, Path(key), Violation(Path(key), Describe(*n), Path(key) + " is within the range of int"));
     }
     v = static_cast<int>(x);
   }
 }
+void YamlReader::Field(const char* key, std::uint64_t& v) {
+  keys_.push_back(key);
+  if (const auto n = Child(key)) {
+    const long long x = ReadInteger(*n, Path(key), src_);
+    if (x < 0) src_.Fail(*n, Path(key), Violation(Path(key), Describe(*n), Path(key) + " >= 0"));
+    v = static_cast<std::uint64_t>(x);
+  }
+}
+void YamlReader::Field(const char* key, std::optional<double>& v) {
+  keys_.push_back(key);
+  if (const auto n = Child(key)) v = ReadDouble(*n, Path(key), src_);
+}
+void YamlReader::Field(const char* key, std::vector<std::pair<std::string, double>>& v) {
+  keys_.push_back(key);
+  const auto n = Child(key);
+  if (!n) return;
+  RequireMap(*n, Path(key), src_);
+  v.clear();
+  for (const auto& kv : *n) {
+    const std::string path = Path(key) + "." + kv.first.Scalar();
+    if (kv.second.IsNull()) src_.Fail(kv.first, path, path + " has no value");
+    v.emplace_back(kv.first.Scalar(), ReadDouble(kv.second, path, src_));
+  }
+}
+void YamlReader::RequireList(const YAML::Node& n, const std::string& path) const {
+  if (!n.IsSequence()) src_.Fail(n, path, Violation(path, Describe(n), path + " is a list"));
+}
 void YamlReader::Finish() const { CheckKeys(map_, prefix_, keys_, src_); }
+
+ConfigDocument::ConfigDocument(const std::string& text, const std::string& file,
+                               const ConfigInputs& inputs)
+    : src_{file, {}, inputs.override_flag}, root_(LoadYamlText(text, file)) {
+  RequireMap(root_, "", src_);
+  for (const auto& o : inputs.overrides) ApplyOverride(root_, o, src_);
+  for (const auto& f : inputs.flags) ApplyOverride(root_, f.assignment, src_, f.flag);
+}
+
+std::string ConfigDocument::Where(const std::string& dotted) const {
+  return src_.Where(NodeAt(root_, dotted), dotted);
+}
+
+void ConfigDocument::Fail(const std::string& dotted, const std::string& message) const {
+  src_.Fail(NodeAt(root_, dotted), dotted, message);
+}
 
 void YamlWriter::Field(const char* key, double v) {
   out_ << YAML::Key << key << YAML::Value << v;

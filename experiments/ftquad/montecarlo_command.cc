@@ -154,7 +154,7 @@ int RunMontecarlo(const MontecarloArgs& a) {
   }
   if (a.replay) {
     if (*a.replay < 0) {
-      if (world->root()) std::cerr << "ftquad montecarlo: --replay " << *a.replay << ": expected >= 0\n";
+      if (world->root()) std::cerr << "ftquad montecarlo: --replay: " << Violation("replay", std::to_string(*a.replay), "replay >= 0") << '\n';
       return kExitBadInput;
     }
     if (!world->root()) return kExitOk;

@@ -1,6 +1,7 @@
 #include "output.h"
 
 #include "ftq/format.h"
+#include "ftq/params.h"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -55,11 +56,11 @@ CLI::Validator WholeNumberIn(long long lo, long long hi, const std::string& key)
         const char* end = text.data() + text.size();
         const auto r = std::from_chars(text.data(), end, v);
         if (r.ec == std::errc::result_out_of_range) {
-          return key + " = " + text + ": beyond the range of a whole number (" +
-                 std::to_string(std::numeric_limits<long long>::max()) + ")";
+          return Violation(key, text, key + " <= " + std::to_string(std::numeric_limits<long long>::max()) +
+                                          " (the range of a whole number)");
         }
-        if (r.ec != std::errc() || r.ptr != end) return key + " = '" + text + "': expected a whole number";
-        if (v < lo || v > hi) return key + " = " + text + " violates " + rule;
+        if (r.ec != std::errc() || r.ptr != end) return Violation(key, "'" + text + "'", key + " is a whole number");
+        if (v < lo || v > hi) return Violation(key, text, rule);
         return "";
       },
       "", "WholeNumberIn");

@@ -77,7 +77,7 @@ TEST(ScenarioFile, BadInputNamesFileLineKeyValueAndReason) {
   const BadCase cases[] = {
       {"gains:\n  rhoo11: 3\n", {}, {"bad.yaml:2", "gains.rhoo11", "unknown key", "rho11"}},
       {"gainz:\n  rho11: 3\n", {}, {"bad.yaml:1", "'gainz'", "unknown key"}},
-      {"gains:\n  mu: abc\n", {}, {"bad.yaml:2", "gains.mu", "'abc'", "expected a number"}},
+      {"gains:\n  mu: abc\n", {}, {"bad.yaml:2", "gains.mu", "'abc'", "violates gains.mu is a number"}},
       {"gains:\n  mu: 0.9\n", {}, {"bad.yaml:2", "gains.mu = 0.9", "mu > 1"}},
       {"plant:\n  inertia: [1, -2, 3]\n", {}, {"bad.yaml:2", "plant.inertia = -2", "inertia > 0"}},
       {"gains:\n  rho11: [1, 2]\n", {}, {"bad.yaml:2", "gains.rho11", "list of 2", "list of 3 numbers"}},
@@ -92,7 +92,7 @@ TEST(ScenarioFile, BadInputNamesFileLineKeyValueAndReason) {
       {"", {"simulation.dt=0"}, {"--set simulation.dt", "simulation.dt = 0", "dt > 0"}},
       {"", {"gains.mu"}, {"--set gains.mu", "key.path=value"}},
       {"gains:\n  mu: 1.1\n", {"gains.mu.x=1"}, {"--set gains.mu.x", "gains.mu is not a section"}},
-      {"", {"gains.mu.x=1"}, {"--set gains.mu.x", "gains.mu", "expected a number"}},
+      {"", {"gains.mu.x=1"}, {"--set gains.mu.x", "gains.mu", "violates gains.mu is a number"}},
       {"initial:\n  attitude: [0, 1.6, 0]\n", {}, {"bad.yaml:2", "initial.attitude = 1.6", "divergence_angle_deg"}},
   };
   for (const BadCase& c : cases) {

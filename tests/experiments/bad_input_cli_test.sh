@@ -56,8 +56,8 @@ bad "--seed -1 (verify)" "ftquad verify: --seed: seed = -1 violates seed >= 0" v
 bad "--threads -1 (tune)" "ftquad tune: --threads: threads = -1 violates 0 <= threads <= 1024" tune --tuning "$tuning" --threads -1
 bad "--threads -1 (verify)" "--threads: threads = -1 violates 0 <= threads <= 1024" verify --threads -1
 bad "--samples 0 blames --samples" "ftquad verify: --samples: samples = 0 violates samples >= 1" verify --samples 0
-bad "--samples 1.5" "--samples: samples = '1.5': expected a whole number" verify --samples 1.5
-bad "--samples with 30 digits" "beyond the range of a whole number" verify --samples 999999999999999999999999999999
+bad "--samples 1.5" "--samples: samples = '1.5' violates samples is a whole number" verify --samples 1.5
+bad "--samples with 30 digits" "(the range of a whole number)" verify --samples 999999999999999999999999999999
 bad "--replay -1" "--replay: replay = -1 violates replay >= 0" montecarlo --study "$study" --replay -1
 bad "--option samples=0 blames --option" "--option samples: samples = 0 violates samples >= 1" verify --option samples=0
 

@@ -173,9 +173,9 @@ TEST(TuningSpec, RejectsUnknownKeysMetricsAndValues) {
   EXPECT_REJECTED(std::string(kMinimal) + "constraint: {t_max: -5}\n", "test.tuning.yaml:3",
                   "t_max > 0");
   EXPECT_REJECTED(std::string(kMinimal) + "constraint: {t_max: 60, bound: loose}\n", "test.tuning.yaml:3",
-                  "not one of printed, corrected, tight");
+                  "violates constraint.bound is one of printed, corrected, tight");
   EXPECT_REJECTED(std::string(kMinimal) + "scenario_set:\n  trajectories: [{type: spiral}]\n",
-                  "test.tuning.yaml:4", "not one of paper, setpoint, helix, figure_eight");
+                  "test.tuning.yaml:4", "is one of paper, setpoint, helix, figure_eight");
   EXPECT_REJECTED("parameters: {}\n", "test.tuning.yaml:1", "non-empty mapping");
   EXPECT_REJECTED("cost: {}\n", "test.tuning.yaml", "parameters: missing");
 }

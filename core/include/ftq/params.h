@@ -5,8 +5,10 @@
 #pragma once
 
 #include <array>
+#include <concepts>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace ftq {
 
@@ -23,6 +25,20 @@ class FieldError : public std::invalid_argument {
  private:
   std::string path_;
 };
+
+/// "path = value violates rule": the one wording of a rejected configuration value, whether it came
+/// from a scenario, tuning, study or verify-option file, a --set override or a dedicated flag (the
+/// reader puts "FILE:LINE: " or "--flag: " in front).
+std::string Violation(const std::string& path, const std::string& value, std::string_view rule);
+/// Throws FieldError(path, Violation(path, value, rule)) unless ok; a NaN never passes. Every
+/// Validate() of a configuration struct checks its rules with these; the message is built only on
+/// failure.
+void RequireField(bool ok, const std::string& path, double value, std::string_view rule);
+void RequireFieldText(bool ok, const std::string& path, const std::string& value, std::string_view rule);
+template <std::integral I>
+void RequireField(bool ok, const std::string& path, I value, std::string_view rule) {
+  if (!ok) RequireFieldText(false, path, std::to_string(value), rule);
+}
 
 enum class GyroModel {
   kSigned,  ///< Ω_r = ϖ1 − ϖ2 + ϖ3 − ϖ4 (rotor pairs spin in opposite senses), SPEC §2 default

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <map>
 #include <set>
@@ -68,6 +69,51 @@ struct FlagValue {
 /// Text of a scalar node, or a short description of a non-scalar one, for messages.
 std::string Describe(const YAML::Node& node);
 
+class YamlReader;
+
+/// What sets the keys of a configuration file besides the file itself.
+struct ConfigInputs {
+  std::vector<std::string> overrides;   ///< "key.path=value", given with `override_flag`
+  std::vector<FlagValue> flags;         ///< dedicated flags turned into assignments (--samples 0)
+  std::string override_flag = "--set";  ///< how messages name an override (--set, --option, ...)
+};
+
+/// The one way ftquad reads a configuration file — scenario, tuning, study or verify options:
+///   ConfigDocument doc(text, file, inputs);        // parse, then overrides and flags on top
+///   doc.Read(value, [](auto& r, auto& v) { VisitX(r, v); });  // the field list; unknown keys fail
+///   doc.Check([&] { value.Validate(); });           // rules
+/// Every error is a ConfigError "FILE:LINE: key = value violates rule" (or "--flag: ..." when the
+/// value came from the command line): a FieldError thrown by the rules is placed at the line of
+/// its key.
+class ConfigDocument {
+ public:
+  ConfigDocument(const std::string& text, const std::string& file, const ConfigInputs& inputs = {});
+  /// Reads the whole document through visit(reader, value) and rejects keys it did not ask for.
+  template <class T, class F>
+  void Read(T& value, F&& visit) const;
+  /// Runs rules(); a FieldError it throws becomes a ConfigError at its key's line (or flag).
+  template <class F>
+  void Check(F&& rules) const {
+    try {
+      rules();
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const FieldError& e) {
+      Fail(e.path(), e.what());
+    }
+  }
+  /// "file:line" of a dotted key ("parameters.rho11", "algorithm.stages[1]"), the flag that set
+  /// it, or the file name when the key is absent.
+  std::string Where(const std::string& dotted) const;
+  [[noreturn]] void Fail(const std::string& dotted, const std::string& message) const;
+  const YAML::Node& root() const { return root_; }
+  const YamlSource& source() const { return src_; }
+
+ private:
+  YamlSource src_;
+  YAML::Node root_;
+};
+
 // Typed reads: each fails with a ConfigError naming file:line, key, value and what was expected.
 double ReadDouble(const YAML::Node& n, const std::string& path, const YamlSource& src);
 long long ReadInteger(const YAML::Node& n, const std::string& path, const YamlSource& src);
@@ -84,7 +130,7 @@ E ReadEnum(const YAML::Node& n, const std::string& path, const YamlSource& src,
   }
   std::string list;
   for (size_t i = 0; i < N; ++i) list += (i ? ", " : "") + std::string(names[i]);
-  src.Fail(n, path, path + " = '" + s + "': not one of " + list);
+  src.Fail(n, path, Violation(path, "'" + s + "'", path + " is one of " + list));
 }
 
 /// "prefix.key", or "key" when prefix is empty.
@@ -95,8 +141,8 @@ std::string JoinKey(const std::string& prefix, const std::string& key);
 std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
                                   const std::string& path, const YamlSource& src);
 
-/// The node a dotted path ("gains.rho11", "a.b[2]" reads "a.b") names in a tree, or an undefined
-/// node: for pointing a Validate() error (FieldError::path) at its line.
+/// The node a dotted path ("gains.rho11", "algorithm.stages[1].name") names in a tree, or an
+/// undefined node: for pointing a Validate() error (FieldError::path) at its line.
 YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted);
 
 /// "file:line" of a dotted key in a configuration file, or "file" when the file cannot be read or
@@ -123,6 +169,10 @@ class YamlReader {
   void Field(const char* key, std::string& v);
   void Field(const char* key, long long& v);
   void Field(const char* key, int& v);  ///< a whole number within int's range
+  void Field(const char* key, std::uint64_t& v);  ///< a whole number >= 0 (seeds)
+  void Field(const char* key, std::optional<double>& v);  ///< a number; absent keeps the value
+  /// A mapping of name -> number (cost weights, success bounds): replaces v, in file order.
+  void Field(const char* key, std::vector<std::pair<std::string, double>>& v);
   template <class E, size_t N>
   void Enum(const char* key, E& v, const std::array<const char*, N>& names) {
     keys_.push_back(key);
@@ -138,6 +188,46 @@ class YamlReader {
     visit(child);
     child.Finish();
   }
+  /// A list of mappings, each read by visit(reader, item) into a default T; replaces `items`
+  /// when the key is present.
+  template <class T, class F>
+  void List(const char* key, std::vector<T>& items, F&& visit) {
+    keys_.push_back(key);
+    const auto n = Child(key);
+    if (!n) return;
+    RequireList(*n, Path(key));
+    items.clear();
+    for (size_t i = 0; i < n->size(); ++i) {
+      const std::string path = Path(key) + "[" + std::to_string(i) + "]";
+      RequireMap((*n)[i], path, src_);
+      YamlReader child((*n)[i], path, src_);
+      visit(child, items.emplace_back());
+      child.Finish();
+    }
+  }
+  /// A mapping of name -> mapping (the free parameters of a tuning file, a study's uncertain
+  /// parameters): each entry is a default T with its key in item.*name, read by visit(reader,
+  /// item); replaces `items`, in file order.
+  template <class T, class F>
+  void Entries(const char* key, std::vector<T>& items, std::string T::*name, F&& visit) {
+    keys_.push_back(key);
+    const auto n = Child(key);
+    if (!n) return;
+    RequireMap(*n, Path(key), src_);
+    items.clear();
+    for (const auto& kv : *n) {
+      const std::string path = Path(key) + "." + kv.first.Scalar();
+      RequireMap(kv.second, path, src_);
+      if (kv.second.IsNull()) src_.Fail(kv.first, path, path + " has no value");
+      T& item = items.emplace_back();
+      item.*name = kv.first.Scalar();
+      YamlReader child(kv.second, path, src_);
+      visit(child, item);
+      child.Finish();
+    }
+  }
+  /// Whether the mapping has `key` (for rules such as "lower and upper are both given").
+  bool Has(const char* key) const { return Child(key).has_value(); }
   /// Rejects keys that no Field/Enum/Section asked for.
   void Finish() const;
 
@@ -145,11 +235,19 @@ class YamlReader {
   /// The value under key, or nothing when the key is absent (a present null is an error).
   std::optional<YAML::Node> Child(const char* key) const;
   std::string Path(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  void RequireList(const YAML::Node& n, const std::string& path) const;
   YAML::Node map_;
   std::string prefix_;
   const YamlSource& src_;
   std::vector<std::string> keys_;
 };
+
+template <class T, class F>
+void ConfigDocument::Read(T& value, F&& visit) const {
+  YamlReader reader(root_, "", src_);
+  visit(reader, value);
+  reader.Finish();
+}
 
 /// Field-list visitor that writes a struct as YAML.
 class YamlWriter {
