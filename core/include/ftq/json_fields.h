@@ -5,15 +5,54 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace ftq {
 
 class JsonWriter {
  public:
   explicit JsonWriter(nlohmann::json& j) : j_(j) {}
-  /// Numbers, bools, strings and Vec3 (as a list of three).
+  /// Numbers, bools, strings and Vec3 (as a list of three). The reader's counterpart is
+  /// YamlReader (yaml_fields.h): the same Field, Enum, Section, List and Entries.
   template <class T>
   void Field(const char* key, const T& v) { j_[key] = v; }
+  /// An absent optional number is null.
+  void Field(const char* key, const std::optional<double>& v) {
+    j_[key] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  }
+  /// A mapping of name -> number (cost weights, success bounds).
+  void Field(const char* key, const std::vector<std::pair<std::string, double>>& v) {
+    nlohmann::json m = nlohmann::json::object();
+    for (const auto& [name, x] : v) m[name] = x;
+    j_[key] = m;
+  }
+  /// A list of objects, each written by visit(writer, item).
+  template <class T, class F>
+  void List(const char* key, const std::vector<T>& items, F&& visit) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const T& item : items) {
+      nlohmann::json child = nlohmann::json::object();
+      JsonWriter w(child);
+      visit(w, item);
+      a.push_back(child);
+    }
+    j_[key] = a;
+  }
+  /// An object of item.*name -> object written by visit(writer, item).
+  template <class T, class F>
+  void Entries(const char* key, const std::vector<T>& items, std::string T::*name, F&& visit) {
+    nlohmann::json m = nlohmann::json::object();
+    for (const T& item : items) {
+      nlohmann::json child = nlohmann::json::object();
+      JsonWriter w(child);
+      visit(w, item);
+      m[item.*name] = child;
+    }
+    j_[key] = m;
+  }
   template <class E, std::size_t N>
   void Enum(const char* key, E v, const std::array<const char*, N>& names) {
     j_[key] = names[static_cast<std::size_t>(v)];
