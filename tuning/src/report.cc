@@ -51,17 +51,18 @@ nlohmann::json EntryJson(const JournalEntry& e) {
                                                    : nlohmann::json(nullptr)}};
 }
 
-}  // namespace
-
-nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
-                                const std::string& scenario_file, const std::string& tuning_file) {
-  using nlohmann::json;
+/// "A -> B -> ceres": the search stages in order, then the refinement when enabled.
+std::string AlgorithmChain(const TuningSpec& spec) {
   std::string algorithm;
   for (const auto& s : spec.algorithm.stages) {
     algorithm += (algorithm.empty() ? "" : " -> ") + std::string(s.algorithm);
   }
   if (spec.refine.enabled) algorithm += " -> ceres";
-  json stages = json::array();
+  return algorithm;
+}
+
+nlohmann::json StagesJson(const TuneResult& r) {
+  nlohmann::json stages = nlohmann::json::array();
   for (const auto& s : r.stages) {
     stages.push_back({{"algorithm", s.algorithm},
                       {"result", s.result},
@@ -69,7 +70,12 @@ nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, co
                       {"simulated", s.simulated},
                       {"best_cost", s.best_cost}});
   }
-  json params = json::object();
+  return stages;
+}
+
+/// Every free parameter: its initial and best value, box and scale.
+nlohmann::json FreeParametersJson(const TuningSpec& spec, const TuneResult& r) {
+  nlohmann::json params = nlohmann::json::object();
   for (size_t i = 0; i < r.parameter_names.size(); ++i) {
     const auto& p = spec.parameters[i];
     params[p.name] = {{"initial", r.initial.values[i]},
@@ -78,24 +84,49 @@ nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, co
                       {"upper", p.upper},
                       {"scale", kScaleNames[static_cast<int>(p.scale)]}};
   }
-  json cost_metrics = json::object();
+  return params;
+}
+
+/// Every weighted metric of the cost: its weight and mean before and after.
+nlohmann::json CostMetricsJson(const TuningSpec& spec, const TuneResult& r) {
+  nlohmann::json cost_metrics = nlohmann::json::object();
   for (const auto& [name, w] : spec.cost.weights) {
     const int k = MetricIndex(name);
     cost_metrics[name] = {{"weight", w},
                           {"before", MetricOrNull(r.initial.result, k)},
                           {"after", MetricOrNull(r.best.result, k)}};
   }
-  Scenario tuned = base;
-  r.best_gains.ApplyTo(tuned);
-  Scenario start = base;
-  r.initial_gains.ApplyTo(start);
-  // the gain block of the tuned controller type: gains (ftbnn), pid or se3
-  const char* block = GainBlockKey(base.controller.type);
-  const long long steps = base.simulation.steps();
-  json report{
+  return cost_metrics;
+}
+
+/// The gain block of the tuned controller type (gains for ftbnn, pid or se3) with `c` applied.
+nlohmann::json GainBlockJson(const Scenario& base, const CandidateGains& c) {
+  Scenario s = base;
+  c.ApplyTo(s);
+  return ScenarioToJson(s)[GainBlockKey(base.controller.type)];
+}
+
+nlohmann::json RefineJson(const TuneResult& r) {
+  if (!r.refine.ran) return nullptr;
+  return {{"termination", r.refine.termination},
+          {"iterations", r.refine.iterations},
+          {"least_squares_cost_before", r.refine.ls_cost_before},
+          {"least_squares_cost_after", r.refine.ls_cost_after},
+          {"cost_before", r.refine_cost_before},
+          {"cost_after", r.refine_cost_after},
+          {"batched_calls", r.refine.oracle_calls},
+          {"jacobians", r.refine.jacobians}};
+}
+
+}  // namespace
+
+nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
+                                const std::string& scenario_file, const std::string& tuning_file) {
+  using nlohmann::json;
+  return {
       {"format", "ftquad-tune-report/1"},
-      {"algorithm", algorithm},
-      {"stages", stages},
+      {"algorithm", AlgorithmChain(spec)},
+      {"stages", StagesJson(r)},
       {"evaluations", r.evaluations},
       {"objective_calls", r.objective_calls},
       {"simulated_this_run", r.simulated},
@@ -110,38 +141,26 @@ nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, co
       {"initial", EntryJson(r.initial)},
       {"best", EntryJson(r.best)},
       {"best_feasible", r.best_feasible},
-      {"free_parameters", params},
+      {"free_parameters", FreeParametersJson(spec, r)},
       {"controller_type", kControllerTypeNames[static_cast<int>(base.controller.type)]},
-      {"best_gains", ScenarioToJson(tuned)[block]},
-      {"initial_gains", ScenarioToJson(start)[block]},
+      {"best_gains", GainBlockJson(base, r.best_gains)},
+      {"initial_gains", GainBlockJson(base, r.initial_gains)},
       {"t_max",
        {{"initial", BoundsJson(base, r.initial_gains.gains)}, {"best", BoundsJson(base, r.best_gains.gains)}}},
       {"t_max_bound_s", spec.constraint.bound_s ? json(*spec.constraint.bound_s) : json(nullptr)},
-      {"cost_metrics", cost_metrics},
+      {"cost_metrics", CostMetricsJson(spec, r)},
       {"metrics_before", MetricsJson(r.initial.result)},
       {"metrics_after", MetricsJson(r.best.result)},
       {"instances", r.instances},
-      {"steps_per_instance", steps},
+      {"steps_per_instance", base.simulation.steps()},
       {"instance_steps", r.instance_steps},
       {"stop_reason", r.stop_reason},
       {"interrupted", r.interrupted},
       {"scenario_file", scenario_file.empty() ? json(nullptr) : json(scenario_file)},
       {"tuning_file", tuning_file},
+      {"refine", RefineJson(r)},
       {"tuning", TuningToJson(spec)},
   };
-  if (r.refine.ran) {
-    report["refine"] = {{"termination", r.refine.termination},
-                        {"iterations", r.refine.iterations},
-                        {"least_squares_cost_before", r.refine.ls_cost_before},
-                        {"least_squares_cost_after", r.refine.ls_cost_after},
-                        {"cost_before", r.refine_cost_before},
-                        {"cost_after", r.refine_cost_after},
-                        {"batched_calls", r.refine.oracle_calls},
-                        {"jacobians", r.refine.jacobians}};
-  } else {
-    report["refine"] = nullptr;
-  }
-  return report;
 }
 
 nlohmann::json TuneRunJson(const TuneResult& r) {

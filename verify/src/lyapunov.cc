@@ -124,6 +124,28 @@ nlohmann::json DecayToJson(const DecayCheck& c) {
           {"runs", runs}};
 }
 
+/// The unknown functions each network stands for, by central differences on the recorded grid
+/// (interior instants; zero at the first and last).
+void EstimateUnknowns(const Instance& in, const std::vector<RecordRow>& rows, RunReconstruction& out) {
+  const PlantParams& model = in.model();
+  SubsystemSeries& ps = out.position;
+  SubsystemSeries& as = out.attitude;
+  for (size_t r = 1; r + 1 < rows.size(); ++r) {
+    const RecordRow& row = rows[r];
+    const double inv_2h = 1.0 / (rows[r + 1][0] - rows[r - 1][0]);
+    const AttitudeTrig<double> tr(&row[7]);
+    const double re3[3] = {tr.cphi * tr.stheta * tr.cpsi + tr.sphi * tr.spsi,
+                           tr.cphi * tr.stheta * tr.spsi - tr.sphi * tr.cpsi, tr.cphi * tr.ctheta};
+    for (int j = 0; j < 3; ++j) {
+      // eq. (26): U(X) = S1F2 + Bτ − α̇1 = ż2 − S̃1 U, with S̃1 = J⁻¹ of the controller's model
+      as.unknown[r][j] = (as.e2[r + 1][j] - as.e2[r - 1][j]) * inv_2h - row[20 + j] / model.inertia[j];
+      // position analogue: Λ2F_uc − α̇2 = ξ̇2 − Ũ, Ũ of eq. (2) at the actual attitude
+      const double u_tilde = row[19] / model.mass * re3[j] - (j == 2 ? in.plant.gravity : 0.0);
+      ps.unknown[r][j] = (ps.e2[r + 1][j] - ps.e2[r - 1][j]) * inv_2h - u_tilde;
+    }
+  }
+}
+
 }  // namespace
 
 DecayCheck CheckDecay(const std::vector<const SubsystemSeries*>& series,
@@ -180,7 +202,6 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
     throw std::invalid_argument("Reconstruct supports continuous control only (control_rate = 0)");
   }
   const KernelParams<double> k = MakeKernelParams(in.plant, in.gains, in.controller, in.model());
-  const PlantParams& model = in.model();
   RunReconstruction out;
   out.complete = !result.diverged();
   const auto& rows = rec.rows;
@@ -243,21 +264,7 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
   for (int i = 0; i < 12; ++i) {
     out.controller_state_error = std::max(out.controller_state_error, std::fabs(c[i] - result.final_state[12 + i]));
   }
-  // Unknown functions by central differences (interior instants).
-  for (size_t r = 1; r + 1 < n; ++r) {
-    const RecordRow& row = rows[r];
-    const double inv_2h = 1.0 / (rows[r + 1][0] - rows[r - 1][0]);
-    const AttitudeTrig<double> tr(&row[7]);
-    const double re3[3] = {tr.cphi * tr.stheta * tr.cpsi + tr.sphi * tr.spsi,
-                           tr.cphi * tr.stheta * tr.spsi - tr.sphi * tr.cpsi, tr.cphi * tr.ctheta};
-    for (int j = 0; j < 3; ++j) {
-      // eq. (26): U(X) = S1F2 + Bτ − α̇1 = ż2 − S̃1 U, with S̃1 = J⁻¹ of the controller's model
-      as.unknown[r][j] = (as.e2[r + 1][j] - as.e2[r - 1][j]) * inv_2h - row[20 + j] / model.inertia[j];
-      // position analogue: Λ2F_uc − α̇2 = ξ̇2 − Ũ, Ũ of eq. (2) at the actual attitude
-      const double u_tilde = row[19] / model.mass * re3[j] - (j == 2 ? in.plant.gravity : 0.0);
-      ps.unknown[r][j] = (ps.e2[r + 1][j] - ps.e2[r - 1][j]) * inv_2h - u_tilde;
-    }
-  }
+  EstimateUnknowns(in, rows, out);
   return out;
 }
 
@@ -331,38 +338,35 @@ RbfFit FitNetworks(const std::vector<const SubsystemSeries*>& series, const Lyap
   return fit;
 }
 
-LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& mc) {
-  LyapunovReport rep;
-  const LyapunovOptions& lo = p.options.lyapunov;
-  if (lo.runs == 0 || mc.size() == 0) {
-    rep.skipped = "lyapunov.runs = 0";
-    return rep;
-  }
-  if (!p.has_bound()) {
-    rep.skipped = p.no_bound;  // the check is of the ftbnn law's inequality (41)
-    return rep;
-  }
+namespace {
+
+/// Why the check cannot run on this problem, or "": it is of the ftbnn law's inequality (41), with
+/// continuous control and without measurement noise (the recording holds the true states).
+std::string Unsupported(const VerifyProblem& p) {
+  if (!p.has_bound()) return p.no_bound;
   if (p.scenario.controller.control_rate > 0.0) {
-    rep.skipped = "zero-order-hold control (controller.control_rate > 0) is not supported";
-    return rep;
+    return "zero-order-hold control (controller.control_rate > 0) is not supported";
   }
   const DisturbanceParams& dist = p.scenario.disturbances;
   for (const Vec3* noise : {&dist.noise_position, &dist.noise_velocity, &dist.noise_attitude, &dist.noise_body_rates}) {
     if ((*noise)[0] != 0.0 || (*noise)[1] != 0.0 || (*noise)[2] != 0.0) {
-      rep.skipped = "measurement noise (disturbances.noise_*) is not supported: the controller acted on "
-                    "states the recording does not hold";
-      return rep;
+      return "measurement noise (disturbances.noise_*) is not supported: the controller acted on "
+             "states the recording does not hold";
     }
   }
-  // Runs spread over the initial position error: the quantiles (i + 1/2)/runs of the outcomes.
-  // One (error, index) pair per sample is held (ties by index: a deterministic order), and the
-  // chosen runs' outcomes alone are read back.
+  return "";
+}
+
+/// Runs spread over the initial position error: the quantiles (i + 1/2)/runs of the outcomes.
+/// One (error, index) pair per sample is held (ties by index: a deterministic order), and the
+/// chosen runs' outcomes alone are read back.
+std::vector<SampleOutcome> PickRuns(const OutcomeStore& mc, int runs_wanted) {
   std::vector<std::pair<double, long long>> order;
   mc.ForEach([&](long long i, const SampleOutcome& o) { order.emplace_back(o.initial_position_error, i); });
   std::sort(order.begin(), order.end());
   std::vector<long long> picked;
   const size_t n = order.size();
-  const size_t runs = std::min(n, static_cast<size_t>(lo.runs));
+  const size_t runs = std::min(n, static_cast<size_t>(runs_wanted));
   for (size_t i = 0; i < runs; ++i) {
     const long long c = order[std::min(n - 1, (2 * i + 1) * n / (2 * runs))].second;
     if (picked.empty() || picked.back() != c) picked.push_back(c);
@@ -370,6 +374,62 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& mc) 
   order = {};
   std::vector<SampleOutcome> chosen;
   for (long long c : picked) chosen.push_back(mc.At(c));
+  return chosen;
+}
+
+/// One subsystem: the fit with the smallest C over the ridge values tried, its residual radius,
+/// and inequality (41) along the runs for V tracking, full and ideal (C = 0).
+void CheckSubsystem(const VerifyProblem& p, const std::vector<const SubsystemSeries*>& series,
+                    const std::vector<long long>& samples, const SubsystemBound& bound, double a,
+                    const Vec3& beta, SubsystemLyapunov& out) {
+  const LyapunovOptions& lo = p.options.lyapunov;
+  const Gains& g = p.scenario.gains;
+  std::vector<double> ridges{lo.ridge};
+  if (lo.ridge_sweep) {
+    for (double r : {1e-6, 1e-4, 1e-2, 1.0, 100.0}) ridges.push_back(r);
+  }
+  for (double ridge : ridges) {
+    const RbfFit fit = FitNetworks(series, lo, ridge);
+    const double C = ResidualConstant(bound, fit.theta, fit.delta_bar, a, g.mu, g.nu);
+    out.ridge_tried.emplace_back(ridge, C);
+    if (out.ridge_tried.size() == 1 || C < out.C) {
+      out.fit = fit;
+      out.C = C;
+    }
+  }
+  out.residual_radius = ResidualRadius(bound, out.C, g.mu, g.nu);
+  DecaySpec spec;
+  spec.bound = bound;
+  spec.mu = g.mu;
+  spec.nu = g.nu;
+  spec.theta = out.fit.theta;
+  spec.beta = beta;
+  spec.fit_radius = lo.fit_radius;
+  spec.t_start = p.scenario.simulation.t_start;
+  spec.C = out.C;
+  spec.residual_radius = out.residual_radius;
+  for (bool full : {false, true}) {
+    spec.full = full;
+    (full ? out.full : out.tracking) = CheckDecay(series, samples, spec);
+  }
+  spec.full = false;
+  spec.C = 0.0;
+  spec.residual_radius = 0.0;
+  out.ideal = CheckDecay(series, samples, spec);
+}
+
+}  // namespace
+
+LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& mc) {
+  LyapunovReport rep;
+  const LyapunovOptions& lo = p.options.lyapunov;
+  if (lo.runs == 0 || mc.size() == 0) {
+    rep.skipped = "lyapunov.runs = 0";
+    return rep;
+  }
+  rep.skipped = Unsupported(p);
+  if (!rep.skipped.empty()) return rep;
+  const std::vector<SampleOutcome> chosen = PickRuns(mc, lo.runs);
   std::vector<OffsetVector> offsets;
   std::vector<std::uint64_t> streams;
   for (const SampleOutcome& c : chosen) {
@@ -403,38 +463,7 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& mc) 
   for (const Sub& s : subs) {
     std::vector<const SubsystemSeries*> series;
     for (const RunReconstruction& r : rep.runs) series.push_back(&(r.*s.series));
-    std::vector<double> ridges{lo.ridge};
-    if (lo.ridge_sweep) {
-      for (double r : {1e-6, 1e-4, 1e-2, 1.0, 100.0}) ridges.push_back(r);
-    }
-    for (double ridge : ridges) {
-      const RbfFit fit = FitNetworks(series, lo, ridge);
-      const double C = ResidualConstant(*s.bound, fit.theta, fit.delta_bar, s.a, g.mu, g.nu);
-      s.out->ridge_tried.emplace_back(ridge, C);
-      if (s.out->ridge_tried.size() == 1 || C < s.out->C) {
-        s.out->fit = fit;
-        s.out->C = C;
-      }
-    }
-    s.out->residual_radius = ResidualRadius(*s.bound, s.out->C, g.mu, g.nu);
-    DecaySpec spec;
-    spec.bound = *s.bound;
-    spec.mu = g.mu;
-    spec.nu = g.nu;
-    spec.theta = s.out->fit.theta;
-    spec.beta = s.beta;
-    spec.fit_radius = lo.fit_radius;
-    spec.t_start = p.scenario.simulation.t_start;
-    spec.C = s.out->C;
-    spec.residual_radius = s.out->residual_radius;
-    for (bool full : {false, true}) {
-      spec.full = full;
-      (full ? s.out->full : s.out->tracking) = CheckDecay(series, samples, spec);
-    }
-    spec.full = false;
-    spec.C = 0.0;
-    spec.residual_radius = 0.0;
-    s.out->ideal = CheckDecay(series, samples, spec);
+    CheckSubsystem(p, series, samples, *s.bound, s.a, s.beta, *s.out);
   }
   for (RunReconstruction& r : rep.runs) r.position = r.attitude = SubsystemSeries{};
   rep.ran = true;

@@ -208,6 +208,72 @@ VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>
   return Summarize(p, VectorRecords<SampleOutcome>(outcomes));
 }
 
+namespace {
+
+/// Counts one sample into `s`: its status, and for each bound its verdicts, with the first
+/// violation by initial position error (strict: of equal errors the lowest index) and by shell.
+void CountSample(long long i, const SampleOutcome& o, VerifySummary& s) {
+  switch (o.status) {
+    case SampleStatus::kSettled: ++s.settled; break;
+    case SampleStatus::kNotSettled: ++s.not_settled; break;
+    case SampleStatus::kDiverged:
+      ++s.diverged;
+      ++s.divergence_causes[CauseName(o.cause)];
+      break;
+  }
+  for (BoundKind kind : kBoundKinds) {
+    const auto k = static_cast<size_t>(kind);
+    BoundSummary& b = s.by_bound[k];
+    switch (o.verdicts[k]) {
+      case Verdict::kHolds: ++b.holds; break;
+      case Verdict::kViolation: ++b.violations; break;
+      case Verdict::kInconclusive: ++b.inconclusive; break;
+      case Verdict::kNoBound: break;
+    }
+    if (o.position.verdicts[k] == Verdict::kViolation) ++b.position_violations;
+    if (o.attitude.verdicts[k] == Verdict::kViolation) ++b.attitude_violations;
+    if (o.verdicts[k] == Verdict::kViolation) {
+      // strict: of equal errors the first (lowest index) names the threshold
+      if (!b.first_violation_initial_error || o.initial_position_error < *b.first_violation_initial_error) {
+        b.first_violation_initial_error = o.initial_position_error;
+        b.first_violation = i;
+      }
+      if (o.shell >= 0 && (b.first_violation_shell < 0 || o.shell < b.first_violation_shell)) {
+        b.first_violation_shell = o.shell;
+      }
+    }
+  }
+  const std::pair<const SubsystemOutcome*, SubsystemSummary*> subs[] = {{&o.position, &s.position},
+                                                                         {&o.attitude, &s.attitude}};
+  for (const auto& [so, ss] : subs) {
+    if (so->settled) ++ss->settled;
+    if (!so->settled && o.status != SampleStatus::kDiverged) ++ss->not_settled;
+    if (so->verdict == Verdict::kViolation) ++ss->violations;
+    if (so->verdict == Verdict::kInconclusive) ++ss->inconclusive;
+  }
+}
+
+/// The bound's times and the Clopper–Pearson limits of its violation probability (over the
+/// conclusive samples; conservative: inconclusive counted as violations), and the samples at or
+/// beyond the initial error of its first violation (a second pass over the stream).
+void FinishBound(const VerifyProblem& p, const OutcomeStore& outcomes, BoundKind kind,
+                 const VerifySummary& s, BoundSummary& b) {
+  b.kind = kind;
+  b.position_s = p.bounds.position.Time(kind);
+  b.attitude_s = p.bounds.attitude.Time(kind);
+  b.violation_upper_bound = ClopperPearsonUpper(b.violations, s.samples - b.inconclusive, s.confidence);
+  b.violation_lower_bound = ClopperPearsonLower(b.violations, s.samples - b.inconclusive, s.confidence);
+  b.violation_upper_bound_conservative =
+      ClopperPearsonUpper(b.violations + b.inconclusive, s.samples, s.confidence);
+  if (b.first_violation_initial_error) {
+    outcomes.ForEach([&](long long, const SampleOutcome& o) {
+      if (o.initial_position_error >= *b.first_violation_initial_error) ++b.samples_from_first_violation;
+    });
+  }
+}
+
+}  // namespace
+
 VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes) {
   VerifySummary s;
   s.bound = p.options.bound;
@@ -219,44 +285,7 @@ VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes) {
   std::vector<double> both, pos, att;
   double worst_score = -1.0;
   outcomes.ForEach([&](long long i, const SampleOutcome& o) {
-    switch (o.status) {
-      case SampleStatus::kSettled: ++s.settled; break;
-      case SampleStatus::kNotSettled: ++s.not_settled; break;
-      case SampleStatus::kDiverged:
-        ++s.diverged;
-        ++s.divergence_causes[CauseName(o.cause)];
-        break;
-    }
-    for (BoundKind kind : kBoundKinds) {
-      const auto k = static_cast<size_t>(kind);
-      BoundSummary& b = s.by_bound[k];
-      switch (o.verdicts[k]) {
-        case Verdict::kHolds: ++b.holds; break;
-        case Verdict::kViolation: ++b.violations; break;
-        case Verdict::kInconclusive: ++b.inconclusive; break;
-        case Verdict::kNoBound: break;
-      }
-      if (o.position.verdicts[k] == Verdict::kViolation) ++b.position_violations;
-      if (o.attitude.verdicts[k] == Verdict::kViolation) ++b.attitude_violations;
-      if (o.verdicts[k] == Verdict::kViolation) {
-        // strict: of equal errors the first (lowest index) names the threshold
-        if (!b.first_violation_initial_error || o.initial_position_error < *b.first_violation_initial_error) {
-          b.first_violation_initial_error = o.initial_position_error;
-          b.first_violation = i;
-        }
-        if (o.shell >= 0 && (b.first_violation_shell < 0 || o.shell < b.first_violation_shell)) {
-          b.first_violation_shell = o.shell;
-        }
-      }
-    }
-    const std::pair<const SubsystemOutcome*, SubsystemSummary*> subs[] = {{&o.position, &s.position},
-                                                                           {&o.attitude, &s.attitude}};
-    for (const auto& [so, ss] : subs) {
-      if (so->settled) ++ss->settled;
-      if (!so->settled && o.status != SampleStatus::kDiverged) ++ss->not_settled;
-      if (so->verdict == Verdict::kViolation) ++ss->violations;
-      if (so->verdict == Verdict::kInconclusive) ++ss->inconclusive;
-    }
+    CountSample(i, o, s);
     if (o.position.settled) pos.push_back(o.position.settling_time);
     if (o.attitude.settled) att.push_back(o.attitude.settling_time);
     if (o.status == SampleStatus::kSettled) both.push_back(o.score);
@@ -268,21 +297,7 @@ VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes) {
   s.settling = Describe(std::move(both));
   s.position.settling = Describe(std::move(pos));
   s.attitude.settling = Describe(std::move(att));
-  for (BoundKind kind : kBoundKinds) {
-    BoundSummary& b = s.by_bound[static_cast<size_t>(kind)];
-    b.kind = kind;
-    b.position_s = p.bounds.position.Time(kind);
-    b.attitude_s = p.bounds.attitude.Time(kind);
-    b.violation_upper_bound = ClopperPearsonUpper(b.violations, s.samples - b.inconclusive, s.confidence);
-    b.violation_lower_bound = ClopperPearsonLower(b.violations, s.samples - b.inconclusive, s.confidence);
-    b.violation_upper_bound_conservative =
-        ClopperPearsonUpper(b.violations + b.inconclusive, s.samples, s.confidence);
-    if (b.first_violation_initial_error) {  // a second pass over the stream
-      outcomes.ForEach([&](long long, const SampleOutcome& o) {
-        if (o.initial_position_error >= *b.first_violation_initial_error) ++b.samples_from_first_violation;
-      });
-    }
-  }
+  for (BoundKind kind : kBoundKinds) FinishBound(p, outcomes, kind, s, s.by_bound[static_cast<size_t>(kind)]);
   // The summary counts are those of the selected bound.
   const BoundSummary& sel = s.by_bound[static_cast<size_t>(s.bound)];
   s.holds = sel.holds;

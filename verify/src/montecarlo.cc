@@ -189,13 +189,13 @@ nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResu
   return ReportJson(sampler, VectorStore(results), s, replay_prefix);
 }
 
-nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
-                          const Summary& s, const std::string& replay_prefix) {
+namespace {
+
+/// The "study" object: the study as run (parameter columns with their distributions, truth
+/// plant, disturbances with the noise seed, success criteria).
+nlohmann::json StudyJson(const Sampler& sampler, long long samples) {
   const Study& st = sampler.study();
   const auto& cols = sampler.columns();
-  nlohmann::json j;
-  j["format"] = "ftquad-montecarlo-report/2";
-
   nlohmann::json params = nlohmann::json::array();
   for (const ParameterColumn& c : cols) {
     const UncertainParameter& u = st.uncertain[c.parameter];
@@ -217,18 +217,53 @@ nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
   success["bounds"] = bounds;
   DisturbanceParams dist = st.disturbances;
   dist.seed = static_cast<double>(NoiseSeed(st.seed));
-  j["study"] = {{"name", st.name},
-                {"file", st.file},
-                {"seed", st.seed},
-                {"noise_seed", NoiseSeed(st.seed)},
-                {"samples", s.samples},
-                {"controller_model", kControllerModelNames[static_cast<int>(st.controller_model)]},
-                {"parameters", params},
-                {"truth_plant", PlantJson(st.plant)},
-                {"disturbances", DisturbancesJson(dist)},
-                {"success", success},
-                {"settling", {{"position", st.settling.position}, {"attitude", st.settling.attitude}}},
-                {"worst_metric", MetricTable()[st.worst_metric].name}};
+  return {{"name", st.name},
+          {"file", st.file},
+          {"seed", st.seed},
+          {"noise_seed", NoiseSeed(st.seed)},
+          {"samples", samples},
+          {"controller_model", kControllerModelNames[static_cast<int>(st.controller_model)]},
+          {"parameters", params},
+          {"truth_plant", PlantJson(st.plant)},
+          {"disturbances", DisturbancesJson(dist)},
+          {"success", success},
+          {"settling", {{"position", st.settling.position}, {"attitude", st.settling.attitude}}},
+          {"worst_metric", MetricTable()[st.worst_metric].name}};
+}
+
+/// The "sensitivity" object: Spearman ρ of every metric (and of failure) against every draw
+/// column, with the three largest |ρ| of each row.
+nlohmann::json SensitivityJson(const std::vector<ParameterColumn>& cols, const Summary& s) {
+  nlohmann::json sens;
+  sens["method"] = "spearman";
+  sens["parameters"] = nlohmann::json::array();
+  for (const ParameterColumn& c : cols) sens["parameters"].push_back(c.name);
+  // under independence ρ is about N(0, 1/(n − 1)): |ρ| above ~3 of these is not noise
+  sens["null_sd_completed"] = s.completed > 1 ? 1.0 / std::sqrt(s.completed - 1.0) : 0.0;
+  sens["null_sd_all"] = s.samples > 1 ? 1.0 / std::sqrt(s.samples - 1.0) : 0.0;
+  nlohmann::json matrix = nlohmann::json::object(), top = nlohmann::json::object();
+  sens["metrics"] = nlohmann::json::array();  // the rows, in MetricTable order, then "failure"
+  for (int m = 0; m <= kMetricCount; ++m) {
+    const std::string name = m < kMetricCount ? MetricTable()[m].name : "failure";
+    sens["metrics"].push_back(name);
+    nlohmann::json row = nlohmann::json::object();
+    for (size_t c = 0; c < cols.size(); ++c) row[cols[c].name] = OptionalJson(s.sensitivity[m][c]);
+    matrix[name] = row;
+    top[name] = TopOfRow(s.sensitivity[m], cols, 3);
+  }
+  sens["rho"] = matrix;
+  sens["top"] = top;
+  return sens;
+}
+
+}  // namespace
+
+nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
+                          const Summary& s, const std::string& replay_prefix) {
+  const auto& cols = sampler.columns();
+  nlohmann::json j;
+  j["format"] = "ftquad-montecarlo-report/2";
+  j["study"] = StudyJson(sampler, s.samples);
   j["scenario"] = ScenarioToJson(sampler.nominal());
 
   j["counts"] = {{"samples", s.samples},
@@ -255,26 +290,7 @@ nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
   }
   j["metrics"] = metrics;
 
-  nlohmann::json sens;
-  sens["method"] = "spearman";
-  sens["parameters"] = nlohmann::json::array();
-  for (const ParameterColumn& c : cols) sens["parameters"].push_back(c.name);
-  // under independence ρ is about N(0, 1/(n − 1)): |ρ| above ~3 of these is not noise
-  sens["null_sd_completed"] = s.completed > 1 ? 1.0 / std::sqrt(s.completed - 1.0) : 0.0;
-  sens["null_sd_all"] = s.samples > 1 ? 1.0 / std::sqrt(s.samples - 1.0) : 0.0;
-  nlohmann::json matrix = nlohmann::json::object(), top = nlohmann::json::object();
-  sens["metrics"] = nlohmann::json::array();  // the rows, in MetricTable order, then "failure"
-  for (int m = 0; m <= kMetricCount; ++m) {
-    const std::string name = m < kMetricCount ? MetricTable()[m].name : "failure";
-    sens["metrics"].push_back(name);
-    nlohmann::json row = nlohmann::json::object();
-    for (size_t c = 0; c < cols.size(); ++c) row[cols[c].name] = OptionalJson(s.sensitivity[m][c]);
-    matrix[name] = row;
-    top[name] = TopOfRow(s.sensitivity[m], cols, 3);
-  }
-  sens["rho"] = matrix;
-  sens["top"] = top;
-  j["sensitivity"] = sens;
+  j["sensitivity"] = SensitivityJson(cols, s);
 
   nlohmann::json worst = nlohmann::json::array();
   for (long long i : s.worst) worst.push_back(SampleJson(sampler, i, results.At(i), replay_prefix));
