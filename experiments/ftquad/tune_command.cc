@@ -1,9 +1,11 @@
 // ftquad tune --scenario FILE --tuning FILE --out DIR [--resume] [--set key=value ...]
-//             [--tuning-set key=value ...] [--threads N]
+//             [--tuning-set key=value ...] [--threads N] [--replay K]
 //
 // Tunes the gains of a scenario with the tuning file (docs/tuning-reference.md) and writes
 // DIR/history.csv (the journal, written as it goes), DIR/best.yaml (a complete scenario with the
-// tuned gains), DIR/report.json and DIR/convergence.png.
+// tuned gains), DIR/report.json (with one result record per instance flown with the best gains)
+// and DIR/convergence.png. With --replay K it tunes nothing: it flies instance K of the scenario
+// set with the scenario's gains and writes DIR/summary.json and DIR/trajectory.csv.
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -12,6 +14,8 @@
 #include "commands.h"
 #include "ftq/fixed_time_bound.h"
 #include "ftq/scenario_io.h"
+#include "ftq/result_record.h"
+#include "ftq/tuning/instances.h"
 #include "ftq/tuning/report.h"
 #include "ftq/tuning/tuner.h"
 #include "ftq/tuning/tuning_spec.h"
@@ -30,10 +34,54 @@ struct TuneArgs {
   bool force = false;
   std::vector<std::string> overrides;
   std::vector<std::string> tuning_overrides;
+  std::optional<long long> replay;
 };
 
 std::atomic<bool> g_interrupt{false};
 extern "C" void OnInterrupt(int) { g_interrupt.store(true); }
+
+/// --replay K: instance K of the scenario set alone, with the scenario's gains.
+int RunReplay(const TuneArgs& a, const Scenario& base, const tuning::TuningSpec& spec) {
+  const tuning::ScenarioSet set = tuning::BuildScenarioSet(base, spec.scenario_set);
+  const long long n = static_cast<long long>(set.instances.size());
+  if (*a.replay < 0 || *a.replay >= n) {
+    std::cerr << "ftquad tune: --replay: "
+              << Violation("replay", std::to_string(*a.replay),
+                           "0 <= replay < " + std::to_string(n) + " (the instances of the scenario set)")
+              << '\n';
+    return kExitBadInput;
+  }
+  const int k = static_cast<int>(*a.replay);
+  try {
+    // the set's other instances are not flown: one instance alone, recorded
+    tuning::ScenarioSet one = set;
+    one.instances = {set.instances[k]};
+    const BatchResult res = tuning::FlyScenarioSet(one, tuning::GainsOf(base), {0}, a.threads);
+    const InstanceResult& r = res.instances[0];
+    nlohmann::json summary = tuning::InstanceRecordJson(
+        set, k, r, tuning::TuneReplayPrefix(a.scenario, a.tuning, a.tuning_overrides), spec.scenario_set.seed);
+    summary["format"] = "ftquad-tune-instance/1";
+    summary["scenario_set_instances"] = n;
+    const auto out = OpenOutputDir(a.out, a.force, {"summary.json", "trajectory.csv"});
+    out->RecordInput(a.scenario);
+    out->RecordInput(a.tuning);
+    out->WriteJson("summary.json", summary);
+    CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
+    for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
+    csv.Commit();
+    out->Finish();
+    std::cout << "instance " << k << " (" << set.labels[k] << "): " << summary["status"].get<std::string>();
+    if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, set.simulation);
+    std::cout << "\nwrote " << a.out << "/summary.json and " << a.out << "/trajectory.csv\n";
+  } catch (const ConfigError& e) {
+    std::cerr << "ftquad tune: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "ftquad tune: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
 
 int RunTune(const TuneArgs& a) {
   Scenario base;
@@ -42,6 +90,7 @@ int RunTune(const TuneArgs& a) {
     base = LoadScenario(a.scenario, a.overrides);
     spec = tuning::LoadTuning(a.tuning, a.tuning_overrides);
     tuning::CheckTuningAgainstScenario(base, spec);
+    if (a.replay) return RunReplay(a, base, spec);
   } catch (const ConfigError& e) {
     std::cerr << "ftquad tune: " << e.what() << '\n';
     return kExitBadInput;
@@ -89,12 +138,11 @@ int RunTune(const TuneArgs& a) {
     return kExitFailure;
   }
   try {
-    const Scenario tuned = tuning::TunedScenario(base, result);
-    dir->Write("best.yaml",
-              "# " + std::string(result.interrupted ? "best so far (interrupted)" : "tuned") +
-                  " by ftquad tune --tuning " + a.tuning + ": cost " + FormatDouble(result.best.result.cost) +
-                  " (start " + FormatDouble(result.initial.result.cost) + ")\n" + ScenarioToYaml(tuned));
-    dir->WriteJson("report.json", tuning::TuneReportToJson(base, spec, result, a.scenario, a.tuning));
+    dir->Write("best.yaml", tuning::BestYaml(base, result, a.tuning));
+    nlohmann::json report = tuning::TuneReportToJson(base, spec, result, a.scenario, a.tuning);
+    report["best_instances"] = tuning::BestInstancesJson(
+        base, spec, result, (std::filesystem::path(a.out) / "best.yaml").string(), a.tuning_overrides, a.threads);
+    dir->WriteJson("report.json", report);
     dir->WriteJson("run.json", tuning::TuneRunJson(result));
     for (const char* journal : {"history.csv", "residuals.bin", "tuning_setup.json"}) {
       if (std::filesystem::exists(*dir / journal)) dir->RecordExisting(journal);
@@ -139,6 +187,9 @@ void AddTuneCommand(CLI::App& app, Runner& run) {
                   "Override a tuning-file key: key.path=value (repeatable)");
   cmd->add_option("--threads", args->threads, "Simulation threads (0 = all cores)")
       ->check(WholeNumberIn(0, kMaxThreads, "threads"));
+  cmd->add_option("--replay", args->replay,
+                  "Tune nothing: fly instance K of the scenario set alone with the scenario's gains "
+                  "(the replay of report.json's best_instances, with --scenario DIR/best.yaml)");
   AddForceFlag(cmd, args->force);
   cmd->callback([args, &run] { run = [args] { return RunTune(*args); }; });
 }

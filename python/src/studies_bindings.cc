@@ -5,6 +5,8 @@
 #include "ftq/fixed_time_bound.h"
 #include "ftq/limits.h"
 #include "ftq/scenario_io.h"
+#include "ftq/output_files.h"
+#include "ftq/tuning/instances.h"
 #include "ftq/tuning/report.h"
 #include "ftq/tuning/tuner.h"
 #include "ftq/tuning/tuning_spec.h"
@@ -154,7 +156,14 @@ py::object Tune(const py::object& tuning_path, const py::object& out, const py::
   }
   std::filesystem::create_directories(options.out_dir);
   const tuning::TuneResult r = RunReleased(cancel, [&] { return tuning::Tune(base, spec, options); });
-  Record rec = MakeRecord(tuning::TuneReportToJson(base, spec, r, ScenarioPath(scenario), tuning_file));
+  // best.yaml as the command writes it: the replay of every best_instances record flies its gains
+  const std::string best_yaml = (std::filesystem::path(options.out_dir) / "best.yaml").string();
+  WriteFileAtomically(best_yaml, tuning::BestYaml(base, r, tuning_file));
+  nlohmann::json report = tuning::TuneReportToJson(base, spec, r, ScenarioPath(scenario), tuning_file);
+  report["best_instances"] = RunReleased(cancel, [&] {
+    return tuning::BestInstancesJson(base, spec, r, best_yaml, Assignments(tuning_set), threads);
+  });
+  Record rec = MakeRecord(report);
   rec.extras["best_scenario"] = py::cast(tuning::TunedScenario(base, r));
   rec.extras["timing"] = py::cast(MakeRecord(tuning::TuneRunJson(r)));
   return py::cast(std::move(rec));
@@ -213,7 +222,8 @@ Tunes the gains, as ``ftquad tune`` (docs/tuning-reference.md). ``out`` is the r
 journals the points of its batch already simulated); an exception it raises stops the run the
 same way and is re-raised.
 
-Returns a Record with the fields of report.json plus ``best_scenario`` (what best.yaml holds)
+Writes ``out/best.yaml`` as the command does (the replay of every ``best_instances`` record flies
+it). Returns a Record with the fields of report.json plus ``best_scenario`` (what best.yaml holds)
 and ``timing`` (run.json).
 Releases the GIL while it simulates.
 )doc");

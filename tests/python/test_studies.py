@@ -92,13 +92,35 @@ def test_tune_equals_command(run_cmd, tmp_path):
     seen = []
     r = ftquad.tune(TUNING, out=tmp_path / "py", set="simulation.t_end=2", callback=seen.append)
     expected = read_json(tmp_path / "cmd" / "report.json")
-    assert r.to_dict() == expected  # timings are in run.json
+    got = r.to_dict()
+    for record in got["best_instances"]:  # each replay names its own run's best.yaml
+        record["replay"]["command"] = record["replay"]["command"].replace(str(tmp_path / "py"), str(tmp_path / "cmd"))
+    assert got == expected  # timings are in run.json
+    assert (tmp_path / "py" / "best.yaml").read_text() == (tmp_path / "cmd" / "best.yaml").read_text()
     assert set(r.timing.to_dict()) == set(read_json(tmp_path / "cmd" / "run.json"))
     assert (tmp_path / "py" / "history.csv").read_text().count("\n") == expected["evaluations"] + 1
     assert len(seen) == r.objective_calls
     assert seen[0].stage == "initial" and seen[0].cost == r.initial_cost
     assert min(p.cost for p in seen) == r.best_cost
     assert r.best_scenario["gains.lambda11"] == r.best_gains.lambda11
+
+
+def test_tune_instance_replays_alone(run_cmd, tmp_path):
+    """Every best_instances record names the command that flies its instance alone; it gives the same record."""
+    import shlex
+
+    run_cmd("tune", "--tuning", TUNING, "--out", tmp_path / "run", "--set", "simulation.t_end=2")
+    records = read_json(tmp_path / "run" / "report.json")["best_instances"]
+    assert [rec["instance"] for rec in records] == list(range(2))  # the two-plant set
+    for rec in records:
+        words = shlex.split(rec["replay"]["command"].replace("DIR", str(tmp_path / f"replay{rec['instance']}")))
+        assert words[:2] == ["ftquad", "tune"] and rec["replay"]["index"] == rec["instance"]
+        run_cmd(*words[1:])
+        alone = read_json(tmp_path / f"replay{rec['instance']}" / "summary.json")
+        for key in ("status", "diverged_at", "cause", "metrics", "label", "replay"):
+            assert alone[key] == rec[key], key
+    bad = run_cmd("tune", "--tuning", TUNING, "--out", tmp_path / "bad", "--replay", "2", check=False)
+    assert command_error(bad, "tune") == "--replay: replay = 2 violates 0 <= replay < 2 (the instances of the scenario set)"
 
 
 def test_tune_callback_stops_early(tmp_path):

@@ -124,7 +124,7 @@ nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, co
                                 const std::string& scenario_file, const std::string& tuning_file) {
   using nlohmann::json;
   return {
-      {"format", "ftquad-tune-report/1"},
+      {"format", "ftquad-tune-report/2"},
       {"algorithm", AlgorithmChain(spec)},
       {"stages", StagesJson(r)},
       {"evaluations", r.evaluations},

@@ -1,0 +1,51 @@
+// The instances of a tuning run one by one: one result record (ftq/result_record.h) per instance
+// of the scenario set flown with the best gains (report.json's `best_instances`), and the replay of
+// one of them alone:
+//   ftquad tune --scenario DIR/best.yaml --tuning FILE [--tuning-set ...] --replay k --out REPLAY
+// flies instance k of the set (the same trajectory, initial state and plant draw) with the gains of
+// best.yaml and writes its summary.json and trajectory.csv. docs/tuning-reference.md documents both.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ftq/params.h"
+#include "ftq/simulate.h"
+#include "ftq/tuning/parameter_space.h"
+#include "ftq/tuning/scenario_set.h"
+#include "ftq/tuning/tuner.h"
+#include "ftq/tuning/tuning_spec.h"
+
+namespace ftq::tuning {
+
+/// Flies every instance of `set` with `gains` in one batched call; `record` lists the instances
+/// whose trajectories are recorded.
+BatchResult FlyScenarioSet(const ScenarioSet& set, const CandidateGains& gains,
+                           const std::vector<int>& record = {}, int threads = 0);
+
+/// The gains of every block of a scenario, as a candidate.
+CandidateGains GainsOf(const Scenario& s);
+
+/// "ftquad tune --scenario FILE --tuning FILE [--tuning-set a=b ...]": the replay command of an
+/// instance without its " --replay k --out DIR".
+std::string TuneReplayPrefix(const std::string& scenario_file, const std::string& tuning_file,
+                             const std::vector<std::string>& tuning_overrides);
+
+/// One instance's record: {"instance": k, "label": "trajectory 0, initial 1, plant 0"} and the
+/// result record, replayed by `replay_prefix --replay k --out DIR` (seed: the scenario set's).
+nlohmann::json InstanceRecordJson(const ScenarioSet& set, int k, const InstanceResult& r,
+                                  const std::string& replay_prefix, std::uint64_t seed);
+
+/// report.json's `best_instances`: the set flown with the best gains, one record per instance.
+/// `best_yaml` is where best.yaml is written (the replay flies its gains).
+nlohmann::json BestInstancesJson(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
+                                 const std::string& best_yaml,
+                                 const std::vector<std::string>& tuning_overrides, int threads = 0);
+
+/// best.yaml: the tuned scenario (TunedScenario) behind a comment line with its cost.
+std::string BestYaml(const Scenario& base, const TuneResult& r, const std::string& tuning_file);
+
+}  // namespace ftq::tuning
