@@ -314,9 +314,11 @@ YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) {
   node.reset(root);
   std::stringstream parts(dotted);
   for (std::string part; std::getline(parts, part, '.');) {
-    // "stages[1][0]": the key, then one index per bracket
-    const size_t bracket = part.find('[');
+    // "stages[1][0]": the key, then one index per bracket; but a key that is itself written with
+    // brackets (a tuning file's free parameter "rho11[1]") is that key
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const bool literal = static_cast<const YAML::Node&>(node)[part].IsDefined();
+    const size_t bracket = literal ? std::string::npos : part.find('[');
     const YAML::Node child = static_cast<const YAML::Node&>(node)[part.substr(0, bracket)];
     if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
     node.reset(child);

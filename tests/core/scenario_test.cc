@@ -104,6 +104,13 @@ TEST(ScenarioFile, BadInputNamesFileLineKeyValueAndReason) {
   }
 }
 
+TEST(ScenarioFile, NodeAtFollowsIndicesAndBracketedKeys) {
+  const YAML::Node root = LoadYamlText("p:\n  a[1]: {lower: 3}\nl:\n  - {x: 1}\n  - {x: 2}\n", "f.yaml");
+  EXPECT_EQ(NodeAt(root, "p.a[1].lower").Mark().line, 1);  // a key written with brackets
+  EXPECT_EQ(NodeAt(root, "l[1].x").Mark().line, 4);        // an index into a list
+  EXPECT_FALSE(NodeAt(root, "p.a[2]").IsDefined());
+}
+
 TEST(ScenarioFile, MissingFileIsAClearError) {
   try {
     LoadScenario("/nonexistent/scenario.yaml");

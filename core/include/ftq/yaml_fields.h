@@ -141,7 +141,8 @@ std::string JoinKey(const std::string& prefix, const std::string& key);
 std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
                                   const std::string& path, const YamlSource& src);
 
-/// The node a dotted path ("gains.rho11", "algorithm.stages[1].name") names in a tree, or an
+/// The node a dotted path ("gains.rho11", "algorithm.stages[1].name", "parameters.rho11[1]" when
+/// that key is written with its brackets) names in a tree, or an
 /// undefined node: for pointing a Validate() error (FieldError::path) at its line.
 YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted);
 
