@@ -403,7 +403,7 @@ void YamlReader::Field(const char* key, std::uint64_t& v) {
   keys_.push_back(key);
   if (const auto n = Child(key)) {
     const long long x = ReadInteger(*n, Path(key), src_);
-    if (x < 0) src_.Fail(*n, Path(key), Violation(Path(key), Describe(*n), Path(key) + " >= 0"));
+    if (x < 0) src_.Fail(*n, Path(key), Violation(Path(key), std::to_string(x), Path(key) + " >= 0"));
     v = static_cast<std::uint64_t>(x);
   }
 }
