@@ -143,9 +143,9 @@ int RunMontecarlo(const MontecarloArgs& a) {
   std::optional<Sampler> sampler;
   try {
     Scenario scenario = LoadScenario(a.scenario, a.overrides);
-    robustness::Study study = robustness::LoadStudy(a.study, scenario);
-    if (a.samples) study.samples = *a.samples;
-    if (a.seed) study.seed = static_cast<std::uint64_t>(*a.seed);
+    // --samples and --seed set the study's keys: the study's rules check them, naming the flag
+    robustness::Study study =
+        robustness::LoadStudy(a.study, scenario, robustness::StudyFlags(a.samples, a.seed));
     RequireStudySize(static_cast<double>(study.samples), static_cast<double>(scenario.simulation.steps()));
     sampler.emplace(std::move(scenario), std::move(study));
   } catch (const std::invalid_argument& e) {  // ConfigError, FieldError: bad input
@@ -278,10 +278,13 @@ void AddMontecarloCommand(CLI::App& app, Runner& run) {
   cmd->add_option("--scenario", args->scenario, "Scenario file (YAML); default: built-in paper scenario");
   cmd->add_option("--study", args->study, "Study file (YAML): uncertain parameters, disturbances")
       ->required();
+  // Checked here for being whole numbers; their ranges are the study's rules (Study::Validate),
+  // which name the flag.
+  const long long kAny = std::numeric_limits<long long>::max();
   cmd->add_option("--samples", args->samples, "Number of samples (default: the study's samples)")
-      ->check(WholeNumberIn(1, static_cast<long long>(LimitValue(kMaxSamples)), "samples"));
+      ->check(WholeNumberIn(-kAny, kAny, "samples"));
   cmd->add_option("--seed", args->seed, "Seed; sample i is a pure function of (seed, i) (default: the study's)")
-      ->check(WholeNumberIn(0, std::numeric_limits<long long>::max(), "seed"));
+      ->check(WholeNumberIn(-kAny, kAny, "seed"));
   cmd->add_option("--out", args->out, "Output directory")->required();
   cmd->add_option("--set", args->overrides, "Override a scenario key: key.path=value (repeatable)");
   cmd->add_option("--threads", args->threads, "TBB threads per process (default: all cores / ranks per node)")

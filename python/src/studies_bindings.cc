@@ -98,8 +98,8 @@ py::object Montecarlo(const py::object& scenario, const py::object& study_path, 
   const std::vector<std::string> overrides = Assignments(set);
   Scenario s = ResolveScenario(scenario, overrides, LoadScenario);
   const std::string study_file = ScenarioPath(study_path);
-  robustness::Study study = robustness::LoadStudy(study_file, s);
-  robustness::SetSamplesAndSeed(study, Opt<long long>(samples), Opt<unsigned long long>(seed));
+  robustness::Study study =
+      robustness::LoadStudy(study_file, s, robustness::StudyFlags(Opt<long long>(samples), Opt<long long>(seed)));
   RequireStudySize(static_cast<double>(study.samples), static_cast<double>(s.simulation.steps()));
   const std::string scenario_file = ReplayScenarioFile(scenario);
   const robustness::Sampler sampler(std::move(s), std::move(study));

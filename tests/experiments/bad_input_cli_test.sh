@@ -68,7 +68,13 @@ bad "t_start 1e17" "simulation.t_start = 1e+17 violates time resolution" simulat
 bad "recorded rows" "simulation.record_interval = 0.001 violates (t_end - t_start)/record_interval + 1 <= 5000000" simulate --set simulation.t_end=10000 --set simulation.record_interval=0.001
 bad "samples 1e12" "--samples: samples = 1000000000000 violates samples <= 100000000 (the limit on samples; set FTQ_MAX_SAMPLES to raise it)" verify --samples 1000000000000
 printf 'samples: 1000000000000\n' > "$work/bigstudy.yaml"
-bad "study samples 1e12" "bigstudy.yaml:1: samples = '1000000000000' violates samples <= 100000000" montecarlo --study "$work/bigstudy.yaml"
+bad "study samples 1e12" "bigstudy.yaml:1: samples = 1000000000000 violates samples <= 100000000" montecarlo --study "$work/bigstudy.yaml"
+# issue 9: one rule and one wording for a value from the study file and from its flag
+printf 'samples: 0\n' > "$work/zerostudy.yaml"
+bad "study samples 0" "zerostudy.yaml:1: samples = 0 violates samples >= 1" montecarlo --study "$work/zerostudy.yaml"
+bad "--samples 0 (montecarlo) blames --samples" "ftquad montecarlo: --samples: samples = 0 violates samples >= 1" montecarlo --study "$study" --samples 0
+printf 'settling: {position: -1}\n' > "$work/tolstudy.yaml"
+bad "study settling -1" "tolstudy.yaml:1: settling.position = -1 violates settling.position > 0" montecarlo --study "$work/tolstudy.yaml"
 bad "samples x steps" "violates samples x steps <= 1e+13" verify --samples 90000000 --set simulation.t_end=1000
 printf 'parameters:\n  rho11: {lower: 1, upper: 100}\nscenario_set:\n  plant: {count: 2000000, mass: 0.1}\n' > "$work/plants.yaml"
 bad "plant count" "violates instances <= 100000 (the limit on plants; set FTQ_MAX_PLANTS to raise it)" tune --tuning "$work/plants.yaml"

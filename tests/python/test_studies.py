@@ -78,8 +78,10 @@ def test_montecarlo_equals_command(run_cmd, tmp_path):
 
 
 def test_montecarlo_samples_and_seed_override(run_cmd, tmp_path):
+    # the study's rule, naming the flag, for both (issue 9: no separate check of the command's)
     expected = command_error(run_cmd("montecarlo", "--study", STUDY, "--out", tmp_path, "--samples", 0,
-                                     check=False), "montecarlo").splitlines()[0]  # then CLI11's --help hint
+                                     check=False), "montecarlo")
+    assert expected == "--samples: samples = 0 violates samples >= 1"
     with pytest.raises(ftquad.ConfigError) as e:
         ftquad.montecarlo(study=STUDY, samples=0)
     assert str(e.value) == expected

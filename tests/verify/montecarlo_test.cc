@@ -238,7 +238,7 @@ TEST(StudyReport, SuccessCriteriaRequireSettlingWhenAsked) {
   EXPECT_FALSE(Succeeded(r, c));
   r.metrics.position_settled = true;
   EXPECT_TRUE(Succeeded(r, c));
-  c.bounds.emplace_back(MetricIndex("rms_position_error"), 0.05);
+  c.bounds[MetricIndex("rms_position_error")] = 0.05;
   EXPECT_FALSE(Succeeded(r, c));
   EXPECT_FALSE(Succeeded(Diverged(1.0, DivergenceCause::kNonFinite), SuccessCriteria{}));
 }
@@ -261,7 +261,7 @@ TEST(StudyReport, UnsettledSamplesHaveNoSettlingTime) {
   EXPECT_LT(sum.metrics[k].max, 1.1);  // never the 3.001 of an unsettled run
   EXPECT_NEAR(*sum.sensitivity[k][0], 1.0, 1e-12);  // over the five that settled
   SuccessCriteria c;
-  c.bounds.emplace_back(k, 10.0);
+  c.bounds[k] = 10.0;
   EXPECT_FALSE(Succeeded(results[1], c));
   EXPECT_TRUE(Succeeded(results[0], c));
   const std::vector<std::string> h = SamplesCsvHeader(s);

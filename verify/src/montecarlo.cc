@@ -37,6 +37,11 @@ nlohmann::json DisturbancesJson(const DisturbanceParams& d) {
       d, [](JsonWriter& w, const DisturbanceParams& x) { VisitDisturbances(w, x); });
 }
 
+nlohmann::json SettlingJson(const SettlingTolerances& t) {
+  return FieldsJson<SettlingTolerances>(
+      t, [](JsonWriter& w, const SettlingTolerances& x) { VisitSettling(w, x); });
+}
+
 /// Up to `k` (column, ρ) of one sensitivity row, largest |ρ| first, ties by column.
 nlohmann::json TopOfRow(const std::vector<std::optional<double>>& row,
                         const std::vector<ParameterColumn>& cols, int k) {
@@ -69,9 +74,10 @@ std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, 
 
 bool Succeeded(const InstanceResult& r, const SuccessCriteria& c) {
   if (r.diverged()) return false;
-  for (const auto& [metric, bound] : c.bounds) {
-    const auto v = MetricValue(r.metrics, metric);  // a settling time not reached fails its bound
-    if (!v || !(*v <= bound)) return false;
+  for (int k = 0; k < kMetricCount; ++k) {
+    if (!c.bounds[k]) continue;
+    const auto v = MetricValue(r.metrics, k);  // a settling time not reached fails its bound
+    if (!v || !(*v <= *c.bounds[k])) return false;
   }
   if (c.position_settled && !r.metrics.position_settled) return false;
   if (c.attitude_settled && !r.metrics.attitude_settled) return false;
@@ -210,10 +216,13 @@ nlohmann::json StudyJson(const Sampler& sampler, long long samples) {
     if (u.distribution == Distribution::kNormal) p["truncate"] = u.truncate;
     params.push_back(p);
   }
+  // the file's flat success mapping, with the bounds that are given grouped under "bounds"
   nlohmann::json success = {{"position_settled", st.success.position_settled},
                             {"attitude_settled", st.success.attitude_settled}};
   nlohmann::json bounds = nlohmann::json::object();
-  for (const auto& [m, b] : st.success.bounds) bounds[MetricTable()[m].name] = b;
+  for (int k = 0; k < kMetricCount; ++k) {
+    if (st.success.bounds[k]) bounds[MetricTable()[k].name] = *st.success.bounds[k];
+  }
   success["bounds"] = bounds;
   DisturbanceParams dist = st.disturbances;
   dist.seed = static_cast<double>(NoiseSeed(st.seed));
@@ -227,7 +236,7 @@ nlohmann::json StudyJson(const Sampler& sampler, long long samples) {
           {"truth_plant", PlantJson(st.plant)},
           {"disturbances", DisturbancesJson(dist)},
           {"success", success},
-          {"settling", {{"position", st.settling.position}, {"attitude", st.settling.attitude}}},
+          {"settling", SettlingJson(st.settling)},
           {"worst_metric", MetricTable()[st.worst_metric].name}};
 }
 
@@ -326,19 +335,6 @@ std::vector<std::string> SamplesCsvCells(const Sampler& sampler, long long index
     cells.push_back(x ? FormatRoundTrip(*x) : std::string());
   }
   return cells;
-}
-
-void SetSamplesAndSeed(Study& study, std::optional<long long> samples,
-                       std::optional<std::uint64_t> seed) {
-  if (samples) study.samples = *samples;
-  if (seed) study.seed = *seed;
-  // the rule and wording of the command's --samples check
-  const auto limit = static_cast<long long>(LimitValue(kMaxSamples));
-  if (study.samples < 1 || study.samples > limit) {
-    throw ConfigError("--samples", "samples",
-                      "samples = " + std::to_string(study.samples) + " violates 1 <= samples <= " +
-                          std::to_string(limit));
-  }
 }
 
 std::string ReplayPrefix(const std::string& scenario_file, const std::string& study_file,

@@ -1,266 +1,167 @@
 #include "ftq/verify/study.h"
 
-#include "ftq/limits.h"
-
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
 
-#include "ftq/random.h"
 #include "ftq/format.h"
-#include "ftq/metric_table.h"
-#include "ftq/yaml_fields.h"
+#include "ftq/limits.h"
 
 namespace ftq::robustness {
 namespace {
 
 std::string Num(double x) { return FormatNumber(x); }
 
-const char* const kTopKeys[] = {"name",         "samples",  "seed",    "controller_model",
-                                "uncertain",    "plant",    "disturbances", "success",
-                                "settling",     "worst",    "chunk_size"};
-
-/// Largest |z| of the standardised draw: 1 for uniform, `truncate` for normal.
-double MaxStandardDraw(const UncertainParameter& u) {
-  return u.distribution == Distribution::kUniform ? 1.0 : u.truncate;
+std::string Vec3Text(const Vec3& v) {
+  std::string s = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on that
+  for (int a = 0; a < 3; ++a) s += (a ? ", " : "") + Num(v[a]);
+  return s + "]";
 }
 
-UncertainParameter ReadUncertain(const YAML::Node& node, const FieldInfo& info,
-                                 const std::string& path, const PlantParams& plant,
-                                 const YamlSource& src) {
-  RequireMap(node, path, src);
-  std::vector<std::string> known{"distribution", "relative", "absolute", "truncate"};
-  if (info.vector) known.push_back("per_axis");
-  CheckKeys(node, path, known, src);
+/// "uncertain.mass.relative" (scalar field) or "uncertain.inertia.relative[1]" (one axis).
+std::string AxisPath(const std::string& path, const FieldInfo& info, int axis) {
+  return info.vector ? path + "[" + std::to_string(axis) + "]" : path;
+}
 
-  UncertainParameter u;
-  u.field = info.field;
-  u.where = src.Where(node, path);
-  if (const auto n = ChildOf(node, "distribution", path + ".distribution", src)) {
-    u.distribution = ReadEnum<Distribution>(*n, path + ".distribution", src, kDistributionNames);
+/// The rules of one parameter's spreads: finite and ≥ 0, one spread when all axes share a draw, a
+/// relative spread only of a non-zero nominal value, and no possible draw breaking the sign rule of
+/// PlantParams::Validate. δ = spread · z with |z| ≤ 1 (uniform) or ≤ truncate (normal).
+void ValidateUncertain(const UncertainParameter& u, const PlantParams& plant) {
+  const FieldInfo& info = InfoOf(u.field);
+  const std::string entry = std::string("uncertain.") + info.key;
+  const char* const kind = u.relative ? "relative" : "absolute";
+  const std::string path = entry + "." + kind;
+  const bool normal = u.distribution == Distribution::kNormal;
+  if (normal) {
+    RequireField(u.truncate > 0.0 && std::isfinite(u.truncate), entry + ".truncate", u.truncate,
+                 "truncate > 0 [sigma]");
   }
-  const auto rel = ChildOf(node, "relative", path + ".relative", src);
-  const auto abs = ChildOf(node, "absolute", path + ".absolute", src);
-  if (rel && abs) {
-    src.Fail(*abs, path, path + ": give either relative or absolute, not both");
+  if (info.vector && !u.per_axis) {
+    RequireFieldText(u.spread[0] == u.spread[1] && u.spread[1] == u.spread[2], path,
+                     Vec3Text(u.spread),
+                     "one spread for all three axes (per_axis: false draws one value)");
   }
-  if (!rel && !abs) {
-    src.Fail(node, path, path + ": missing the spread (relative: fraction of nominal, or absolute: " +
-                             std::string(info.unit) + ")");
-  }
-  u.relative = rel.has_value();
-  const YAML::Node spread_node = rel ? *rel : *abs;
-  const std::string spread_path = path + (rel ? ".relative" : ".absolute");
-  if (const auto n = ChildOf(node, "per_axis", path + ".per_axis", src)) {
-    u.per_axis = ReadBool(*n, path + ".per_axis", src);
-  }
-  if (info.vector) {
-    u.spread = ReadVec3(spread_node, spread_path, src);
-    if (!u.per_axis && !(u.spread[0] == u.spread[1] && u.spread[1] == u.spread[2])) {
-      src.Fail(spread_node, spread_path,
-               spread_path + " = " + Describe(spread_node) +
-                   ": per_axis: false draws one value for all three axes, so give one spread");
-    }
-  } else {
-    const double s = ReadDouble(spread_node, spread_path, src);
-    u.spread = {s, 0.0, 0.0};
-  }
+  const double zmax = normal ? u.truncate : 1.0;  // largest |z| of the standardised draw
+  const std::string factor = normal ? Num(u.truncate) + " x " + kind : std::string(kind);
+  const double* nominal = FieldValues(plant, u.field);
+  const char* const broken = info.sign == FieldInfo::kPositive ? " <= 0" : " < 0";
   for (int a = 0; a < (info.vector ? 3 : 1); ++a) {
-    if (!(u.spread[a] >= 0.0) || !std::isfinite(u.spread[a])) {
-      src.Fail(spread_node, spread_path,
-               spread_path + " = " + Num(u.spread[a]) + ": a spread must be finite and >= 0");
-    }
-  }
-  if (const auto n = ChildOf(node, "truncate", path + ".truncate", src)) {
-    if (u.distribution != Distribution::kNormal) {
-      src.Fail(*n, path + ".truncate", path + ".truncate applies to distribution: normal only");
-    }
-    u.truncate = ReadDouble(*n, path + ".truncate", src);
-    if (!(u.truncate > 0.0) || !std::isfinite(u.truncate)) {
-      src.Fail(*n, path + ".truncate",
-               path + ".truncate = " + Num(u.truncate) + ": expected a finite number > 0 [sigma]");
-    }
-  }
-
-  // The perturbed value must keep the sign rule of PlantParams::Validate for every possible draw.
-  const double* nominal = FieldValues(plant, info.field);
-  const double zmax = MaxStandardDraw(u);
-  for (int a = 0; a < (info.vector ? 3 : 1); ++a) {
-    const double worst = u.spread[a] * zmax;  // largest |δ| a draw can give
-    const std::string at = info.vector ? " (axis " + std::to_string(a) + ")" : "";
+    const double s = u.spread[a];
+    const std::string at = AxisPath(path, info, a);
+    RequireField(s >= 0.0 && std::isfinite(s), at, s, std::string(kind) + " >= 0 and finite");
+    const double worst = s * zmax;  // largest |δ| a draw can give
     if (u.relative) {
-      if (nominal[a] == 0.0 && u.spread[a] > 0.0) {
-        src.Fail(spread_node, spread_path,
-                 spread_path + " = " + Num(u.spread[a]) + at + ": the nominal value is 0, so a " +
-                     "relative spread perturbs nothing; use absolute (in " + info.unit + ")");
-      }
-      const bool ok = info.sign == FieldInfo::kPositive    ? worst < 1.0
-                      : info.sign == FieldInfo::kNonNegative ? worst <= 1.0
-                                                             : true;
-      if (!ok) {
-        src.Fail(spread_node, spread_path,
-                 spread_path + " = " + Num(u.spread[a]) + at + ": a draw of -" + Num(worst) +
-                     " (relative) would make " + info.key +
-                     (info.sign == FieldInfo::kPositive ? " <= 0" : " < 0") +
-                     "; keep the largest relative draw below 1");
-      }
-    } else {
-      const double lowest = nominal[a] - worst;
-      const bool ok = info.sign == FieldInfo::kPositive    ? lowest > 0.0
-                      : info.sign == FieldInfo::kNonNegative ? lowest >= 0.0
-                                                             : true;
-      if (!ok) {
-        src.Fail(spread_node, spread_path,
-                 spread_path + " = " + Num(u.spread[a]) + at + ": the nominal " + Num(nominal[a]) +
-                     " minus the largest draw " + Num(worst) + " would make " + info.key +
-                     (info.sign == FieldInfo::kPositive ? " <= 0" : " < 0"));
-      }
+      RequireField(nominal[a] != 0.0 || s == 0.0, at, s,
+                   "relative = 0 where the nominal " + std::string(info.key) +
+                       " is 0 (a relative spread perturbs nothing; use absolute, in " + info.unit + ")");
     }
+    if (info.sign == FieldInfo::kAny) continue;
+    const bool strict = info.sign == FieldInfo::kPositive;
+    const double limit = u.relative ? 1.0 : nominal[a];  // the largest |δ| that keeps the sign
+    const std::string rule = factor + (strict ? " < " : " <= ") +
+                             (u.relative ? "1" : Num(limit) + ", the nominal " + info.key) +
+                             " (a draw of -" + Num(worst) + " would make " + info.key + broken + ")";
+    RequireField(strict ? worst < limit : worst <= limit, at, s, rule);
   }
-  return u;
 }
 
 }  // namespace
 
-Study ParseStudy(const std::string& text, const std::string& file, const Scenario& nominal) {
-  const YamlSource src{file, {}};
-  const YAML::Node root = LoadYamlText(text, file);
-  RequireMap(root, "", src);
-  CheckKeys(root, "", std::vector<std::string>(std::begin(kTopKeys), std::end(kTopKeys)), src);
+const std::array<const char*, kMetricCount>& MetricNameList() {
+  static const std::array<const char*, kMetricCount> names = [] {
+    std::array<const char*, kMetricCount> n{};
+    for (int k = 0; k < kMetricCount; ++k) n[k] = MetricTable()[k].name;
+    return n;
+  }();
+  return names;
+}
 
+void SuccessCriteria::Validate(const std::string& prefix) const {
+  for (int k = 0; k < kMetricCount; ++k) {
+    if (bounds[k]) {
+      RequireField(std::isfinite(*bounds[k]), prefix + "." + MetricTable()[k].name, *bounds[k],
+                   "a finite bound");
+    }
+  }
+}
+
+void UncertainEntry::Validate(const std::string& path) const {
+  const FieldInfo& info = InfoOf(field);
+  RequireFieldText(relative.has_value() || absolute.has_value(), path, "(no spread)",
+                   path + " gives relative (a fraction of nominal) or absolute (in " + info.unit + ")");
+  if (relative && absolute) {
+    RequireFieldText(false, path + ".absolute", info.vector ? Vec3Text(*absolute) : Num((*absolute)[0]),
+                     "exactly one of relative, absolute (relative is given too)");
+  }
+  if (truncate) {
+    RequireField(distribution == Distribution::kNormal, path + ".truncate", *truncate,
+                 "truncate applies to distribution: normal only");
+  }
+}
+
+UncertainParameter UncertainEntry::Parameter() const {
+  UncertainParameter u;
+  u.field = field;
+  u.distribution = distribution;
+  u.relative = relative.has_value();
+  u.spread = relative ? *relative : *absolute;
+  if (truncate) u.truncate = *truncate;
+  u.per_axis = per_axis;
+  return u;
+}
+
+void Study::Validate() const {
+  RequireField(samples >= 1, "samples", samples, "samples >= 1");
+  RequireField(WithinLimit(kMaxSamples, static_cast<double>(samples)), "samples", samples,
+               LimitRule(kMaxSamples, "samples"));
+  RequireField(chunk_size >= 1, "chunk_size", chunk_size, "chunk_size >= 1");
+  plant.Validate("plant");
+  DisturbanceParams d = disturbances;
+  d.seed = 0;  // replaced per sample
+  d.Validate("disturbances");
+  for (const UncertainParameter& u : uncertain) ValidateUncertain(u, plant);
+  success.Validate("success");
+  RequireField(settling.position > 0.0 && std::isfinite(settling.position), "settling.position",
+               settling.position, "settling.position > 0");
+  RequireField(settling.attitude > 0.0 && std::isfinite(settling.attitude), "settling.attitude",
+               settling.attitude, "settling.attitude > 0");
+  RequireField(worst_count >= 0 && worst_count <= 1000, "worst.count", worst_count,
+               "0 <= worst.count <= 1000");
+}
+
+Study ParseStudy(const std::string& text, const std::string& file, const Scenario& nominal,
+                 const std::vector<FlagValue>& flags) {
+  const ConfigDocument doc(text, file, {{}, flags});
+  const YAML::Node seed = NodeAt(doc.root(), "disturbances.seed");
+  if (seed.IsDefined()) {
+    doc.Fail("disturbances.seed",
+             Violation("disturbances.seed", Describe(seed),
+                       "a study's disturbances have no seed: sample i's noise is stream i of the "
+                       "study seed (--seed); remove this key"));
+  }
   Study st;
   st.file = file;
   st.plant = nominal.plant;
   st.disturbances = nominal.disturbances;
-  if (const auto n = ChildOf(root, "name", "name", src)) st.name = ReadString(*n, "name", src);
-  if (const auto n = ChildOf(root, "samples", "samples", src)) {
-    st.samples = ReadInteger(*n, "samples", src);
-    if (st.samples < 1) src.Fail(*n, "samples", "samples = " + Describe(*n) + ": expected >= 1");
-    if (!WithinLimit(kMaxSamples, static_cast<double>(st.samples))) {
-      src.Fail(*n, "samples", "samples = " + Describe(*n) + " violates " + LimitRule(kMaxSamples, "samples"));
-    }
+  std::vector<UncertainEntry> entries;
+  doc.Read(st, [&](YamlReader& r, Study& s) { ReadStudy(r, s, entries); });
+  for (const UncertainEntry& e : entries) {
+    const std::string path = std::string("uncertain.") + InfoOf(e.field).key;
+    doc.Check([&] { e.Validate(path); });
+    st.uncertain.push_back(e.Parameter());
+    st.uncertain.back().where = doc.Where(path);
   }
-  if (const auto n = ChildOf(root, "seed", "seed", src)) {
-    const long long seed = ReadInteger(*n, "seed", src);
-    if (seed < 0) src.Fail(*n, "seed", "seed = " + Describe(*n) + ": expected a whole number >= 0");
-    st.seed = static_cast<std::uint64_t>(seed);
-  }
-  if (const auto n = ChildOf(root, "controller_model", "controller_model", src)) {
-    st.controller_model =
-        ReadEnum<ControllerModel>(*n, "controller_model", src, kControllerModelNames);
-  }
-  if (const auto n = ChildOf(root, "chunk_size", "chunk_size", src)) {
-    st.chunk_size = ReadInteger(*n, "chunk_size", src);
-    if (st.chunk_size < 1) {
-      src.Fail(*n, "chunk_size", "chunk_size = " + Describe(*n) + ": expected >= 1");
-    }
-  }
-
-  // Fixed changes of the truth model, then the random processes: the core's field lists.
-  if (const auto n = ChildOf(root, "plant", "plant", src)) {
-    RequireMap(*n, "plant", src);
-    YamlReader reader(*n, "plant", src);
-    VisitPlant(reader, st.plant);
-    reader.Finish();
-  }
-  if (const auto n = ChildOf(root, "disturbances", "disturbances", src)) {
-    RequireMap(*n, "disturbances", src);
-    if (const auto s = ChildOf(*n, "seed", "disturbances.seed", src)) {
-      src.Fail(*s, "disturbances.seed",
-               "disturbances.seed: a study draws every sample's noise from its own stream of the "
-               "study seed (--seed); remove this key");
-    }
-    YamlReader reader(*n, "disturbances", src);
-    VisitDisturbances(reader, st.disturbances);
-    reader.Finish();
-  }
-  try {
-    st.plant.Validate("plant");
-    DisturbanceParams d = st.disturbances;
-    d.seed = 0;  // replaced per sample
-    d.Validate("disturbances");
-  } catch (const FieldError& e) {
-    src.Fail(NodeAt(root, e.path()), e.path(), e.what());
-  }
-
-  if (const auto n = ChildOf(root, "uncertain", "uncertain", src)) {
-    RequireMap(*n, "uncertain", src);
-    std::vector<std::string> keys;
-    for (const FieldInfo& f : UncertainFields()) keys.push_back(f.key);
-    CheckKeys(*n, "uncertain", keys, src);
-    for (const FieldInfo& f : UncertainFields()) {  // canonical order
-      const std::string path = std::string("uncertain.") + f.key;
-      int seen = 0;
-      for (const auto& kv : *n) seen += kv.first.Scalar() == f.key;
-      if (seen > 1) src.Fail(*n, path, path + " appears " + std::to_string(seen) + " times");
-      if (const auto entry = ChildOf(*n, f.key, path, src)) {
-        st.uncertain.push_back(ReadUncertain(*entry, f, path, st.plant, src));
-      }
-    }
-  }
-
-  if (const auto n = ChildOf(root, "success", "success", src)) {
-    RequireMap(*n, "success", src);
-    std::vector<std::string> keys{"position_settled", "attitude_settled"};
-    for (const MetricDef& m : MetricTable()) keys.push_back(m.name);
-    CheckKeys(*n, "success", keys, src);
-    for (const auto& kv : *n) {
-      const std::string key = kv.first.Scalar();
-      const std::string path = "success." + key;
-      if (kv.second.IsNull()) src.Fail(kv.first, path, path + " has no value");
-      if (key == "position_settled") {
-        st.success.position_settled = ReadBool(kv.second, path, src);
-      } else if (key == "attitude_settled") {
-        st.success.attitude_settled = ReadBool(kv.second, path, src);
-      } else {
-        const double bound = ReadDouble(kv.second, path, src);
-        if (!std::isfinite(bound)) {
-          src.Fail(kv.second, path, path + " = " + Describe(kv.second) + ": expected a finite bound");
-        }
-        st.success.bounds.emplace_back(MetricIndex(key), bound);
-      }
-    }
-  }
-
-  if (const auto n = ChildOf(root, "settling", "settling", src)) {
-    RequireMap(*n, "settling", src);
-    CheckKeys(*n, "settling", {"position", "attitude"}, src);
-    const std::pair<const char*, double*> fields[] = {{"position", &st.settling.position},
-                                                      {"attitude", &st.settling.attitude}};
-    for (const auto& [key, value] : fields) {
-      const std::string path = JoinKey("settling", key);
-      if (const auto c = ChildOf(*n, key, path, src)) {
-        *value = ReadDouble(*c, path, src);
-        if (!(*value > 0.0) || !std::isfinite(*value)) {
-          src.Fail(*c, path, path + " = " + Describe(*c) + ": expected a tolerance > 0");
-        }
-      }
-    }
-  }
-
-  if (const auto n = ChildOf(root, "worst", "worst", src)) {
-    RequireMap(*n, "worst", src);
-    CheckKeys(*n, "worst", {"count", "metric"}, src);
-    if (const auto c = ChildOf(*n, "count", "worst.count", src)) {
-      const long long count = ReadInteger(*c, "worst.count", src);
-      if (count < 0 || count > 1000) {
-        src.Fail(*c, "worst.count", "worst.count = " + Describe(*c) + ": expected 0 .. 1000");
-      }
-      st.worst_count = static_cast<int>(count);
-    }
-    if (const auto c = ChildOf(*n, "metric", "worst.metric", src)) {
-      const std::string name = ReadString(*c, "worst.metric", src);
-      st.worst_metric = MetricIndex(name);
-      if (st.worst_metric < 0) {
-        src.Fail(*c, "worst.metric", "worst.metric = '" + name + "': not one of " + MetricNames());
-      }
-    }
-  }
+  doc.Check([&] { st.Validate(); });
   return st;
 }
 
-Study LoadStudy(const std::string& path, const Scenario& nominal) {
-  return ParseStudy(ReadTextFile(path), path, nominal);
+Study LoadStudy(const std::string& path, const Scenario& nominal, const std::vector<FlagValue>& flags) {
+  return ParseStudy(ReadTextFile(path), path, nominal, flags);
+}
+
+std::vector<FlagValue> StudyFlags(std::optional<long long> samples, std::optional<long long> seed) {
+  std::vector<FlagValue> f;
+  if (samples) f.push_back({"--samples", "samples=" + std::to_string(*samples)});
+  if (seed) f.push_back({"--seed", "seed=" + std::to_string(*seed)});
+  return f;
 }
 
 }  // namespace ftq::robustness

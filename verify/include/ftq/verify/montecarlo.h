@@ -75,11 +75,6 @@ nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
 nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
                           const Summary& summary, const std::string& replay_prefix);
 
-/// `ftquad montecarlo`'s --samples and --seed on top of the study file's values (absent: keep
-/// them). Throws ConfigError for samples outside [1, FTQ_MAX_SAMPLES], as the command's flag check.
-void SetSamplesAndSeed(Study& study, std::optional<long long> samples,
-                       std::optional<std::uint64_t> seed);
-
 /// The replay prefix of ReportJson for a run of `ftquad montecarlo` on these inputs (an empty
 /// scenario file is the built-in scenario): "ftquad montecarlo [--scenario F] --study F --seed S
 /// [--set A ...]", each word shell-quoted when it is not plain.
