@@ -7,8 +7,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ftq/format.h"
-
 namespace ftq {
 
 const std::array<const char*, kOffsetDims> kOffsetNames{

@@ -5,10 +5,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <sstream>
-#include <utility>
 
 #include "ftq/baselines.h"
 #include "block_runner.h"

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -146,10 +145,6 @@ Histogram MakeHistogram(const std::vector<double>& values, int bins, double lo, 
     }
   }
   return h;
-}
-
-nlohmann::json HistogramToJson(const Histogram& h) {
-  return {{"lo", h.lo}, {"hi", h.hi}, {"counts", h.counts}, {"below", h.below}, {"above", h.above}};
 }
 
 }  // namespace ftq

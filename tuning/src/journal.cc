@@ -3,7 +3,6 @@
 #include "ftq/format.h"
 
 #include <charconv>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>

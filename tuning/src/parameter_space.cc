@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <sstream>
 
+#include "ftq/format.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::tuning {
@@ -37,13 +37,6 @@ struct NameCollector {
   void Field(const char* key, Vec3&) { names.push_back(key); }
   void Field(const char* key, double&) { names.push_back(key); }
 };
-
-std::string Num(double x) {
-  std::ostringstream s;
-  s.precision(12);
-  s << x;
-  return s.str();
-}
 
 FieldFinder Find(CandidateGains& g, const std::string& field) {
   FieldFinder f{field.c_str()};
@@ -164,15 +157,15 @@ ParameterSpace::ParameterSpace(const TuningSpec& spec, const CandidateGains& bas
         if (v[0] != v[1] || v[1] != v[2]) {
           throw ConfigError(p.where, "parameters." + p.name,
                             "parameters." + p.name + ": the scenario's three axes differ (" +
-                                Num(v[0]) + ", " + Num(v[1]) + ", " + Num(v[2]) +
+                                FormatNumber(v[0]) + ", " + FormatNumber(v[1]) + ", " + FormatNumber(v[2]) +
                                 "); give 'initial' or free the axes one by one (" + p.name + "[0], ...)");
         }
       }
     }
     if (!(start >= p.lower && start <= p.upper)) {
       throw ConfigError(p.where, "parameters." + p.name,
-                        "parameters." + p.name + ": start value " + Num(start) + " lies outside [" +
-                            Num(p.lower) + ", " + Num(p.upper) + "]; widen the bounds or set 'initial'");
+                        "parameters." + p.name + ": start value " + FormatNumber(start) + " lies outside [" +
+                            FormatNumber(p.lower) + ", " + FormatNumber(p.upper) + "]; widen the bounds or set 'initial'");
     }
     initial_values_.push_back(start);
   }

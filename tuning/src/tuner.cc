@@ -5,7 +5,6 @@
 #include <nlopt.h>
 
 #include <chrono>
-#include <cmath>
 #include <exception>
 #include <fstream>
 #include <memory>

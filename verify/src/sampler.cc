@@ -1,6 +1,5 @@
 #include "ftq/verify/sampler.h"
 
-#include <algorithm>
 
 #include "ftq/random.h"
 
@@ -50,10 +49,6 @@ void Sampler::Draw(std::uint64_t index, double* deltas) const {
 }
 
 std::vector<double> Sampler::Draw(std::uint64_t index) const { return DrawSample(model_, index).deltas; }
-
-PlantParams Sampler::Perturb(const double* deltas) const {
-  return PerturbPlant(study_.plant, study_.uncertain, deltas);
-}
 
 Instance Sampler::MakeInstance(std::uint64_t index) const {
   return SampleInstance(model_, DrawSample(model_, index));

@@ -24,7 +24,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstring>
 
 #include "ftq/pack.h"
 #include "ftq/random.h"

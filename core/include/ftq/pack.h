@@ -41,7 +41,6 @@ struct Pack {
   using V = typename simd::VecTypes<kW>::D;
   V c[kN];
 
-  static Pack Splat(double x) { return Pack(x); }
   Pack() = default;
   Pack(double x) {  // NOLINT: implicit broadcast keeps the equations readable
     for (int k = 0; k < kN; ++k) {
@@ -181,12 +180,6 @@ inline Pack<L> Asin(const Pack<L>& a) {
   for (int k = 0; k < Pack<L>::kN; ++k) {
     r.c[k] = simd::Atan<Pack<L>::kW>(a.c[k] / simd::SqrtV<Pack<L>::kW>((1.0 - a.c[k]) * (1.0 + a.c[k])));
   }
-  return r;
-}
-template <int L>
-inline Pack<L> Tan(const Pack<L>& a) {  // not on the hot path
-  Pack<L> r;
-  for (int i = 0; i < L; ++i) r[i] = std::tan(a[i]);
   return r;
 }
 template <int L>

@@ -39,7 +39,6 @@ template <typename T> inline void SinCos(const T& x, T& s, T& c) {
   s = sin(x);
   c = cos(x);
 }
-template <typename T> inline T Tan(const T& x) { using std::tan; return tan(x); }
 template <typename T> inline T Atan(const T& x) { using std::atan; return atan(x); }
 template <typename T> inline T Asin(const T& x) { using std::asin; return asin(x); }
 template <typename T> inline T Exp(const T& x) { using std::exp; return exp(x); }

@@ -67,7 +67,5 @@ struct Histogram {
   long long below = 0, above = 0;
 };
 Histogram MakeHistogram(const std::vector<double>& values, int bins, double lo, double hi);
-/// {"lo", "hi", "counts", "below", "above"}.
-nlohmann::json HistogramToJson(const Histogram& h);
 
 }  // namespace ftq

@@ -64,7 +64,6 @@ class ParameterSpace {
 
   int size() const { return static_cast<int>(params_.size()); }
   const std::vector<std::string>& names() const { return names_; }
-  const std::vector<ParameterSpec>& specs() const { return params_; }
 
   /// Physical values of a unit point (each u clamped to [0, 1]).
   std::vector<double> ToValues(const double* u) const;

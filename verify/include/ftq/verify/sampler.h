@@ -43,9 +43,6 @@ class Sampler {
   void Draw(std::uint64_t index, double* deltas) const;
   std::vector<double> Draw(std::uint64_t index) const;
 
-  /// The truth model of a sample for given draws.
-  PlantParams Perturb(const double* deltas) const;
-
   /// Sample `index` ready for SimulateBatch: perturbed truth model, the controller's model
   /// (nominal or truth, Study::controller_model), disturbances with seed NoiseSeed(seed) and
   /// noise_stream = index.
