@@ -32,6 +32,47 @@ bool ParseNumber(const std::string& s, double& out) {
   return r.ec == std::errc() && r.ptr == end;
 }
 
+/// One row of history.csv; `where` is "file:line" for the messages.
+JournalEntry ParseRow(const std::vector<std::string>& cells, const std::vector<std::string>& names,
+                      const std::string& where) {
+  const auto number = [&](const std::string& cell, const std::string& column) {
+    double v = 0;
+    if (!ParseNumber(cell, v)) throw std::runtime_error(where + ": " + column + " = '" + cell + "' is not a number");
+    return v;
+  };
+  JournalEntry e;
+  double num[kLeading] = {};
+  for (int i : {0, 2, 3, 5, 6, 7}) num[i] = number(cells[i], kLeadingColumns[i]);
+  e.evaluation = static_cast<long long>(num[0]);
+  e.stage = cells[1];
+  e.elapsed_s = num[2];
+  e.result.cost = num[3];
+  int status = -1;
+  for (size_t s = 0; s < kCandidateStatusNames.size(); ++s) {
+    if (cells[4] == kCandidateStatusNames[s]) status = static_cast<int>(s);
+  }
+  if (status < 0) throw std::runtime_error(where + ": unknown status '" + cells[4] + "'");
+  e.result.status = static_cast<CandidateStatus>(status);
+  e.result.diverged = static_cast<int>(num[5]);
+  e.result.first_divergence_s = num[6];
+  e.result.t_max_s = num[7];
+  for (size_t p = 0; p < names.size(); ++p) {
+    const std::string& cell = cells[kLeading + p];
+    e.values.push_back(number(cell, names[p]));
+    if (p) e.key += ',';
+    e.key += cell;
+  }
+  for (int k = 0; k < kMetricCount; ++k) {
+    const std::string& cell = cells[kLeading + names.size() + k];
+    if (cell.empty()) {  // a mean with no value (a settling time some instance did not reach)
+      e.result.mean_missing[k] = true;
+      continue;
+    }
+    e.result.mean_metrics[k] = number(cell, std::string("mean_") + MetricTable()[k].name);
+  }
+  return e;
+}
+
 }  // namespace
 
 std::string RoundTrip(double x) { return FormatRoundTrip(x); }
@@ -112,47 +153,7 @@ void Journal::ReadHistory() {
       throw std::runtime_error(where + ": expected " + std::to_string(n_cols) + " cells, found " +
                                std::to_string(cells.size()));
     }
-    JournalEntry e;
-    double num[kLeading] = {};
-    for (int i : {0, 2, 3, 5, 6, 7}) {
-      if (!ParseNumber(cells[i], num[i])) {
-        throw std::runtime_error(where + ": " + kLeadingColumns[i] + " = '" + cells[i] + "' is not a number");
-      }
-    }
-    e.evaluation = static_cast<long long>(num[0]);
-    e.stage = cells[1];
-    e.elapsed_s = num[2];
-    e.result.cost = num[3];
-    int status = -1;
-    for (size_t s = 0; s < kCandidateStatusNames.size(); ++s) {
-      if (cells[4] == kCandidateStatusNames[s]) status = static_cast<int>(s);
-    }
-    if (status < 0) throw std::runtime_error(where + ": unknown status '" + cells[4] + "'");
-    e.result.status = static_cast<CandidateStatus>(status);
-    e.result.diverged = static_cast<int>(num[5]);
-    e.result.first_divergence_s = num[6];
-    e.result.t_max_s = num[7];
-    for (size_t p = 0; p < names_.size(); ++p) {
-      double v = 0;
-      const std::string& cell = cells[kLeading + p];
-      if (!ParseNumber(cell, v)) {
-        throw std::runtime_error(where + ": " + names_[p] + " = '" + cell + "' is not a number");
-      }
-      e.values.push_back(v);
-      if (p) e.key += ',';
-      e.key += cell;
-    }
-    for (int k = 0; k < kMetricCount; ++k) {
-      const std::string& cell = cells[kLeading + names_.size() + k];
-      if (cell.empty()) {  // a mean with no value (a settling time some instance did not reach)
-        e.result.mean_missing[k] = true;
-        continue;
-      }
-      if (!ParseNumber(cell, e.result.mean_metrics[k])) {
-        throw std::runtime_error(where + ": mean_" + MetricTable()[k].name + " = '" + cell +
-                                 "' is not a number");
-      }
-    }
+    JournalEntry e = ParseRow(cells, names_, where);
     index_.emplace(e.key, entries_.size());
     elapsed_offset_ = e.elapsed_s;
     entries_.push_back(std::move(e));

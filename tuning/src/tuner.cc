@@ -189,14 +189,7 @@ class Run {
           ++result_.resimulated_for_residuals;
           continue;
         }
-        JournalEntry e;
-        e.stage = current_stage_;
-        e.elapsed_s = journal_.elapsed_offset() + Seconds();
-        e.values = points[i].values;
-        e.result = scored[s];
-        out[i] = journal_.Append(std::move(e));
-        ++result_.simulated;
-        if (current_summary_ != nullptr) ++current_summary_->simulated;
+        out[i] = AppendToJournal(points[i].values, std::move(scored[s]));
       }
       for (size_t i = 0; i < points.size(); ++i) {
         if (slot[i] >= 0) out[i] = out[pending[slot[i]]];
@@ -208,6 +201,18 @@ class Run {
       for (const std::string& k : keys) residuals->push_back(*journal_.FindResiduals(k));
     }
     return out;
+  }
+
+  /// Appends a freshly simulated point to the journal, in the current stage, and counts it.
+  const JournalEntry& AppendToJournal(const std::vector<double>& values, CandidateResult result) {
+    JournalEntry e;
+    e.stage = current_stage_;
+    e.elapsed_s = journal_.elapsed_offset() + Seconds();
+    e.values = values;
+    e.result = std::move(result);
+    ++result_.simulated;
+    if (current_summary_ != nullptr) ++current_summary_->simulated;
+    return journal_.Append(std::move(e));
   }
 
   void Consider(const JournalEntry& e, const std::vector<double>& u) {
@@ -236,14 +241,26 @@ class Run {
   bool ShouldStop() {
     if (stop_) return true;
     if (options_.interrupt != nullptr && options_.interrupt->load()) {
-      stop_ = true;
-      result_.interrupted = true;
-      stop_reason_ = "interrupted";
+      Interrupted();
     } else if (spec_.algorithm.max_time_s > 0 && Seconds() >= spec_.algorithm.max_time_s) {
       stop_ = true;
       stop_reason_ = "max_time_s";
     }
     return stop_;
+  }
+
+  /// Keeps the exception in flight, to be rethrown after NLopt returns, and stops the stage.
+  void Fail(nlopt_opt opt) noexcept {
+    fatal_ = std::current_exception();
+    stop_ = true;
+    stop_reason_ = "error";
+    nlopt_force_stop(opt);
+  }
+
+  void Interrupted() {
+    stop_ = true;
+    result_.interrupted = true;
+    stop_reason_ = "interrupted";
   }
 
   /// The NLopt objective. Never throws: a journal failure is kept and rethrown after NLopt returns.
@@ -257,10 +274,7 @@ class Run {
       const JournalEntry e = EvaluatePoints({p}, nullptr).front();
       last_cost_ = e.result.cost;
     } catch (...) {
-      fatal_ = std::current_exception();
-      stop_ = true;
-      stop_reason_ = "error";
-      nlopt_force_stop(opt);
+      Fail(opt);
     }
     ++result_.objective_calls;
     if (current_summary_ != nullptr) ++current_summary_->objective_calls;
@@ -382,15 +396,8 @@ class Run {
         if (hit != nullptr) {
           ++result_.journal_hits;
         } else if (auto it = ahead_.find(key); it != ahead_.end()) {
-          JournalEntry e;
-          e.stage = current_stage_;
-          e.elapsed_s = journal_.elapsed_offset() + Seconds();
-          e.values = p.values;
-          e.result = std::move(it->second);
+          entry = &AppendToJournal(p.values, std::move(it->second));
           ahead_.erase(it);
-          entry = &journal_.Append(std::move(e));
-          ++result_.simulated;
-          ++current_summary_->simulated;
         }
         if (entry != nullptr) {
           ++path_done_;
@@ -412,10 +419,7 @@ class Run {
       if (pending_keys_.insert(key).second) pending_.push_back(std::move(p));
       if (static_cast<int>(pending_.size()) >= options_.speculative_batch) nlopt_force_stop(opt);
     } catch (...) {
-      fatal_ = std::current_exception();
-      stop_ = true;
-      stop_reason_ = "error";
-      nlopt_force_stop(opt);
+      Fail(opt);
     }
     return last_cost_;  // placeholder: the last true value on the path
   }
@@ -488,11 +492,7 @@ class Run {
       return out;
     };
     result_.refine = Refine(oracle, best_u_, m, spec_.refine, options_.interrupt);
-    if (options_.interrupt != nullptr && options_.interrupt->load()) {
-      stop_ = true;
-      result_.interrupted = true;
-      stop_reason_ = "interrupted";
-    }
+    if (options_.interrupt != nullptr && options_.interrupt->load()) Interrupted();
     const Point end{result_.refine.u, space_.ToValues(result_.refine.u)};
     result_.refine_cost_after = EvaluatePoints({end}, nullptr).front().result.cost;
   }
