@@ -17,7 +17,7 @@ namespace {
 /// `s` with the keys of `text` and then `overrides` read on top, validated and checked.
 Scenario ReadOnto(Scenario s, const std::string& text, const std::string& file,
                   const std::vector<std::string>& overrides, const ScenarioCheck& check) {
-  const ConfigDocument doc(text, file, {overrides});
+  const ConfigDocument doc(text, file, {overrides, {}, "--set"});
   doc.Read(s, [](YamlReader& r, Scenario& v) { VisitScenario(r, v); });
   doc.Check([&] {
     s.Validate();

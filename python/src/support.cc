@@ -18,12 +18,12 @@ py::object ToPython(const nlohmann::json& j) {
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& e : j) l.append(ToPython(e));
-      return std::move(l);
+      return l;
     }
     case nlohmann::json::value_t::object: {
       py::dict d;
       for (const auto& [k, v] : j.items()) d[py::str(k)] = ToPython(v);
-      return std::move(d);
+      return d;
     }
     default: return py::none();
   }

@@ -129,7 +129,7 @@ void Study::Validate() const {
 
 Study ParseStudy(const std::string& text, const std::string& file, const Scenario& nominal,
                  const std::vector<FlagValue>& flags) {
-  const ConfigDocument doc(text, file, {{}, flags});
+  const ConfigDocument doc(text, file, {{}, flags, "--set"});
   const YAML::Node seed = NodeAt(doc.root(), "disturbances.seed");
   if (seed.IsDefined()) {
     doc.Fail("disturbances.seed",
