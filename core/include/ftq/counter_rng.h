@@ -30,25 +30,13 @@
 
 namespace ftq::crng {
 
-inline constexpr std::uint64_t kGamma = 0x9E3779B97F4A7C15ULL;
-
-/// The key of stream `stream` under `seed`: the starting state of Rng(seed, stream).
-inline std::uint64_t StreamKey(std::uint64_t seed, std::uint64_t stream) {
-  return Mix64(seed ^ Mix64(stream + 0x632BE59BD9B4E019ULL));
-}
-
-/// SplitMix64's output function; U is std::uint64_t or a vector of them (same operations per lane).
-template <class U>
-inline U MixBits(U z) {
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
+using ftq::MixBits;    // SplitMix64's output function (random.h), scalar or per lane
+using ftq::StreamKey;  // the starting state of Rng(seed, stream) (random.h)
 
 /// 64 uniform bits of counter n of the stream with key `key`.
 template <class U>
 inline U UniformBits(U key, std::uint64_t n) {
-  return MixBits(key + (n + 1) * kGamma);
+  return MixBits(key + (n + 1) * kSplitMixGamma);
 }
 
 namespace detail {

@@ -8,25 +8,33 @@
 
 namespace ftq {
 
-/// SplitMix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mix.
-inline std::uint64_t Mix64(std::uint64_t z) {
-  z += 0x9E3779B97F4A7C15ULL;
+/// SplitMix64's state increment γ (Steele, Lea, Flood 2014).
+inline constexpr std::uint64_t kSplitMixGamma = 0x9E3779B97F4A7C15ULL;
+
+/// SplitMix64's output function; U is std::uint64_t or a vector of them (same operations per lane,
+/// counter_rng.h).
+template <class U>
+inline U MixBits(U z) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
 }
 
+/// SplitMix64 finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mix.
+inline std::uint64_t Mix64(std::uint64_t z) { return MixBits(z + kSplitMixGamma); }
+
+/// The key of stream `stream` under `seed`: the starting state of Rng(seed, stream).
+inline std::uint64_t StreamKey(std::uint64_t seed, std::uint64_t stream) {
+  return Mix64(seed ^ Mix64(stream + 0x632BE59BD9B4E019ULL));
+}
+
 /// The generator of stream `stream` under `seed`: SplitMix64 started at a state derived from both.
 class Rng {
  public:
-  Rng(std::uint64_t seed, std::uint64_t stream)
-      : state_(Mix64(seed ^ Mix64(stream + 0x632BE59BD9B4E019ULL))) {}
+  Rng(std::uint64_t seed, std::uint64_t stream) : state_(StreamKey(seed, stream)) {}
   std::uint64_t NextU64() {
-    state_ += 0x9E3779B97F4A7C15ULL;
-    std::uint64_t z = state_;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
+    state_ += kSplitMixGamma;
+    return MixBits(state_);
   }
   /// Uniform in [0, 1) with 53 random bits.
   double Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
