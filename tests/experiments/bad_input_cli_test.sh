@@ -78,6 +78,10 @@ bad "study settling -1" "tolstudy.yaml:1: settling.position = -1 violates settli
 bad "samples x steps" "violates samples x steps <= 1e+13" verify --samples 90000000 --set simulation.t_end=1000
 printf 'parameters:\n  rho11: {lower: 1, upper: 100}\nscenario_set:\n  plant: {count: 2000000, mass: 0.1}\n' > "$work/plants.yaml"
 bad "plant count" "violates instances <= 100000 (the limit on plants; set FTQ_MAX_PLANTS to raise it)" tune --tuning "$work/plants.yaml"
+# one bad tuning value, one message: after FILE:LINE: from the file, after the flag from --tuning-set
+printf 'parameters:\n  rho11: {lower: 1, upper: 100}\ncost:\n  divergence_penalty: -1\n' > "$work/penalty.yaml"
+bad "tuning value from the file" "penalty.yaml:4: cost.divergence_penalty = -1 violates divergence_penalty > 0 (finite)" tune --tuning "$work/penalty.yaml"
+bad "tuning value from --tuning-set" "ftquad tune: --tuning-set cost.divergence_penalty: cost.divergence_penalty = -1 violates divergence_penalty > 0 (finite)" tune --tuning "$tuning" --tuning-set cost.divergence_penalty=-1
 bad "statistics.epsilon 1e-300" "--option statistics.epsilon: statistics.epsilon = 1e-300 violates 1e-15 <= epsilon < 1" verify --option statistics.epsilon=1e-300
 long=(--set simulation.t_end=200000 --set simulation.record_interval=1)
 "$ftquad" bound "${long[@]}" > /dev/null 2> "$work/bound.err"

@@ -1,6 +1,9 @@
 // The tuning file: what it accepts, and the clear file:line messages for what it rejects.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "ftq/yaml_fields.h"
 #include "test_util.h"
 
@@ -101,83 +104,134 @@ TEST(TuningSpec, AlgorithmNamesAreNloptsWithOrWithoutPrefix) {
 }
 
 TEST(TuningSpec, RejectsUnknownParameter) {
-  EXPECT_REJECTED("parameters:\n  lambda99: {lower: 1, upper: 2}\n", "test.tuning.yaml:2",
-                  "unknown parameter 'lambda99'");
-  EXPECT_REJECTED("parameters:\n  rho11[3]: {lower: 1, upper: 2}\n", "test.tuning.yaml:2",
-                  "unknown parameter 'rho11[3]'");
-  EXPECT_REJECTED("parameters:\n  mu[0]: {lower: 1.01, upper: 1.2}\n", "test.tuning.yaml:2",
-                  "unknown parameter 'mu[0]'");
+  EXPECT_REJECTED("parameters:\n  lambda99: {lower: 1, upper: 2}\n", "test.tuning.yaml:2: ",
+                  "parameters = 'lambda99' violates a gain of the scenario's controller.type (ftbnn: "
+                  "rho11, rho12,");
+  EXPECT_REJECTED("parameters:\n  lambda99: {lower: 1, upper: 2}\n", "pid: kp_pos, kd_pos",
+                  "one axis of a per-axis gain: rho11[0], rho11[1], rho11[2])");
+  EXPECT_REJECTED("parameters:\n  rho11[3]: {lower: 1, upper: 2}\n", "test.tuning.yaml:2: ",
+                  "parameters = 'rho11[3]' violates");
+  EXPECT_REJECTED("parameters:\n  mu[0]: {lower: 1.01, upper: 1.2}\n", "test.tuning.yaml:2: ",
+                  "parameters = 'mu[0]' violates");
 }
 
 TEST(TuningSpec, RejectsLowerAboveUpper) {
-  EXPECT_REJECTED("parameters:\n  rho11:\n    lower: 50\n    upper: 10\n", "test.tuning.yaml:4",
-                  "lower = 50, upper = 10: need lower < upper");
+  EXPECT_EQ(ErrorOf("parameters:\n  rho11:\n    lower: 50\n    upper: 10\n"),
+            "test.tuning.yaml:4: parameters.rho11.upper = 10 violates upper > lower = 50");
+  // an absent bound: the line of the entry
+  EXPECT_EQ(ErrorOf("parameters:\n  rho11: {lower: 5}\n"),
+            "test.tuning.yaml:2: parameters.rho11.upper = (none) violates a number: lower and upper "
+            "are both required");
+}
+
+TEST(TuningSpec, RuleAboutABracketedParameterPointsAtItsLine) {
+  const std::string text = "parameters:\n  rho11: {lower: 1, upper: 5}\n  lambda12[2]:\n    lower: 1\n"
+                           "    upper: 5\n    initial: 9\n";
+  EXPECT_EQ(ErrorOf(text), "test.tuning.yaml:6: parameters.lambda12[2].initial = 9 violates "
+                           "lower <= initial <= upper, [1, 5]");
+  const TuningSpec s = Parse("parameters:\n  rho11: {lower: 1, upper: 5}\n  lambda12[2]: {lower: 1, upper: 5}\n");
+  EXPECT_EQ(s.parameters[1].where, "test.tuning.yaml:3");
 }
 
 TEST(TuningSpec, RejectsUnknownAlgorithm) {
   EXPECT_REJECTED(std::string(kMinimal) + "algorithm:\n  stages:\n    - {name: GN_ANNEALING}\n",
-                  "test.tuning.yaml:5", "'GN_ANNEALING': unknown NLopt algorithm");
+                  "test.tuning.yaml:5: ",
+                  "algorithm.stages[0].name = 'GN_ANNEALING' violates a known NLopt algorithm (for "
+                  "instance GN_DIRECT_L,");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "algorithm:\n  stages:\n    - {name: LN_SBPLX}\n    - "
+                                            "{max_evaluations: 5}\n"),
+            "test.tuning.yaml:6: algorithm.stages[1].name = '' violates a stage names its NLopt "
+            "algorithm (e.g. GN_DIRECT_L, LN_BOBYQA)");
 }
 
 TEST(TuningSpec, RejectsEmptyScenarioSet) {
-  EXPECT_REJECTED(std::string(kMinimal) + "scenario_set:\n  trajectories: []\n", "test.tuning.yaml:4",
-                  "empty scenario set (trajectories x initial.count x plant.count = 0 x 1 x 1 = 0)");
-  EXPECT_REJECTED(std::string(kMinimal) + "scenario_set:\n  seed: 2\n  plant:\n    count: 0\n",
-                  "test.tuning.yaml:6", "empty scenario set");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "scenario_set:\n  trajectories: []\n"),
+            "test.tuning.yaml:4: scenario_set.trajectories = [] violates a non-empty scenario set "
+            "(trajectories x initial.count x plant.count = 0 x 1 x 1 = 0)");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "scenario_set:\n  seed: 2\n  plant:\n    count: 0\n"),
+            "test.tuning.yaml:6: scenario_set.plant.count = 0 violates count >= 1, a non-empty scenario "
+            "set (trajectories x initial.count x plant.count = 1 x 1 x 0 = 0)");
 }
 
 TEST(TuningSpec, RejectsBoundsOutsideTheGainsDomain) {
-  EXPECT_REJECTED("parameters:\n  mu: {lower: 0.9, upper: 1.5, scale: linear}\n", "test.tuning.yaml:2",
-                  "mu > 1");
-  EXPECT_REJECTED("parameters:\n  nu: {lower: 0.6, upper: 1.2, scale: linear}\n", "test.tuning.yaml:2",
-                  "0 < nu < 1");
+  EXPECT_EQ(ErrorOf("parameters:\n  mu: {lower: 0.9, upper: 1.5, scale: linear}\n"),
+            "test.tuning.yaml:2: parameters.mu.lower = 0.9 violates a valid value of mu (gains.mu = 0.9 "
+            "violates mu > 1 (or mu = nu = 1, the linear ablation))");
+  EXPECT_REJECTED("parameters:\n  nu: {lower: 0.6, upper: 1.2, scale: linear}\n", "test.tuning.yaml:2: ",
+                  "parameters.nu.upper = 1.2 violates a valid value of nu (gains.nu = 1.2 violates 0 < nu < 1");
   // ν = 1/μ must stay above 1/2, so μ < 2.
   EXPECT_REJECTED("ties: {nu_is_inverse_mu: true}\nparameters:\n  mu: {lower: 1.01, upper: 2.5}\n",
-                  "test.tuning.yaml:3", "nu > 0.5");
-  EXPECT_REJECTED("parameters:\n  rho11: {lower: 0, upper: 5, scale: log}\n", "test.tuning.yaml:2",
-                  "lower > 0 (scale: log)");
-  EXPECT_REJECTED("parameters:\n  rho11: {lower: 1, upper: 5, initial: 7}\n", "test.tuning.yaml:2",
-                  "initial = 7 lies outside [1, 5]");
+                  "test.tuning.yaml:3: ",
+                  "parameters.mu.upper = 2.5 violates a valid value of mu with the ties applied (gains.nu = "
+                  "0.4 violates nu > 0.5");
+  EXPECT_EQ(ErrorOf("parameters:\n  rho11: {lower: 0, upper: 5, scale: log}\n"),
+            "test.tuning.yaml:2: parameters.rho11.lower = 0 violates lower > 0 (scale: log)");
+  EXPECT_EQ(ErrorOf("parameters:\n  rho11: {lower: 1, upper: 5, initial: 7}\n"),
+            "test.tuning.yaml:2: parameters.rho11.initial = 7 violates lower <= initial <= upper, [1, 5]");
 }
 
 TEST(TuningSpec, RejectsConflictingParametersAndTies) {
-  EXPECT_REJECTED("parameters:\n  rho11: {lower: 1, upper: 5}\n  rho11[1]: {lower: 1, upper: 5}\n",
-                  "test.tuning.yaml:3", "overlaps parameters.rho11");
-  EXPECT_REJECTED("ties: {attitude_equals_position: true}\nparameters:\n  lambda21: {lower: 1, upper: 5}\n",
-                  "test.tuning.yaml:3", "free rho21 instead");
+  EXPECT_EQ(ErrorOf("parameters:\n  rho11: {lower: 1, upper: 5}\n  rho11[1]: {lower: 1, upper: 5}\n"),
+            "test.tuning.yaml:3: parameters = 'rho11[1]' violates a gain free only once (it overlaps "
+            "'rho11')");
+  EXPECT_EQ(ErrorOf("ties: {attitude_equals_position: true}\nparameters:\n  lambda21: {lower: 1, upper: 5}\n"),
+            "test.tuning.yaml:3: parameters = 'lambda21' violates a gain the ties leave free "
+            "(ties.attitude_equals_position sets lambda21 from its attitude twin): free rho21 instead");
   EXPECT_REJECTED("ties: {nu_is_inverse_mu: true}\nparameters:\n  nu: {lower: 0.6, upper: 0.9}\n",
-                  "test.tuning.yaml:3", "free mu instead");
+                  "test.tuning.yaml:3: ", "parameters = 'nu' violates a gain the ties leave free");
 }
 
 TEST(TuningSpec, RejectsUnusableAlgorithms) {
-  EXPECT_REJECTED(std::string(kMinimal) + "algorithm:\n  stages:\n    - {name: LD_LBFGS}\n",
-                  "test.tuning.yaml:5", "needs gradients");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "algorithm:\n  stages:\n    - {name: LD_LBFGS}\n"),
+            "test.tuning.yaml:5: algorithm.stages[0].name = 'LD_LBFGS' violates a derivative-free "
+            "algorithm (GN_ or LN_): the tuner provides no gradients");
   EXPECT_REJECTED(std::string(kMinimal) + "algorithm:\n  stages:\n    - {name: G_MLSL_LDS}\n",
-                  "test.tuning.yaml:5", "needs local_algorithm");
+                  "test.tuning.yaml:5: algorithm.stages[0].name = 'G_MLSL_LDS' violates",
+                  "need local_algorithm (e.g. LN_BOBYQA)");
   EXPECT_REJECTED(std::string(kMinimal) + "algorithm:\n  stages:\n    - {name: LN_BOBYQA, local_algorithm: LN_SBPLX}\n",
-                  "test.tuning.yaml:5", "takes no sub-algorithm");
+                  "test.tuning.yaml:5: algorithm.stages[0].local_algorithm = 'LN_SBPLX' violates",
+                  "only MLSL and AUGLAG do; name = 'LN_BOBYQA'");
+  EXPECT_REJECTED(std::string(kMinimal) + "algorithm:\n  stages:\n    - {name: AUGLAG, local_algorithm: GN_ISRES}\n",
+                  "test.tuning.yaml:5: algorithm.stages[0].local_algorithm = 'GN_ISRES' violates",
+                  "a local LN_ algorithm");
   // DIRECT-L has no inequality constraints; COBYLA has.
   const std::string constrained = std::string(kMinimal) + "constraint: {t_max: 100, method: nlopt}\n";
-  EXPECT_REJECTED(constrained + "algorithm:\n  stages:\n    - {name: GN_DIRECT_L}\n", "test.tuning.yaml:6",
-                  "does not accept inequality constraints");
+  EXPECT_REJECTED(constrained + "algorithm:\n  stages:\n    - {name: GN_DIRECT_L}\n",
+                  "test.tuning.yaml:6: algorithm.stages[0].name = 'GN_DIRECT_L' violates",
+                  "an algorithm that accepts inequality constraints");
   EXPECT_EQ(ErrorOf(constrained + "algorithm:\n  stages:\n    - {name: LN_COBYLA}\n"), "");
+  // the default stages too (GN_DIRECT_L first): no line to point at, the file
+  EXPECT_REJECTED(constrained, "test.tuning.yaml: algorithm.stages[0].name = 'GN_DIRECT_L' violates",
+                  "inequality constraints");
 }
 
 TEST(TuningSpec, RejectsUnknownKeysMetricsAndValues) {
-  EXPECT_REJECTED(std::string(kMinimal) + "cost:\n  weights: {ise_pos: 1}\n", "test.tuning.yaml:4",
-                  "unknown metric 'ise_pos'");
-  EXPECT_REJECTED(std::string(kMinimal) + "cost:\n  weights: {ise_position: 0}\n", "test.tuning.yaml:4",
-                  "every weight is 0");
-  EXPECT_REJECTED(std::string(kMinimal) + "refine: {enable: true}\n", "test.tuning.yaml:3",
+  EXPECT_REJECTED(std::string(kMinimal) + "cost:\n  weights: {ise_pos: 1}\n", "test.tuning.yaml:4: ",
+                  "cost.weights = 'ise_pos' violates a metric name (known: rms_position_error,");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "cost:\n  weights: {ise_position: 0}\n"),
+            "test.tuning.yaml:4: cost.weights = all 0 violates at least one weight > 0 (the cost would be 0)");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "cost:\n  weights: {ise_position: -1}\n"),
+            "test.tuning.yaml:4: cost.weights.ise_position = -1 violates weight >= 0");
+  EXPECT_REJECTED(std::string(kMinimal) + "refine: {enable: true}\n", "test.tuning.yaml:3: ",
                   "unknown key 'refine.enable'");
-  EXPECT_REJECTED(std::string(kMinimal) + "constraint: {t_max: -5}\n", "test.tuning.yaml:3",
-                  "t_max > 0");
-  EXPECT_REJECTED(std::string(kMinimal) + "constraint: {t_max: 60, bound: loose}\n", "test.tuning.yaml:3",
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "constraint: {t_max: -5}\n"),
+            "test.tuning.yaml:3: constraint.t_max = -5 violates t_max > 0 [s] (or 'none')");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "constraint: {t_max: soon}\n"),
+            "test.tuning.yaml:3: constraint.t_max = 'soon' violates constraint.t_max is a number");
+  EXPECT_REJECTED(std::string(kMinimal) + "constraint: {t_max: 60, bound: loose}\n", "test.tuning.yaml:3: ",
                   "violates constraint.bound is one of printed, corrected, tight");
   EXPECT_REJECTED(std::string(kMinimal) + "scenario_set:\n  trajectories: [{type: spiral}]\n",
-                  "test.tuning.yaml:4", "is one of paper, setpoint, helix, figure_eight");
-  EXPECT_REJECTED("parameters: {}\n", "test.tuning.yaml:1", "non-empty mapping");
-  EXPECT_REJECTED("cost: {}\n", "test.tuning.yaml", "parameters: missing");
+                  "test.tuning.yaml:4: ", "is one of paper, setpoint, helix, figure_eight");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "scenario_set:\n  trajectories: [{type: setpoint}, {radius: -1}]\n"),
+            "test.tuning.yaml:4: scenario_set.trajectories[1].radius = -1 violates radius > 0");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "scenario_set:\n  plant: {mass: 1.5}\n"),
+            "test.tuning.yaml:4: scenario_set.plant.mass = 1.5 violates 0 <= relative half-width < 1");
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "refine: {step: 0.5}\n"),
+            "test.tuning.yaml:3: refine.step = 0.5 violates 0 < step <= 0.25 (unit coordinates)");
+  EXPECT_EQ(ErrorOf("parameters: {}\n"),
+            "test.tuning.yaml:1: parameters = (none) violates at least one free gain: a mapping of gain "
+            "name -> {lower, upper, scale}");
+  EXPECT_REJECTED("cost: {}\n", "test.tuning.yaml: parameters = (none) violates", "at least one free gain");
 }
 
 TEST(TuningSpec, OverridesApplyAndArePointedAt) {
@@ -186,6 +240,69 @@ TEST(TuningSpec, OverridesApplyAndArePointedAt) {
   EXPECT_FALSE(s.constraint.bound_s.has_value());
   const std::string msg = ErrorOf(kMinimal, {"algorithm.seed=-1"});
   EXPECT_NE(msg.find("--tuning-set algorithm.seed"), std::string::npos) << msg;
+}
+
+// One bad value, one message: "key = value violates rule", after "FILE:LINE: " when the file gives
+// it and after "--tuning-set key: " when the command line does (issue 9, item 4).
+TEST(TuningSpec, ABadValueReadsTheSameFromTheFileAndFromTuningSet) {
+  const std::string rule = "cost.divergence_penalty = -1 violates divergence_penalty > 0 (finite)";
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "cost:\n  divergence_penalty: -1\n"), "test.tuning.yaml:4: " + rule);
+  EXPECT_EQ(ErrorOf(kMinimal, {"cost.divergence_penalty=-1"}), "--tuning-set cost.divergence_penalty: " + rule);
+  // an override on top of a good file value wins, and is what the message names
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "cost:\n  divergence_penalty: 5\n", {"cost.divergence_penalty=-1"}),
+            "--tuning-set cost.divergence_penalty: " + rule);
+  // a rule inside a parameter, and a type error, the same way
+  const std::string bounds = "parameters.rho11.upper = 10 violates upper > lower = 50";
+  EXPECT_EQ(ErrorOf("parameters:\n  rho11: {lower: 50, upper: 10}\n"), "test.tuning.yaml:2: " + bounds);
+  EXPECT_EQ(ErrorOf("parameters:\n  rho11: {lower: 50, upper: 100}\n", {"parameters.rho11.upper=10"}),
+            "--tuning-set parameters.rho11.upper: " + bounds);
+  const std::string type = "scenario_set.initial.count = 'many' violates scenario_set.initial.count is a whole number";
+  EXPECT_EQ(ErrorOf(std::string(kMinimal) + "scenario_set: {initial: {count: many}}\n"), "test.tuning.yaml:3: " + type);
+  EXPECT_EQ(ErrorOf(kMinimal, {"scenario_set.initial.count=many"}), "--tuning-set scenario_set.initial.count: " + type);
+}
+
+/// Every key of the tuning field list as "section.key" ("parameters" for the free parameters).
+struct KeyCollector {
+  std::vector<std::string> keys;
+  std::string prefix;
+  template <class X> void Field(const char* k, X&) { keys.push_back(prefix + k); }
+  template <class E, size_t N> void Enum(const char* k, E&, const std::array<const char*, N>&) {
+    keys.push_back(prefix + k);
+  }
+  template <class F> void Section(const char* k, F&& f) {
+    KeyCollector c;
+    c.prefix = prefix + k + ".";
+    f(c);
+    keys.insert(keys.end(), c.keys.begin(), c.keys.end());
+  }
+  template <class T, class F> void List(const char* k, std::vector<T>&, F&& f) {
+    KeyCollector c;
+    c.prefix = prefix + k + "[].";
+    T item;
+    f(c, item);
+    keys.insert(keys.end(), c.keys.begin(), c.keys.end());
+  }
+};
+void ParametersField(KeyCollector& c, std::vector<ParameterSpec>&) { c.keys.push_back("parameters"); }
+void TrajectoriesField(KeyCollector& c, std::optional<std::vector<TrajectorySpec>>&) {
+  c.keys.push_back(c.prefix + "trajectories");
+}
+void TmaxField(KeyCollector& c, std::optional<double>&) { c.keys.push_back(c.prefix + "t_max"); }
+
+TEST(TuningReference, DocumentsEveryKeyOfTheFieldList) {
+  std::ifstream in(FTQ_DOCS_DIR "/tuning-reference.md");
+  ASSERT_TRUE(in) << "docs/tuning-reference.md";
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  TuningSpec spec;
+  KeyCollector collector;
+  VisitTuning(collector, spec);
+  ASSERT_GT(collector.keys.size(), 40u);
+  for (const std::string& full : collector.keys) {
+    // the key's last part in backticks, alone or after a dot: `seed`, `initial.count`, `.velocity`
+    const std::string leaf = full.substr(full.rfind('.') == std::string::npos ? 0 : full.rfind('.') + 1);
+    const bool alone = doc.find("`" + leaf + "`") != std::string::npos;
+    EXPECT_TRUE(alone || doc.find("." + leaf + "`") != std::string::npos) << "undocumented key " << full;
+  }
 }
 
 }  // namespace
