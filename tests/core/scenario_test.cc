@@ -6,6 +6,7 @@
 
 #include "ftq/scenario_io.h"
 #include "ftq/yaml_fields.h"
+#include "../key_collector.h"
 
 namespace ftq {
 namespace {
@@ -126,22 +127,7 @@ TEST(ScenarioFile, MissingFileIsAClearError) {
 namespace ftq {
 namespace {
 
-/// Collects every key of the scenario field list as "section.key".
-class KeyCollector {
- public:
-  std::vector<std::string> keys;
-  std::string prefix;
-  template <class X> void Field(const char* k, X&) { keys.push_back(prefix + k); }
-  template <class E, size_t N> void Enum(const char* k, E&, const std::array<const char*, N>&) {
-    keys.push_back(prefix + k);
-  }
-  template <class F> void Section(const char* k, F&& f) {
-    KeyCollector c;
-    c.prefix = std::string(k) + ".";
-    f(c);
-    keys.insert(keys.end(), c.keys.begin(), c.keys.end());
-  }
-};
+using ftq::testing::KeyCollector;
 
 TEST(ScenarioReference, DocumentsEveryKey) {
   std::ifstream in(FTQ_DOCS_DIR "/scenario-reference.md");

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "ftq/yaml_fields.h"
+#include "../key_collector.h"
 #include "test_util.h"
 
 namespace ftq::tuning {
@@ -261,33 +262,22 @@ TEST(TuningSpec, ABadValueReadsTheSameFromTheFileAndFromTuningSet) {
   EXPECT_EQ(ErrorOf(kMinimal, {"scenario_set.initial.count=many"}), "--tuning-set scenario_set.initial.count: " + type);
 }
 
-/// Every key of the tuning field list as "section.key" ("parameters" for the free parameters).
-struct KeyCollector {
-  std::vector<std::string> keys;
-  std::string prefix;
-  template <class X> void Field(const char* k, X&) { keys.push_back(prefix + k); }
-  template <class E, size_t N> void Enum(const char* k, E&, const std::array<const char*, N>&) {
-    keys.push_back(prefix + k);
-  }
-  template <class F> void Section(const char* k, F&& f) {
-    KeyCollector c;
-    c.prefix = prefix + k + ".";
-    f(c);
-    keys.insert(keys.end(), c.keys.begin(), c.keys.end());
-  }
-  template <class T, class F> void List(const char* k, std::vector<T>&, F&& f) {
-    KeyCollector c;
-    c.prefix = prefix + k + "[].";
-    T item;
-    f(c, item);
-    keys.insert(keys.end(), c.keys.begin(), c.keys.end());
-  }
-};
-void ParametersField(KeyCollector& c, std::vector<ParameterSpec>&) { c.keys.push_back("parameters"); }
+}  // namespace
+}  // namespace ftq::tuning
+
+namespace ftq::testing {  // beside KeyCollector, for argument-dependent lookup from VisitTuning
+// The three keys that the reader and the JSON writer visit with their own overloads.
+void ParametersField(KeyCollector& c, std::vector<tuning::ParameterSpec>&) { c.keys.push_back("parameters"); }
 void TrajectoriesField(KeyCollector& c, std::optional<std::vector<TrajectorySpec>>&) {
   c.keys.push_back(c.prefix + "trajectories");
 }
 void TmaxField(KeyCollector& c, std::optional<double>&) { c.keys.push_back(c.prefix + "t_max"); }
+}  // namespace ftq::testing
+
+namespace ftq::tuning {
+namespace {
+
+using ftq::testing::KeyCollector;
 
 TEST(TuningReference, DocumentsEveryKeyOfTheFieldList) {
   std::ifstream in(FTQ_DOCS_DIR "/tuning-reference.md");
