@@ -6,8 +6,8 @@ namespace ftq {
 
 nlohmann::json ReplayToJson(const ReplayRecord& r) {
   return {{"command", r.command},
-          {"seed", r.seed ? nlohmann::json(*r.seed) : nlohmann::json(nullptr)},
-          {"index", r.index ? nlohmann::json(*r.index) : nlohmann::json(nullptr)}};
+          {"seed", OrNull(r.seed)},
+          {"index", OrNull(r.index)}};
 }
 
 nlohmann::json ResultRecordJson(const InstanceResult& r, const SimOptions& sim, const ReplayRecord& replay) {

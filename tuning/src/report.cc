@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ftq/fixed_time_bound.h"
+#include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 #include "ftq/tuning/cost.h"
 
@@ -30,14 +31,9 @@ nlohmann::json BoundsJson(const Scenario& base, const Gains& g) {
 
 /// The mean metrics of a candidate; null where a mean has no value (SPEC §6: a settling time that
 /// some instance did not reach).
-nlohmann::json MetricOrNull(const CandidateResult& c, int k) {
-  const auto v = c.Mean(k);
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
 nlohmann::json MetricsJson(const CandidateResult& c) {
   nlohmann::json j = nlohmann::json::object();
-  for (int k = 0; k < kMetricCount; ++k) j[MetricTable()[k].name] = MetricOrNull(c, k);
+  for (int k = 0; k < kMetricCount; ++k) j[MetricTable()[k].name] = OrNull(c.Mean(k));
   return j;
 }
 
@@ -93,8 +89,8 @@ nlohmann::json CostMetricsJson(const TuningSpec& spec, const TuneResult& r) {
   for (const auto& [name, w] : spec.cost.weights) {
     const int k = MetricIndex(name);
     cost_metrics[name] = {{"weight", w},
-                          {"before", MetricOrNull(r.initial.result, k)},
-                          {"after", MetricOrNull(r.best.result, k)}};
+                          {"before", OrNull(r.initial.result.Mean(k))},
+                          {"after", OrNull(r.best.result.Mean(k))}};
   }
   return cost_metrics;
 }
@@ -147,7 +143,7 @@ nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, co
       {"initial_gains", GainBlockJson(base, r.initial_gains)},
       {"t_max",
        {{"initial", BoundsJson(base, r.initial_gains.gains)}, {"best", BoundsJson(base, r.best_gains.gains)}}},
-      {"t_max_bound_s", spec.constraint.bound_s ? json(*spec.constraint.bound_s) : json(nullptr)},
+      {"t_max_bound_s", OrNull(spec.constraint.bound_s)},
       {"cost_metrics", CostMetricsJson(spec, r)},
       {"metrics_before", MetricsJson(r.initial.result)},
       {"metrics_after", MetricsJson(r.best.result)},

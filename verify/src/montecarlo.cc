@@ -14,10 +14,6 @@
 namespace ftq::robustness {
 namespace {
 
-nlohmann::json OptionalJson(const std::optional<double>& x) {
-  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
-}
-
 /// A parameter struct as JSON through its core field list (VisitPlant, VisitDisturbances, ...).
 template <class T>
 nlohmann::json FieldsJson(const T& value, void (*visit)(JsonWriter&, const T&)) {
@@ -255,7 +251,7 @@ nlohmann::json SensitivityJson(const std::vector<ParameterColumn>& cols, const S
     const std::string name = m < kMetricCount ? MetricTable()[m].name : "failure";
     sens["metrics"].push_back(name);
     nlohmann::json row = nlohmann::json::object();
-    for (size_t c = 0; c < cols.size(); ++c) row[cols[c].name] = OptionalJson(s.sensitivity[m][c]);
+    for (size_t c = 0; c < cols.size(); ++c) row[cols[c].name] = OrNull(s.sensitivity[m][c]);
     matrix[name] = row;
     top[name] = TopOfRow(s.sensitivity[m], cols, 3);
   }

@@ -36,7 +36,7 @@ nlohmann::json BoundSummaryToJson(const BoundSummary& b, const OutcomeStore& out
           {"violation_upper_bound", b.violation_upper_bound},
           {"violation_upper_bound_conservative", b.violation_upper_bound_conservative},
           {"violation_lower_bound", b.violation_lower_bound},
-          {"first_violation_initial_error", opt(any, b.first_violation_initial_error.value_or(0.0))},
+          {"first_violation_initial_error", OrNull(b.first_violation_initial_error)},
           {"first_violation_sample", opt(any, any ? outcomes.At(b.first_violation).index : 0)},
           {"first_violation_shell", opt(b.first_violation_shell >= 0, b.first_violation_shell)},
           {"samples_from_first_violation", opt(any, b.samples_from_first_violation)}};

@@ -30,6 +30,12 @@ struct ReplayRecord {
 };
 nlohmann::json ReplayToJson(const ReplayRecord& replay);
 
+/// The value, or null where there is none: how every report prints a missing number.
+template <class T>
+nlohmann::json OrNull(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
 /// The record of one run (the fields above).
 nlohmann::json ResultRecordJson(const InstanceResult& r, const SimOptions& sim, const ReplayRecord& replay);
 
