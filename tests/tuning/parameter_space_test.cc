@@ -71,8 +71,11 @@ TEST(ParameterSpace, ParametersMustBelongToTheScenariosControllerType) {
     ParameterSpace ftbnn(spec, CandidateGains{}, ControllerType::kFtbnn);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("controller.type pid, but the scenario flies ftbnn"),
+    EXPECT_NE(std::string(e.what()).find("test.tuning.yaml:2: parameters = 'kp_pos' violates a gain of the "
+                                         "scenario's controller.type = ftbnn (its gains: rho11,"),
               std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("); kp_pos is a gain of controller.type = pid"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -116,13 +119,20 @@ TEST(ParameterSpace, RejectsAStartOutsideTheBoundsOrUnequalAxes) {
     ParameterSpace space(spec, Gains{});
     FAIL() << "start 21 outside [30, 100] accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("test.tuning.yaml:2"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("start value 21"), std::string::npos) << e.what();
+    EXPECT_STREQ(e.what(), "test.tuning.yaml:2: parameters.rho11.initial = 21 (the scenario's) violates "
+                           "lower <= initial <= upper, [30, 100]: widen the bounds or give initial");
   }
   Gains uneven;
   uneven.rho11 = {20, 21, 22};
   const TuningSpec all_axes = Parse("parameters:\n  rho11: {lower: 1, upper: 100}\n");
-  EXPECT_THROW(ParameterSpace(all_axes, uneven), ConfigError);
+  try {
+    ParameterSpace space(all_axes, uneven);
+    FAIL() << "unequal axes accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "test.tuning.yaml:2: parameters.rho11.initial = (none; the scenario's three axes: "
+                           "20, 21, 22) violates one start value for the three axes: give initial, or free "
+                           "the axes one by one (rho11[0], ...)");
+  }
 }
 
 TEST(ParameterSpace, TiesAttitudeToPositionAndNuToMu) {

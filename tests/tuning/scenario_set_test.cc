@@ -87,7 +87,15 @@ TEST(ScenarioSet, EverySampleReplaysFromSeedAndIndexAlone) {
 TEST(ScenarioSet, RejectsASampleThatIsNotAValidScenario) {
   TuningSpec spec = Parse(kSet);
   spec.scenario_set.initial.attitude = {3.0, 3.0, 0.0};  // roll and pitch beyond the limit
-  EXPECT_THROW(BuildScenarioSet(testing::ShortScenario(), spec.scenario_set), ConfigError);
+  try {
+    BuildScenarioSet(testing::ShortScenario(), spec.scenario_set);
+    FAIL() << "a roll beyond the divergence angle accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("scenario_set: scenario_set.initial.attitude = sample (trajectory 0, "
+                                          "initial 1, plant 0) with roll = ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find(" violates |roll|, |pitch| < simulation.divergence_angle_deg = 89 deg"),
+              std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -130,15 +130,18 @@ ParameterSpace::ParameterSpace(const TuningSpec& spec, const CandidateGains& bas
   ApplyTies(ties_, base_);
   for (const ParameterSpec& p : params_) {
     const std::optional<GainRef> ref = GainRef::Parse(p.name);
-    if (!ref) throw ConfigError(p.where, "parameters." + p.name, "unknown parameter '" + p.name + "'");
+    const std::string path = "parameters." + p.name;
+    const std::string name = "'" + p.name + "'";
+    if (!ref) throw ConfigError(p.where, path, Violation("parameters", name, "a known gain"));
     if (ref->type != type) {
       std::string names;
       for (const auto& n : GainNames(type)) names += (names.empty() ? "" : ", ") + n;
-      throw ConfigError(p.where, "parameters." + p.name,
-                        "parameters." + p.name + " is a gain of controller.type " +
-                            kControllerTypeNames[static_cast<int>(ref->type)] +
-                            ", but the scenario flies " + kControllerTypeNames[static_cast<int>(type)] +
-                            " (its gains: " + names + ")");
+      throw ConfigError(p.where, path,
+                        Violation("parameters", name,
+                                  std::string("a gain of the scenario's controller.type = ") +
+                                      kControllerTypeNames[static_cast<int>(type)] + " (its gains: " + names +
+                                      "); " + p.name + " is a gain of controller.type = " +
+                                      kControllerTypeNames[static_cast<int>(ref->type)]));
     }
     refs_.push_back(*ref);
     names_.push_back(p.name);
@@ -155,17 +158,21 @@ ParameterSpace::ParameterSpace(const TuningSpec& spec, const CandidateGains& bas
           v[i] = axis_ref.Get(base_);
         }
         if (v[0] != v[1] || v[1] != v[2]) {
-          throw ConfigError(p.where, "parameters." + p.name,
-                            "parameters." + p.name + ": the scenario's three axes differ (" +
-                                FormatNumber(v[0]) + ", " + FormatNumber(v[1]) + ", " + FormatNumber(v[2]) +
-                                "); give 'initial' or free the axes one by one (" + p.name + "[0], ...)");
+          throw ConfigError(p.where, path + ".initial",
+                            Violation(path + ".initial",
+                                      "(none; the scenario's three axes: " + FormatNumber(v[0]) + ", " +
+                                          FormatNumber(v[1]) + ", " + FormatNumber(v[2]) + ")",
+                                      "one start value for the three axes: give initial, or free the axes "
+                                      "one by one (" + p.name + "[0], ...)"));
         }
       }
     }
     if (!(start >= p.lower && start <= p.upper)) {
-      throw ConfigError(p.where, "parameters." + p.name,
-                        "parameters." + p.name + ": start value " + FormatNumber(start) + " lies outside [" +
-                            FormatNumber(p.lower) + ", " + FormatNumber(p.upper) + "]; widen the bounds or set 'initial'");
+      // an explicit initial is checked with the file (ParameterSpec::Validate): this is the scenario's
+      throw ConfigError(p.where, path + ".initial",
+                        Violation(path + ".initial", FormatNumber(start) + " (the scenario's)",
+                                  "lower <= initial <= upper, [" + FormatNumber(p.lower) + ", " +
+                                      FormatNumber(p.upper) + "]: widen the bounds or give initial"));
     }
     initial_values_.push_back(start);
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ftq/format.h"
 #include "ftq/monte_carlo.h"
 #include "ftq/random.h"
 #include "ftq/yaml_fields.h"
@@ -84,17 +85,19 @@ ScenarioSet BuildScenarioSet(const Scenario& base, const ScenarioSetSpec& spec) 
           in.plant.Validate("plant");
           in.initial.Validate("initial");
         } catch (const FieldError& e) {
-          throw ConfigError("scenario_set", "scenario_set",
-                            "scenario_set: sample (" + label + ") is not a valid scenario: " + e.what());
+          const std::string key = "scenario_set." + e.path().substr(0, e.path().find('.'));
+          throw ConfigError("scenario_set", key,
+                            Violation(key, "sample (" + label + ")", std::string("a valid scenario (") + e.what() + ")"));
         }
         // A start beyond the divergence angle would "diverge" at t_0 and teach the tuner nothing.
         const double limit = base.simulation.divergence_angle_deg * M_PI / 180.0;
         if (std::fabs(initial.attitude[0]) >= limit || std::fabs(initial.attitude[1]) >= limit) {
           throw ConfigError("scenario_set", "scenario_set.initial.attitude",
-                            "scenario_set.initial.attitude: sample (" + label +
-                                ") starts with |roll| or |pitch| at or beyond simulation."
-                                "divergence_angle_deg = " +
-                                std::to_string(base.simulation.divergence_angle_deg) + " deg");
+                            Violation("scenario_set.initial.attitude",
+                                      "sample (" + label + ") with roll = " + FormatNumber(initial.attitude[0]) +
+                                          ", pitch = " + FormatNumber(initial.attitude[1]),
+                                      "|roll|, |pitch| < simulation.divergence_angle_deg = " +
+                                          FormatNumber(base.simulation.divergence_angle_deg) + " deg"));
         }
         set.instances.push_back(in);
         set.labels.push_back(label);

@@ -85,8 +85,10 @@ using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, void (*)(n
 CandidateGains BaseGains(const Scenario& base, const TuningSpec& spec) {
   const std::string no_bound = NoBoundReason(base.controller.type, base.gains);
   if (spec.constraint.bound_s && !no_bound.empty()) {
-    throw ConfigError("tuning", "constraint.t_max",
-                      "constraint.t_max is set, but " + no_bound + "; remove the constraint");
+    const std::string key = "constraint.t_max";
+    throw ConfigError(spec.file.empty() ? key : WhereInFile(spec.file, key), key,
+                      Violation(key, RoundTrip(*spec.constraint.bound_s),
+                                "no constraint (t_max: none) when the controller has no bound: " + no_bound));
   }
   CandidateGains g;
   g.gains = base.gains;
