@@ -39,10 +39,4 @@ int MetricIndex(const std::string& name) {
   return -1;
 }
 
-std::string MetricNames() {
-  std::string s;
-  for (const MetricDef& m : MetricTable()) s += (s.empty() ? "" : ", ") + std::string(m.name);
-  return s;
-}
-
 }  // namespace ftq

@@ -120,16 +120,16 @@ FalsificationResult FalsifySettling(const VerifyProblem& p, const OutcomeStore& 
     for (size_t k = 0; k < result.dims.size(); ++k) d[result.dims[k]] = u[k] * h[result.dims[k]];
     return d;
   };
+  // Each search keeps the disturbance stream of the sample it starts from: it varies the initial
+  // condition, not the noise realisation.
   std::vector<std::vector<double>> starts;
+  std::vector<std::uint64_t> streams;
   for (const SampleOutcome& o : worst) {
     std::vector<double> u;
     for (int dim : result.dims) u.push_back(o.offsets[dim] / h[dim]);
     starts.push_back(std::move(u));
+    streams.push_back(o.stream);
   }
-  // Each search keeps the disturbance stream of the sample it starts from: it varies the initial
-  // condition, not the noise realisation.
-  std::vector<std::uint64_t> streams;
-  for (const SampleOutcome& o : worst) streams.push_back(o.stream);
   std::vector<BoxObjective> objectives;
   for (std::uint64_t stream : streams) {
     objectives.push_back([&, stream](const std::vector<double>& u) {

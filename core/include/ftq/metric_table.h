@@ -30,7 +30,4 @@ std::optional<double> MetricValue(const Metrics& m, int k);
 /// Index into MetricTable(), or −1 for an unknown name.
 int MetricIndex(const std::string& name);
 
-/// Comma-separated metric names, for error messages.
-std::string MetricNames();
-
 }  // namespace ftq
