@@ -10,8 +10,6 @@ using SamplingOptions = ftq::InitialStateSampling;
 using ftq::ApplyOffsets;
 using ftq::kOffsetDims;
 using ftq::kOffsetNames;
-using ftq::kSampleModeNames;
-using ftq::kSobolShiftStream;
 using ftq::OffsetsBetween;
 using ftq::OffsetVector;
 using ftq::SampleMode;
