@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "ftq/format.h"
 #include "ftq/yaml_fields.h"
@@ -18,24 +19,19 @@ struct FieldFinder {
   Vec3* vec = nullptr;
   double* scalar = nullptr;
   ControllerType type = ControllerType::kFtbnn;  ///< owner of the field found
-  void Field(const char* key, Vec3& v) {
-    if (std::strcmp(key, want) == 0) {
-      vec = &v;
-      type = visiting;
-    }
-  }
-  void Field(const char* key, double& v) {
-    if (std::strcmp(key, want) == 0) {
-      scalar = &v;
-      type = visiting;
-    }
+  template <class V>  // Vec3 or double: the two field types of the gain blocks
+  void Field(const char* key, V& v) {
+    if (std::strcmp(key, want) != 0) return;
+    if constexpr (std::is_same_v<V, Vec3>) vec = &v;
+    else scalar = &v;
+    type = visiting;
   }
 };
 
 struct NameCollector {
   std::vector<std::string> names;
-  void Field(const char* key, Vec3&) { names.push_back(key); }
-  void Field(const char* key, double&) { names.push_back(key); }
+  template <class V>
+  void Field(const char* key, V&) { names.push_back(key); }
 };
 
 FieldFinder Find(CandidateGains& g, const std::string& field) {
