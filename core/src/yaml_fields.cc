@@ -309,7 +309,20 @@ std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
   return n;
 }
 
-YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) {
+namespace {
+
+/// The key node of `key` in a mapping (its line is the key's even when the value is a block that
+/// starts on the next line), or an undefined node.
+YAML::Node KeyOf(const YAML::Node& map, const std::string& key) {
+  for (const auto& kv : map) {
+    if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first;
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+/// The walk of NodeAt; `line_node` receives the node that gives the line of the path's last step:
+/// a mapping member's key, or a list item.
+YAML::Node Walk(const YAML::Node& root, const std::string& dotted, YAML::Node* line_node) {
   YAML::Node node;
   node.reset(root);
   std::stringstream parts(dotted);
@@ -321,20 +334,34 @@ YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) {
     const size_t bracket = literal ? std::string::npos : part.find('[');
     const YAML::Node child = static_cast<const YAML::Node&>(node)[part.substr(0, bracket)];
     if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    if (line_node) line_node->reset(KeyOf(node, part.substr(0, bracket)));
     node.reset(child);
     for (size_t at = bracket; at != std::string::npos; at = part.find('[', at + 1)) {
       const size_t i = std::strtoull(part.c_str() + at + 1, nullptr, 10);
       if (!node.IsSequence() || i >= node.size()) return node;  // the list itself
       const YAML::Node item = static_cast<const YAML::Node&>(node)[i];
       node.reset(item);
+      if (line_node) line_node->reset(item);
     }
   }
   return node;
 }
 
+/// The node whose line a message about `dotted` names (KeyOf for a mapping member).
+YAML::Node LineNodeAt(const YAML::Node& root, const std::string& dotted) {
+  YAML::Node line;
+  const YAML::Node value = Walk(root, dotted, &line);
+  if (!value.IsDefined()) return value;
+  return line.IsDefined() && line.Mark().line >= 0 ? line : value;
+}
+
+}  // namespace
+
+YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) { return Walk(root, dotted, nullptr); }
+
 std::string WhereInFile(const std::string& file, const std::string& dotted) {
   try {
-    const YAML::Node node = NodeAt(LoadYamlFile(file), dotted);
+    const YAML::Node node = LineNodeAt(LoadYamlFile(file), dotted);
     if (node.IsDefined() && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
   } catch (const std::exception&) {  // the file was read once already; anything now is no line
   }
@@ -437,11 +464,11 @@ ConfigDocument::ConfigDocument(const std::string& text, const std::string& file,
 }
 
 std::string ConfigDocument::Where(const std::string& dotted) const {
-  return src_.Where(NodeAt(root_, dotted), dotted);
+  return src_.Where(LineNodeAt(root_, dotted), dotted);
 }
 
 void ConfigDocument::Fail(const std::string& dotted, const std::string& message) const {
-  src_.Fail(NodeAt(root_, dotted), dotted, message);
+  src_.Fail(LineNodeAt(root_, dotted), dotted, message);
 }
 
 void YamlWriter::Field(const char* key, double v) {

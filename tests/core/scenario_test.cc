@@ -112,6 +112,18 @@ TEST(ScenarioFile, NodeAtFollowsIndicesAndBracketedKeys) {
   EXPECT_FALSE(NodeAt(root, "p.a[2]").IsDefined());
 }
 
+TEST(ScenarioFile, AMessageNamesTheLineOfTheKeyEvenForABlockValue) {
+  // the block of rho11 starts on line 3, its key is on line 2: a rule about the entry names line 2
+  const ConfigDocument doc("parameters:\n  rho11:\n    lower: 1\n    upper: 2\nl:\n  - {x: 1}\n  - {x: 2}\n",
+                           "f.yaml");
+  EXPECT_EQ(doc.Where("parameters.rho11"), "f.yaml:2");
+  EXPECT_EQ(doc.Where("parameters.rho11.upper"), "f.yaml:4");
+  EXPECT_EQ(doc.Where("l[1]"), "f.yaml:7");
+  EXPECT_EQ(doc.Where("l[1].x"), "f.yaml:7");
+  EXPECT_EQ(doc.Where("absent.key"), "f.yaml");
+  EXPECT_EQ(WhereInFile("/nonexistent.yaml", "a"), "/nonexistent.yaml");
+}
+
 TEST(ScenarioFile, MissingFileIsAClearError) {
   try {
     LoadScenario("/nonexistent/scenario.yaml");
