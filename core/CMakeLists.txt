@@ -11,6 +11,7 @@ add_library(ftq_core
   src/metric_table.cc
   src/format.cc
   src/output_files.cc
+  src/record_store.cc
   src/statistics.cc
   src/monte_carlo.cc
   src/result_record.cc

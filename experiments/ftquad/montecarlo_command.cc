@@ -217,7 +217,7 @@ int RunMontecarlo(const MontecarloArgs& a) {
 
   try {
     checkpoint->Close();
-    const CheckpointRecords<InstanceResult> store(*checkpoint);
+    const RecordFile<InstanceResult>& store = checkpoint->records();
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
       WriteSamplesCsv(*out, *sampler, store);
       std::cerr << "ftquad montecarlo: interrupted after " << done << " of " << n << " samples; "

@@ -4,7 +4,8 @@
 //
 // DIR/samples.ckpt: one header line naming everything that determines the samples (the command's
 // inputs by content, seed, sample count, record size), then the raw bytes of each per-sample
-// record (trivially copyable) in index order. RunRounds flies the study in rounds of one chunk
+// record (trivially copyable) in index order: a RecordFile of the library (ftq/record_store.h),
+// the store the Python module streams into as well. RunRounds flies the study in rounds of one chunk
 // per rank; rank 0 gathers a round and appends it (flushed), so it holds one round, never the
 // study. --resume checks the header, cuts a torn last record off (a kill -9 mid-write) and
 // continues from the next sample. Header-only, like mpi_shard.h.
@@ -34,112 +35,57 @@ inline std::atomic<bool>& StudyInterrupted() {
 }
 inline void OnStudyInterrupt(int) { StudyInterrupted().store(true); }
 
+/// The checks of --resume on DIR/samples.ckpt before it is continued: it exists and belongs to this
+/// study (its first line is `header`); ConfigError otherwise. Returns `path`.
+inline std::filesystem::path ResumableCheckpoint(const std::filesystem::path& path, const std::string& header) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw ConfigError(path.string(), "--resume",
+                      "--resume: nothing to continue in " + path.parent_path().string() + " (no " +
+                          path.filename().string() + ": the run finished or never started)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::getline(in, line);
+  if (line != header) {
+    throw ConfigError(path.string(), "--resume",
+                      path.string() + " belongs to another study (its inputs, seed or --samples "
+                                      "differ); use --force to start over");
+  }
+  return path;
+}
+
+/// DIR/samples.ckpt: the study's records in a RecordFile (ftq/record_store.h) after the header line.
 template <class Record>
 class Checkpoint {
-  static_assert(std::is_trivially_copyable_v<Record>, "checkpoint records are stored as bytes");
-
  public:
   static constexpr const char* kName = "samples.ckpt";
-  static constexpr size_t kBytes = sizeof(Record);
 
   /// Opens DIR/samples.ckpt: a new one (the header written), or with `resume` the one there,
   /// which must have this header (ConfigError otherwise, and when there is none).
-  Checkpoint(const OutputDir& dir, std::string header, bool resume)
-      : path_(dir / kName), header_(std::move(header)) {
-    if (resume) done_ = ResumePoint();
-    file_ = std::make_unique<AppendFile>(path_, /*truncate=*/!resume);
-    if (!resume) file_->Line(header_);
-    file_->Flush();
-  }
+  Checkpoint(const OutputDir& dir, const std::string& header, bool resume)
+      : records_(resume ? ResumableCheckpoint(dir / kName, header) : dir / kName, header,
+                 resume ? RecordBytesFile::Open::kContinue : RecordBytesFile::Open::kCreate),
+        resumed_(resume) {}
 
-  long long done() const { return done_; }
+  long long done() const { return records_.size(); }
   bool resumed() const { return resumed_; }
 
-  /// Appends records (the next samples in index order) and hands them to the kernel.
+  /// Appends records (the next samples in index order), flushed to the kernel.
   void Append(const std::vector<Record>& records) {
-    for (const Record& r : records) file_->Write({reinterpret_cast<const char*>(&r), kBytes});
-    file_->Flush();
-    done_ += static_cast<long long>(records.size());
+    records_.Append(records);
+    records_.Flush();
   }
   /// Syncs and closes the stream; the records stay readable.
-  void Close() {
-    if (file_) file_->Close();
-    file_.reset();
-  }
-  /// Records [first, first + count) read back.
-  void Read(long long first, long long count, Record* out) const {
-    std::ifstream in(path_, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(Offset() + static_cast<std::uint64_t>(first) * kBytes));
-    in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(count * kBytes));
-    if (!in) {
-      throw OutputError(path_, "cannot read records " + std::to_string(first) + ".." +
-                                   std::to_string(first + count) + " back");
-    }
-  }
-  /// f(index, record) for every record, read in blocks.
-  void ForEach(const std::function<void(long long, const Record&)>& f) const {
-    constexpr long long kBlock = 4096;
-    std::vector<Record> block;
-    for (long long first = 0; first < done_; first += kBlock) {
-      block.resize(static_cast<size_t>(std::min(kBlock, done_ - first)));
-      Read(first, static_cast<long long>(block.size()), block.data());
-      for (size_t k = 0; k < block.size(); ++k) f(first + static_cast<long long>(k), block[k]);
-    }
-  }
+  void Close() { records_.Close(); }
+  /// The streamed records as a reduction's RecordStore: read back in blocks, never all held.
+  const RecordFile<Record>& records() const { return records_; }
   /// The finished study has its outputs: the checkpoint goes.
-  void Remove() {
-    Close();
-    std::filesystem::remove(path_);
-  }
+  void Remove() { records_.Remove(); }
 
  private:
-  std::uint64_t Offset() const { return header_.size() + 1; }
-
-  long long ResumePoint() {
-    std::error_code ec;
-    if (!std::filesystem::exists(path_, ec)) {
-      throw ConfigError(path_.string(), "--resume",
-                        "--resume: nothing to continue in " + path_.parent_path().string() +
-                            " (no " + kName + ": the run finished or never started)");
-    }
-    std::ifstream in(path_, std::ios::binary);
-    std::string line;
-    std::getline(in, line);
-    if (line != header_) {
-      throw ConfigError(path_.string(), "--resume",
-                        path_.string() + " belongs to another study (its inputs, seed or --samples "
-                                         "differ); use --force to start over");
-    }
-    in.close();
-    const std::uint64_t size = std::filesystem::file_size(path_);
-    const long long done = size > Offset() ? static_cast<long long>((size - Offset()) / kBytes) : 0;
-    std::filesystem::resize_file(path_, Offset() + static_cast<std::uint64_t>(done) * kBytes);
-    resumed_ = true;
-    return done;
-  }
-
-  std::filesystem::path path_;
-  std::string header_;
-  std::unique_ptr<AppendFile> file_;
-  long long done_ = 0;
+  RecordFile<Record> records_;
   bool resumed_ = false;
-};
-
-/// The streamed records as a reduction's RecordStore: read back in blocks, never all held.
-template <class Record>
-class CheckpointRecords : public RecordStore<Record> {
- public:
-  explicit CheckpointRecords(const Checkpoint<Record>& c) : c_(c) {}
-  long long size() const override { return c_.done(); }
-  Record At(long long i) const override {
-    Record r;
-    c_.Read(i, 1, &r);
-    return r;
-  }
-  void ForEach(const std::function<void(long long, const Record&)>& f) const override { c_.ForEach(f); }
-
- private:
-  const Checkpoint<Record>& c_;
 };
 
 /// Flies samples [done, n) in rounds of `chunk` samples per rank: `work(begin, end)` returns the

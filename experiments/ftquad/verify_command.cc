@@ -45,33 +45,9 @@ struct VerifyArgs {
   bool resume = false;
 };
 
-std::string Cell(double x) { return FormatDouble(x); }
-
 void WriteSamplesCsv(OutputDir& out, const verify::OutcomeStore& outs) {
-  std::string header = "index,shell";
-  for (const char* n : verify::kOffsetNames) header += std::string(",") + n;
-  header +=
-      ",initial_position_error,status,position_settled,position_settling_time,attitude_settled,"
-      "attitude_settling_time,verdict,score,diverged_at,cause";
-  for (BoundKind b : kBoundKinds) header += std::string(",verdict_") + BoundKindName(b);
-  CsvWriter csv(out, "samples.csv", header);
-  outs.ForEach([&](long long, const SampleOutcome& o) {
-    std::vector<std::string> c{std::to_string(o.index), o.shell >= 0 ? std::to_string(o.shell) : ""};
-    for (double d : o.offsets) c.push_back(Cell(d));
-    c.push_back(Cell(o.initial_position_error));
-    c.push_back(verify::StatusName(o.status));
-    c.push_back(o.position.settled ? "1" : "0");
-    c.push_back(o.position.settled ? Cell(o.position.settling_time) : "");
-    c.push_back(o.attitude.settled ? "1" : "0");
-    c.push_back(o.attitude.settled ? Cell(o.attitude.settling_time) : "");
-    c.push_back(verify::VerdictName(o.verdict));
-    c.push_back(Cell(o.score));
-    const bool div = o.status == verify::SampleStatus::kDiverged;
-    c.push_back(div ? Cell(o.diverged_at) : "");
-    c.push_back(div ? CauseName(o.cause) : "");
-    for (verify::Verdict v : o.verdicts) c.push_back(verify::VerdictName(v));
-    csv.Row(c);
-  });
+  CsvWriter csv(out, "samples.csv", verify::SamplesCsvHeader());
+  outs.ForEach([&](long long, const SampleOutcome& o) { csv.Row(verify::SamplesCsvCells(o)); });
   csv.Commit();
 }
 
@@ -278,8 +254,9 @@ int RunVerify(const VerifyArgs& a) {
     if (!root) return done < n ? kExitFailure : kExitOk;
     checkpoint->Close();
     // The reduction, the falsifier's starts and the Lyapunov check's runs stream the outcomes
-    // from the checkpoint (a few doubles per sample held, never every outcome), as montecarlo's.
-    const CheckpointRecords<SampleOutcome> outcomes(*checkpoint);
+    // from the checkpoint (a few doubles per sample held, never every outcome), as montecarlo's
+    // and the Python module's.
+    const RecordFile<SampleOutcome>& outcomes = checkpoint->records();
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
       WriteSamplesCsv(*out, outcomes);
       std::cerr << "ftquad verify: interrupted after " << done << " of " << n << " samples; "
@@ -287,37 +264,17 @@ int RunVerify(const VerifyArgs& a) {
       return kExitFailure;
     }
     timing.monte_carlo_s = Seconds(t0);
-    const verify::VerifySummary summary = verify::Summarize(p, outcomes);
-
-    t0 = std::chrono::steady_clock::now();
-    if (p.options.falsification.starts > 0) {
-      std::cerr << "verify: falsification, " << p.options.falsification.starts << " searches of up to "
-                << p.options.falsification.evaluations << " simulations\n";
-    }
-    const verify::FalsificationResult fals = verify::FalsifySettling(p, outcomes);
-    timing.falsification_s = Seconds(t0);
-
-    t0 = std::chrono::steady_clock::now();
-    if (p.options.lyapunov.runs > 0) {
-      std::cerr << "verify: Lyapunov check on " << p.options.lyapunov.runs << " runs\n";
-    }
-    const verify::LyapunovReport lyap = verify::RunLyapunovCheck(p, outcomes);
-    timing.lyapunov_s = Seconds(t0);
-
-    nlohmann::json report = verify::ReportToJson(p, outcomes, summary, &fals, &lyap);
-    out->WriteJson("report.json", report);
+    const verify::Verification v =
+        verify::CompleteVerification(p, outcomes, [](const std::string& line) { std::cerr << line << '\n'; });
+    timing.falsification_s = v.falsification_s;
+    timing.lyapunov_s = v.lyapunov_s;
+    out->WriteJson("report.json", v.report);
     out->WriteJson("run.json", verify::TimingToJson(timing));
     WriteSamplesCsv(*out, outcomes);
-    const SampleOutcome worst = summary.worst >= 0 ? outcomes.At(summary.worst) : SampleOutcome{};
     checkpoint->Remove();
     // The worst case found (falsification if it beat the Monte Carlo) as a plain scenario.
-    const bool fals_wins = fals.best_run >= 0 && summary.worst >= 0 &&
-                           fals.runs[fals.best_run].best.score > worst.score;
-    if (summary.worst >= 0) {
-      const verify::OffsetVector& offsets = fals_wins ? fals.runs[fals.best_run].best.offsets : worst.offsets;
-      out->Write("worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, offsets)));
-    }
-    PrintSummary(p, summary, worst.score, fals, timing);
+    if (v.worst) out->Write("worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, *v.worst)));
+    PrintSummary(p, v.summary, v.monte_carlo_worst_score, v.falsification, timing);
     if (!a.no_plots) {
       RunPlotScript(*out, "verify_settling.py", {"{in}", "{out}"}, {"settling_vs_initial_error.png"});
       RunPlotScript(*out, "verify_hist.py", {"{in}", "{out}"}, {"settling_hist.png"});

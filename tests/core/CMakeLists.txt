@@ -14,6 +14,7 @@ add_executable(core_tests
   output_files_test.cc
   statistics_test.cc
   monte_carlo_test.cc
+  record_store_test.cc
 )
 target_link_libraries(core_tests PRIVATE ftq::core GTest::gtest_main)
 target_compile_definitions(core_tests PRIVATE FTQ_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/experiments/scenarios"

@@ -192,6 +192,12 @@ std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long 
                                               const ProgressFn& progress) {
   std::vector<SampleOutcome> out;
   out.reserve(static_cast<size_t>(std::max(0LL, end - begin)));
+  StreamMonteCarlo(p, begin, end, [&](const SampleOutcome& o) { out.push_back(o); }, progress);
+  return out;
+}
+
+void StreamMonteCarlo(const VerifyProblem& p, long long begin, long long end,
+                      const std::function<void(const SampleOutcome&)>& sink, const ProgressFn& progress) {
   EngineOptions engine;
   engine.threads = p.options.threads;
   if (progress) {
@@ -199,9 +205,8 @@ std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long 
     engine.progress = [&](long long done) { progress(done, end - begin); };
   }
   RunMonteCarlo(p.model, begin, end, engine, [&](const SampleDraw& d, const InstanceResult& r) {
-    out.push_back(Classify(p, r, d.offsets, static_cast<long long>(d.index), d.index));
+    sink(Classify(p, r, d.offsets, static_cast<long long>(d.index), d.index));
   });
-  return out;
 }
 
 VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes) {

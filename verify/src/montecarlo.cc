@@ -55,15 +55,21 @@ nlohmann::json TopOfRow(const std::vector<std::optional<double>>& row,
 
 }  // namespace
 
+void StreamSamples(const Sampler& sampler, long long begin, long long end, const RunOptions& options,
+                   const ResultSink& sink) {
+  EngineOptions engine;
+  engine.threads = options.threads;
+  engine.progress = options.progress;
+  RunMonteCarlo(sampler.model(), begin, end, engine, [&](const SampleDraw& d, const InstanceResult& r) {
+    sink(static_cast<long long>(d.index), r);
+  });
+}
+
 std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, long long end,
                                        const RunOptions& options) {
   std::vector<InstanceResult> out;
   out.reserve(static_cast<size_t>(std::max(0LL, end - begin)));
-  EngineOptions engine;
-  engine.threads = options.threads;
-  engine.progress = options.progress;
-  RunMonteCarlo(sampler.model(), begin, end, engine,
-                [&](const SampleDraw&, const InstanceResult& r) { out.push_back(r); });
+  StreamSamples(sampler, begin, end, options, [&](long long, const InstanceResult& r) { out.push_back(r); });
   return out;
 }
 
@@ -322,14 +328,17 @@ std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, lon
   return v;
 }
 
+std::vector<CsvCell> SamplesCsvRow(const Sampler& sampler, long long index, const InstanceResult& r) {
+  std::vector<CsvCell> cells{CsvCell::Whole(index), CsvCell::Text(r.diverged() ? "diverged" : "ok"),
+                             CsvCell::Whole(Succeeded(r, sampler.study().success) ? 1 : 0),
+                             CsvCell::Text(CauseName(r.cause))};
+  for (const auto& x : SamplesCsvNumbers(sampler, index, r)) cells.push_back(CsvCell::Maybe(x));
+  return cells;
+}
+
 std::vector<std::string> SamplesCsvCells(const Sampler& sampler, long long index,
                                          const InstanceResult& r) {
-  std::vector<std::string> cells{std::to_string(index), r.diverged() ? "diverged" : "ok",
-                                 Succeeded(r, sampler.study().success) ? "1" : "0", CauseName(r.cause)};
-  for (const auto& x : SamplesCsvNumbers(sampler, index, r)) {
-    cells.push_back(x ? FormatRoundTrip(*x) : std::string());
-  }
-  return cells;
+  return CellTexts(SamplesCsvRow(sampler, index, r));
 }
 
 std::string ReplayPrefix(const std::string& scenario_file, const std::string& study_file,

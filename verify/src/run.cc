@@ -69,10 +69,9 @@ void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const
   }
 }
 
-Verification CompleteVerification(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
+Verification CompleteVerification(const VerifyProblem& p, const OutcomeStore& store,
                                   const std::function<void(const std::string&)>& note) {
   Verification v;
-  const VectorRecords<SampleOutcome> store(outcomes);
   v.summary = Summarize(p, store);
 
   auto t0 = std::chrono::steady_clock::now();
@@ -93,9 +92,10 @@ Verification CompleteVerification(const VerifyProblem& p, const std::vector<Samp
   v.report = ReportToJson(p, store, v.summary, &v.falsification, &v.lyapunov);
   const FalsificationResult& f = v.falsification;
   if (v.summary.worst >= 0) {
-    const bool falsifier_wins =
-        f.best_run >= 0 && f.runs[f.best_run].best.score > outcomes[v.summary.worst].score;
-    v.worst = falsifier_wins ? f.runs[f.best_run].best.offsets : outcomes[v.summary.worst].offsets;
+    const SampleOutcome worst = store.At(v.summary.worst);
+    v.monte_carlo_worst_score = worst.score;
+    const bool falsifier_wins = f.best_run >= 0 && f.runs[f.best_run].best.score > worst.score;
+    v.worst = falsifier_wins ? f.runs[f.best_run].best.offsets : worst.offsets;
   }
   return v;
 }
@@ -112,23 +112,24 @@ std::string SamplesCsvHeader() {
          }();
 }
 
-std::vector<std::string> SamplesCsvCells(const SampleOutcome& o) {
-  auto cell = [](double x) { return FormatRoundTrip(x); };
-  std::vector<std::string> c{std::to_string(o.index), o.shell >= 0 ? std::to_string(o.shell) : ""};
-  for (double d : o.offsets) c.push_back(cell(d));
-  c.push_back(cell(o.initial_position_error));
-  c.push_back(StatusName(o.status));
-  c.push_back(o.position.settled ? "1" : "0");
-  c.push_back(o.position.settled ? cell(o.position.settling_time) : "");
-  c.push_back(o.attitude.settled ? "1" : "0");
-  c.push_back(o.attitude.settled ? cell(o.attitude.settling_time) : "");
-  c.push_back(VerdictName(o.verdict));
-  c.push_back(cell(o.score));
+std::vector<CsvCell> SamplesCsvRow(const SampleOutcome& o) {
+  std::vector<CsvCell> c{CsvCell::Whole(o.index), o.shell >= 0 ? CsvCell::Whole(o.shell) : CsvCell{}};
+  for (double d : o.offsets) c.push_back(CsvCell::Number(d));
+  c.push_back(CsvCell::Number(o.initial_position_error));
+  c.push_back(CsvCell::Text(StatusName(o.status)));
+  c.push_back(CsvCell::Whole(o.position.settled ? 1 : 0));
+  c.push_back(o.position.settled ? CsvCell::Number(o.position.settling_time) : CsvCell{});
+  c.push_back(CsvCell::Whole(o.attitude.settled ? 1 : 0));
+  c.push_back(o.attitude.settled ? CsvCell::Number(o.attitude.settling_time) : CsvCell{});
+  c.push_back(CsvCell::Text(VerdictName(o.verdict)));
+  c.push_back(CsvCell::Number(o.score));
   const bool div = o.status == SampleStatus::kDiverged;
-  c.push_back(div ? cell(o.diverged_at) : "");
-  c.push_back(div ? CauseName(o.cause) : "");
-  for (Verdict v : o.verdicts) c.push_back(VerdictName(v));
+  c.push_back(div ? CsvCell::Number(o.diverged_at) : CsvCell{});
+  c.push_back(div ? CsvCell::Text(CauseName(o.cause)) : CsvCell{});
+  for (Verdict v : o.verdicts) c.push_back(CsvCell::Text(VerdictName(v)));
   return c;
 }
+
+std::vector<std::string> SamplesCsvCells(const SampleOutcome& o) { return CellTexts(SamplesCsvRow(o)); }
 
 }  // namespace ftq::verify

@@ -125,6 +125,10 @@ std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressF
 /// not depend on how instances are grouped. `progress` gets counts within the range.
 std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long begin, long long end,
                                               const ProgressFn& progress = {});
+/// Samples [begin, end) handed to `sink` in index order as each chunk completes: nothing is held
+/// but the engine's chunk (what RunMonteCarloRange collects).
+void StreamMonteCarlo(const VerifyProblem& p, long long begin, long long end,
+                      const std::function<void(const SampleOutcome&)>& sink, const ProgressFn& progress = {});
 static_assert(std::is_trivially_copyable_v<SampleOutcome>, "outcomes are gathered across ranks as bytes");
 /// The outcomes of a run, in memory or streamed from the checkpoint (ftq/record_store.h): the
 /// reductions below read them in index order and keep a few doubles per sample, never every outcome.

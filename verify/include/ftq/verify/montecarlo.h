@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ftq/format.h"
 #include "ftq/metric_table.h"
 #include "ftq/record_store.h"
 #include "ftq/verify/sampler.h"
@@ -30,6 +31,11 @@ struct RunOptions {
   std::function<void(long long done)> progress;
 };
 
+/// Receives sample `index`'s result, in index order, as its chunk completes.
+using ResultSink = std::function<void(long long index, const InstanceResult& r)>;
+/// Samples [begin, end) handed to `sink` as they complete: nothing is held but the engine's chunk.
+void StreamSamples(const Sampler& sampler, long long begin, long long end, const RunOptions& options,
+                   const ResultSink& sink);
 /// Results of samples [begin, end), in index order (result k is sample begin + k).
 std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, long long end,
                                        const RunOptions& options = {});
@@ -92,8 +98,10 @@ nlohmann::json SampleJson(const Sampler& sampler, long long index, const Instanc
 std::vector<std::string> SamplesCsvHeader(const Sampler& sampler);
 std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, long long index,
                                       const InstanceResult& r);
-/// Every cell of one samples.csv row: the four text columns, then SamplesCsvNumbers in their
-/// shortest round-trip form (empty where absent).
+/// Every cell of one samples.csv row: index, status, success (0/1), cause, then SamplesCsvNumbers
+/// (empty where absent).
+std::vector<CsvCell> SamplesCsvRow(const Sampler& sampler, long long index, const InstanceResult& r);
+/// The row as written: CellTexts(SamplesCsvRow(...)), numbers in their shortest round-trip form.
 std::vector<std::string> SamplesCsvCells(const Sampler& sampler, long long index,
                                          const InstanceResult& r);
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "ftq/format.h"
 #include "ftq/params.h"
 #include "ftq/yaml_fields.h"
 #include "ftq/verify/falsify.h"
@@ -51,16 +52,20 @@ struct Verification {
   /// Offsets of the worst case found: the falsifier's when it beat the Monte Carlo's worst
   /// sample; absent when there were no samples. ReplayScenario(p, *worst) is worst_scenario.yaml.
   std::optional<OffsetVector> worst;
+  double monte_carlo_worst_score = 0;  ///< score of the Monte Carlo's worst sample (0 without samples)
   double falsification_s = 0, lyapunov_s = 0;  ///< wall times [s]
 };
 
-/// Statistics, falsification and Lyapunov check of the Monte-Carlo outcomes (in sample order) and
-/// the report. `note` receives one line before each long phase ("verify: falsification, ...").
-Verification CompleteVerification(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
+/// Statistics, falsification and Lyapunov check of the Monte-Carlo outcomes (in sample order; the
+/// command's checkpoint or the Python module's temporary RecordFile, read in blocks) and the
+/// report. `note` receives one line before each long phase ("verify: falsification, ...").
+Verification CompleteVerification(const VerifyProblem& p, const OutcomeStore& outcomes,
                                   const std::function<void(const std::string&)>& note = {});
 
-/// samples.csv: its header and one row's cells (round-trip numbers, empty where not applicable).
+/// samples.csv: its header, one row's cells (empty where not applicable) and the row as written
+/// (CellTexts: round-trip numbers).
 std::string SamplesCsvHeader();
+std::vector<CsvCell> SamplesCsvRow(const SampleOutcome& o);
 std::vector<std::string> SamplesCsvCells(const SampleOutcome& o);
 
 }  // namespace ftq::verify
