@@ -6,6 +6,7 @@
 #include "ftq/limits.h"
 #include "ftq/scenario_io.h"
 #include "ftq/output_files.h"
+#include "ftq/record_store.h"
 #include "ftq/tuning/instances.h"
 #include "ftq/tuning/report.h"
 #include "ftq/tuning/tuner.h"
@@ -37,7 +38,8 @@ py::object Verify(const py::object& scenario, const py::object& config, const py
                   const py::object& set, const py::object& samples, const py::object& seed,
                   const py::object& shells, const py::object& mode, const py::object& position_tol,
                   const py::object& attitude_tol, const py::object& confidence, const py::object& falsify,
-                  const py::object& lyapunov_runs, const py::object& threads, const py::object& bound) {
+                  const py::object& lyapunov_runs, const py::object& threads, const py::object& bound,
+                  bool per_sample) {
   verify::VerifyFlags flags;
   flags.samples = Opt<long long>(samples);
   flags.seed = Opt<long long>(seed);
@@ -61,27 +63,33 @@ py::object Verify(const py::object& scenario, const py::object& config, const py
   for (const FlagValue& f : flag_values) assignments.push_back(f.assignment);
   verify::SetReplayPrefixes(p, ReplayScenarioFile(scenario), ScenarioPath(config), Assignments(set), assignments);
 
+  // The outcomes stream into an anonymous temporary file, as the command's into its checkpoint:
+  // the reductions read them back in blocks, so memory does not grow with the samples.
+  RecordFile<verify::SampleOutcome> outcomes;
   Cancellation cancel;
   struct Out {
-    std::vector<verify::SampleOutcome> outcomes;
     verify::Verification v;
     double monte_carlo_s = 0;
   };
   Out out = RunReleased(cancel, [&] {
     Out r;
     const auto t0 = std::chrono::steady_clock::now();
-    r.outcomes = verify::RunMonteCarlo(p, [&](long long, long long) {
-      if (cancel.flag.load()) throw Cancelled{};
-    });
+    verify::StreamMonteCarlo(
+        p, 0, p.options.samples, [&](const verify::SampleOutcome& o) { outcomes.Append(o); },
+        [&](long long, long long) {
+          if (cancel.flag.load()) throw Cancelled{};
+        });
+    outcomes.Close();
     r.monte_carlo_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.v = verify::CompleteVerification(p, r.outcomes);
+    r.v = verify::CompleteVerification(p, outcomes);
     return r;
   });
   Record rec = MakeRecord(out.v.report);
-  std::vector<std::vector<std::string>> rows;
-  rows.reserve(out.outcomes.size());
-  for (const auto& oc : out.outcomes) rows.push_back(verify::SamplesCsvCells(oc));
-  rec.extras["per_sample"] = CellsToColumns(SplitHeader(verify::SamplesCsvHeader()), rows);
+  if (per_sample) {
+    rec.extras["per_sample"] = TableColumns(SplitHeader(verify::SamplesCsvHeader()), [&](const auto& row) {
+      outcomes.ForEach([&](long long, const verify::SampleOutcome& o) { row(verify::SamplesCsvRow(o)); });
+    });
+  }
   rec.extras["worst_scenario"] =
       out.v.worst ? py::cast(verify::ReplayScenario(p, *out.v.worst)) : py::object(py::none());
   verify::Timing timing;
@@ -94,7 +102,7 @@ py::object Verify(const py::object& scenario, const py::object& config, const py
 }
 
 py::object Montecarlo(const py::object& scenario, const py::object& study_path, const py::object& set,
-                      const py::object& samples, const py::object& seed, int threads) {
+                      const py::object& samples, const py::object& seed, int threads, bool per_sample) {
   const std::vector<std::string> overrides = Assignments(set);
   Scenario s = ResolveScenario(scenario, overrides, LoadScenario);
   const std::string study_file = ScenarioPath(study_path);
@@ -103,25 +111,29 @@ py::object Montecarlo(const py::object& scenario, const py::object& study_path, 
   RequireStudySize(static_cast<double>(study.samples), static_cast<double>(s.simulation.steps()));
   const std::string scenario_file = ReplayScenarioFile(scenario);
   const robustness::Sampler sampler(std::move(s), std::move(study));
+  // The results stream into an anonymous temporary file, as the command's into its checkpoint:
+  // the reductions read them back in blocks, so memory does not grow with the samples.
+  RecordFile<InstanceResult> results;
   Cancellation cancel;
-  const auto results = RunReleased(cancel, [&] {
+  const nlohmann::json report = RunReleased(cancel, [&] {
     robustness::RunOptions opts;
     opts.threads = threads;
     opts.progress = [&](long long) {
       if (cancel.flag.load()) throw Cancelled{};
     };
-    return robustness::RunSamples(sampler, 0, sampler.study().samples, opts);
+    robustness::StreamSamples(sampler, 0, sampler.study().samples, opts,
+                              [&](long long, const InstanceResult& r) { results.Append(r); });
+    results.Close();
+    const robustness::Summary summary = robustness::Summarize(sampler, results);
+    return robustness::ReportJson(sampler, results, summary,
+                                  robustness::ReplayPrefix(scenario_file, study_file, sampler.study().seed, overrides));
   });
-  const robustness::Summary summary = robustness::Summarize(sampler, results);
-  Record rec = MakeRecord(robustness::ReportJson(
-      sampler, results, summary,
-      robustness::ReplayPrefix(scenario_file, study_file, sampler.study().seed, overrides)));
-  std::vector<std::vector<std::string>> rows;
-  rows.reserve(results.size());
-  for (long long i = 0; i < static_cast<long long>(results.size()); ++i) {
-    rows.push_back(robustness::SamplesCsvCells(sampler, i, results[i]));
+  Record rec = MakeRecord(report);
+  if (per_sample) {
+    rec.extras["per_sample"] = TableColumns(robustness::SamplesCsvHeader(sampler), [&](const auto& row) {
+      results.ForEach([&](long long i, const InstanceResult& r) { row(robustness::SamplesCsvRow(sampler, i, r)); });
+    });
   }
-  rec.extras["per_sample"] = CellsToColumns(robustness::SamplesCsvHeader(sampler), rows);
   return py::cast(std::move(rec));
 }
 
@@ -185,7 +197,7 @@ ConfigError/ValueError with the command's message.
         py::arg("position_tol") = py::none(), py::arg("attitude_tol") = py::none(),
         py::arg("confidence") = py::none(), py::arg("falsify") = py::none(),
         py::arg("lyapunov_runs") = py::none(), py::arg("threads") = py::none(), py::arg("bound") = py::none(),
-        R"doc(
+        py::arg("per_sample") = true, R"doc(
 Monte-Carlo verification of the fixed-time claim, as ``ftquad verify`` (docs/verify-reference.md).
 
 ``scenario``: a Scenario, a path, or None (regulation to the origin for 20 s); ``config``: the
@@ -193,17 +205,23 @@ verify options file; ``options``: ``--option`` overrides; ``set``: ``--set`` ove
 keywords are the command's flags (``position_tol`` is ``--position-tol``, ...).
 
 Returns a Record with the fields of report.json, plus ``per_sample`` (the columns of samples.csv as
-numpy arrays: int64 for whole numbers, float64 with NaN for empty cells, str otherwise),
-``worst_scenario`` (the Scenario of worst_scenario.yaml, or None) and ``timing`` (run.json).
+numpy arrays: int64 for whole numbers, float64 with NaN for empty cells, str otherwise; absent with
+``per_sample=False``), ``worst_scenario`` (the Scenario of worst_scenario.yaml, or None) and
+``timing`` (run.json). The outcomes stream through an anonymous temporary file (TMPDIR), as the
+command's through its checkpoint: memory does not grow with ``samples`` beyond a few numbers per
+sample (and the columns, with ``per_sample=True``).
 Releases the GIL; Ctrl-C stops it between chunks of samples.
 )doc");
 
   m.def("montecarlo", &Montecarlo, py::arg("scenario") = py::none(), py::kw_only(), py::arg("study"),
         py::arg("set") = py::none(), py::arg("samples") = py::none(), py::arg("seed") = py::none(),
-        py::arg("threads") = 0, R"doc(
+        py::arg("threads") = 0, py::arg("per_sample") = true, R"doc(
 A robustness study, as ``ftquad montecarlo`` (docs/montecarlo-reference.md): ``study`` is the
 study file, ``samples``/``seed`` override its values. Returns a Record with the fields of
-report.json plus ``per_sample`` (the columns of samples.csv as numpy arrays). The replay lines of the
+report.json plus ``per_sample`` (the columns of samples.csv as numpy arrays, as for verify; absent
+with ``per_sample=False``). The results stream through an anonymous temporary file (TMPDIR), as the
+command's through its checkpoint, so memory does not grow with the samples beyond a few numbers
+per sample (and the columns, with ``per_sample=True``). The replay lines of the
 report name the scenario file; for a Scenario object they name NAME.yaml (write it with
 ``s.to_yaml()``), as those of simulate and verify do. Releases the GIL; Ctrl-C stops it between chunks.
 )doc");

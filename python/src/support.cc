@@ -1,6 +1,10 @@
 #include "support.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "ftq/scenario_io.h"
@@ -107,55 +111,119 @@ std::vector<std::string> SplitHeader(const std::string& header) {
 
 namespace {
 
-bool ParseDouble(const std::string& s, double& x) {
-  if (s.empty()) return false;
+bool ParseDouble(const char* s, double& x) {
+  if (*s == '\0') return false;
   char* end = nullptr;
-  x = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size();
+  x = std::strtod(s, &end);
+  return *end == '\0';
 }
 
-bool ParseWhole(const std::string& s, long long& x) {
-  if (s.empty()) return false;
+bool ParseWhole(const char* s, long long& x) {
+  if (*s == '\0') return false;
   char* end = nullptr;
-  x = std::strtoll(s.c_str(), &end, 10);
-  return end == s.c_str() + s.size();
+  x = std::strtoll(s, &end, 10);
+  return *end == '\0';
 }
+
+/// Is the cell, as CellText writes it, a whole number (and which)? Only integral numbers are
+/// printed to find out (to_chars may choose "1e+05").
+bool WholeCell(const CsvCell& c, long long& v) {
+  switch (c.kind) {
+    case CsvCell::Kind::kEmpty: return false;
+    case CsvCell::Kind::kWhole: v = c.whole; return true;
+    case CsvCell::Kind::kText: return ParseWhole(c.text, v);
+    case CsvCell::Kind::kNumber: {
+      if (!(c.number == std::trunc(c.number))) return false;  // a fraction, or NaN
+      return ParseWhole(FormatRoundTrip(c.number).c_str(), v);  // rare: flags are whole cells
+    }
+  }
+  return false;
+}
+
+/// The cell as a float64 column holds it: NaN when empty; the number CellText's text reads back to
+/// (FormatRoundTrip round-trips, except that it writes ±0 as "0").
+double NumberCell(const CsvCell& c) {
+  switch (c.kind) {
+    case CsvCell::Kind::kEmpty: return std::numeric_limits<double>::quiet_NaN();
+    case CsvCell::Kind::kWhole: return static_cast<double>(c.whole);
+    case CsvCell::Kind::kNumber: return c.number == 0.0 ? 0.0 : c.number;
+    case CsvCell::Kind::kText: {
+      double x = std::numeric_limits<double>::quiet_NaN();
+      ParseDouble(c.text, x);
+      return x;
+    }
+  }
+  return 0.0;
+}
+
+/// What the first pass learns of one column.
+struct ColumnKind {
+  bool whole = true;     ///< every cell a whole number
+  bool numeric = true;   ///< every cell empty or a number
+  bool texts = false, numbers = false;
+  size_t width = 0;      ///< longest text
+};
 
 }  // namespace
 
-py::dict CellsToColumns(const std::vector<std::string>& header,
-                        const std::vector<std::vector<std::string>>& rows) {
-  py::dict out;
-  const auto n = static_cast<py::ssize_t>(rows.size());
-  for (size_t c = 0; c < header.size(); ++c) {
-    bool whole = true, numeric = true;
-    for (const auto& row : rows) {
-      const std::string& cell = row[c];
-      long long i;
-      double d;
-      if (!ParseWhole(cell, i)) whole = false;
-      if (!cell.empty() && !ParseDouble(cell, d)) numeric = false;
-    }
-    if (whole && n > 0) {
-      py::array_t<long long> a(n);
-      auto v = a.mutable_unchecked<1>();
-      for (py::ssize_t r = 0; r < n; ++r) ParseWhole(rows[r][c], v(r));
-      out[py::str(header[c])] = a;
-    } else if (numeric) {
-      py::array_t<double> a(n);
-      auto v = a.mutable_unchecked<1>();
-      for (py::ssize_t r = 0; r < n; ++r) {
-        double d = std::numeric_limits<double>::quiet_NaN();
-        ParseDouble(rows[r][c], d);
-        v(r) = d;
+py::dict TableColumns(const std::vector<std::string>& header, const RowSource& rows) {
+  const size_t cols = header.size();
+  std::vector<ColumnKind> kind(cols);
+  py::ssize_t n = 0;
+  rows([&](const std::vector<CsvCell>& row) {
+    for (size_t c = 0; c < cols; ++c) {
+      const CsvCell& cell = row[c];
+      ColumnKind& k = kind[c];
+      long long whole;
+      double x;
+      if (k.whole && !WholeCell(cell, whole)) k.whole = false;
+      if (cell.kind == CsvCell::Kind::kText) {
+        k.width = std::max(k.width, std::strlen(cell.text));
+        k.texts = k.texts || *cell.text != '\0';
+        if (k.numeric && *cell.text != '\0' && !ParseDouble(cell.text, x)) k.numeric = false;
+      } else if (cell.kind != CsvCell::Kind::kEmpty) {
+        k.numbers = true;
       }
-      out[py::str(header[c])] = a;
-    } else {
-      py::list l;
-      for (const auto& row : rows) l.append(py::str(row[c]));
-      out[py::str(header[c])] = py::module_::import("numpy").attr("array")(l);
+    }
+    ++n;
+  });
+  for (size_t c = 0; c < cols; ++c) {
+    if (kind[c].texts && kind[c].numbers) throw std::logic_error("column " + header[c] + " mixes texts and numbers");
+    if (n == 0) kind[c].whole = false;  // no rows: float64, as a reader of the CSV makes it
+  }
+
+  std::vector<py::array> arrays;
+  for (size_t c = 0; c < cols; ++c) {
+    const ColumnKind& k = kind[c];
+    if (k.whole) {
+      arrays.push_back(py::array_t<long long>(n));
+    } else if (k.numeric) {
+      arrays.push_back(py::array_t<double>(n));
+    } else {  // fixed-width unicode, as numpy.array(list of str) makes it
+      py::array a(py::dtype::from_args(py::str("<U" + std::to_string(k.width))), std::vector<py::ssize_t>{n});
+      std::memset(a.mutable_data(), 0, static_cast<size_t>(a.nbytes()));
+      arrays.push_back(std::move(a));
     }
   }
+  py::ssize_t r = 0;
+  rows([&](const std::vector<CsvCell>& row) {
+    for (size_t c = 0; c < cols; ++c) {
+      const ColumnKind& k = kind[c];
+      if (k.whole) {
+        long long v = 0;
+        WholeCell(row[c], v);
+        static_cast<long long*>(arrays[c].mutable_data())[r] = v;
+      } else if (k.numeric) {
+        static_cast<double*>(arrays[c].mutable_data())[r] = NumberCell(row[c]);
+      } else {
+        auto* out = static_cast<char32_t*>(arrays[c].mutable_data()) + static_cast<size_t>(r) * k.width;
+        for (const char* t = row[c].text; *t != '\0'; ++t) *out++ = static_cast<unsigned char>(*t);
+      }
+    }
+    ++r;
+  });
+  py::dict out;
+  for (size_t c = 0; c < cols; ++c) out[py::str(header[c])] = arrays[c];
   return out;
 }
 

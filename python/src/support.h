@@ -20,6 +20,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "ftq/format.h"
 #include "ftq/params.h"
 #include "ftq/scenario_io.h"
 #include "ftq/simulate.h"
@@ -41,11 +42,15 @@ struct Record {
 void RegisterRecord(py::module_& m);
 Record MakeRecord(const nlohmann::json& fields);
 
-/// Columns of a table of text cells (a samples.csv) as numpy arrays, by header name: whole
-/// numbers without gaps → int64, numbers with empty cells → float64 with NaN for the empty ones,
-/// anything else → str.
-py::dict CellsToColumns(const std::vector<std::string>& header,
-                        const std::vector<std::vector<std::string>>& rows);
+/// Hands every row of a table to `row`, in order (e.g. by reading a RecordFile in blocks).
+using RowSource = std::function<void(const std::function<void(const std::vector<CsvCell>&)>& row)>;
+/// Columns of a table (a samples.csv) as numpy arrays by header name, filled from the cells directly:
+/// int64 when every cell is written as a whole number, float64 with NaN for the empty cells when
+/// every other cell is a number, str otherwise — the types and values the CSV text gives a reader
+/// (test_studies.py holds them to samples.csv). `rows` runs twice: to choose each column's type,
+/// then to fill it, so nothing per row is held but the arrays. A column holds numbers or texts,
+/// never both (std::logic_error).
+py::dict TableColumns(const std::vector<std::string>& header, const RowSource& rows);
 std::vector<std::string> SplitHeader(const std::string& header);
 
 /// A recording as a numpy structured array with the columns of trajectory.csv (t, x, ..., U4).

@@ -89,6 +89,44 @@ def test_montecarlo_samples_and_seed_override(run_cmd, tmp_path):
     assert len(r.per_sample["index"]) == 5
 
 
+def test_per_sample_false_is_the_same_report_without_columns(tmp_path, monkeypatch):
+    """per_sample=False leaves the columns out and nothing else; the records stream through an
+    anonymous temporary file in TMPDIR that takes no name there."""
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    kw = dict(study=STUDY, set=["simulation.t_end=1"], threads=2)
+    full, lean = ftquad.montecarlo(**kw), ftquad.montecarlo(per_sample=False, **kw)
+    assert "per_sample" in full and "per_sample" not in lean and "per_sample" not in lean.keys()
+    with pytest.raises(AttributeError):
+        lean.per_sample
+    assert lean.to_dict() == full.to_dict()
+    assert len(full.per_sample["index"]) == full.counts.samples == 23
+
+    full = ftquad.verify(set=VERIFY_SET, options=VERIFY_OPTIONS, **VERIFY_FLAGS)
+    lean = ftquad.verify(set=VERIFY_SET, options=VERIFY_OPTIONS, per_sample=False, **VERIFY_FLAGS)
+    assert "per_sample" not in lean and lean.to_dict() == full.to_dict()
+    assert lean.worst_scenario.to_yaml() == full.worst_scenario.to_yaml()
+    assert set(lean.timing.to_dict()) == set(full.timing.to_dict())
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_per_sample_columns_have_the_csv_types():
+    r = ftquad.verify(samples=12, shells=3, set="simulation.t_end=2", falsify=0, lyapunov_runs=0)
+    c = r.per_sample
+    assert c["index"].dtype == np.int64 and c["index"].tolist() == list(range(12))
+    assert c["shell"].dtype == np.int64 and c["shell"].tolist() == [i % 3 for i in range(12)]
+    assert c["dx"].dtype == np.float64 and c["status"].dtype.kind == "U"
+    assert c["position_settled"].dtype == np.int64
+    box = ftquad.verify(samples=4, set="simulation.t_end=1", falsify=0, lyapunov_runs=0).per_sample
+    assert box["shell"].dtype == np.float64 and np.isnan(box["shell"]).all()  # empty cells
+
+
+def test_a_missing_temp_directory_is_an_error_naming_it(tmp_path, monkeypatch):
+    missing = tmp_path / "missing"
+    monkeypatch.setenv("TMPDIR", str(missing))
+    with pytest.raises(RuntimeError, match=str(missing)):
+        ftquad.montecarlo(study=STUDY, samples=2, set="simulation.t_end=1")
+
+
 def test_tune_equals_command(run_cmd, tmp_path):
     run_cmd("tune", "--tuning", TUNING, "--out", tmp_path / "cmd", "--set", "simulation.t_end=2")
     seen = []
