@@ -35,6 +35,8 @@ void YamlSource::Fail(const YAML::Node& node, const std::string& path,
 
 namespace {
 
+std::string JoinKey(const std::string& prefix, const std::string& key);
+
 /// 1-based line of byte `offset` in text.
 long long LineOf(const std::string& text, size_t offset) {
   return 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
@@ -115,7 +117,6 @@ void CheckUniqueKeys(const YAML::Node& node, const std::string& path, const std:
   }
 }
 
-}  // namespace
 
 void RequireUtf8(const std::string& text, const std::string& where, const std::string& key) {
   const size_t bad = InvalidUtf8(text);
@@ -124,6 +125,8 @@ void RequireUtf8(const std::string& text, const std::string& where, const std::s
   std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
   throw ConfigError(where, key, "byte " + std::string(hex) + " is not UTF-8; text must be valid UTF-8");
 }
+
+}  // namespace
 
 YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
   const size_t bad = InvalidUtf8(text);
@@ -167,8 +170,14 @@ YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
   return root;
 }
 
+namespace {
+
 YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlText(ReadTextFile(path), path); }
 
+/// Applies "a.b.c=value" to the tree (value parsed as YAML, so lists work: "gains.rho11=[1,2,3]").
+/// Records the path in source.overridden; messages about it name `flag` when given (a dedicated
+/// flag such as "--samples" that the command turned into this assignment), else
+/// "override_flag a.b.c".
 void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source,
                    const std::string& flag) {
   const auto eq = assignment.find('=');
@@ -215,6 +224,8 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& 
   source.overridden[path] = where;
 }
 
+}  // namespace
+
 std::string Describe(const YAML::Node& n) {
   if (!n) return "(nothing)";
   if (n.IsScalar()) return "'" + n.Scalar() + "'";
@@ -224,7 +235,8 @@ std::string Describe(const YAML::Node& n) {
 }
 
 namespace {
-/// A scalar converted by yaml-cpp, or the error `path = value: expected <what>`.
+
+/// A scalar converted by yaml-cpp, or the error `path = value violates path is <what>`.
 template <class T>
 T ReadScalar(const YAML::Node& n, const std::string& path, const YamlSource& src, const char* what) {
   if (n.IsScalar()) {
@@ -235,7 +247,6 @@ T ReadScalar(const YAML::Node& n, const std::string& path, const YamlSource& src
   }
   src.Fail(n, path, Violation(path, Describe(n), path + " is " + what));
 }
-}  // namespace
 
 double ReadDouble(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   return ReadScalar<double>(n, path, src, "a number");
@@ -247,10 +258,14 @@ bool ReadBool(const YAML::Node& n, const std::string& path, const YamlSource& sr
   return ReadScalar<bool>(n, path, src, "true or false");
 }
 
+}  // namespace
+
 std::string ReadString(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   if (!n.IsScalar()) src.Fail(n, path, Violation(path, Describe(n), path + " is a string"));
   return n.Scalar();
 }
+
+namespace {
 
 Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   if (n.IsScalar()) {
@@ -267,11 +282,15 @@ Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& sr
   return out;
 }
 
+}  // namespace
+
 void RequireMap(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   if (n && !n.IsNull() && !n.IsMap()) {
     src.Fail(n, path, Violation(path, Describe(n), path + " is a mapping of keys"));
   }
 }
+
+namespace {
 
 void CheckKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& known,
                const YamlSource& src) {
@@ -309,7 +328,6 @@ std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
   return n;
 }
 
-namespace {
 
 /// The key node of `key` in a mapping (its line is the key's even when the value is a block that
 /// starts on the next line), or an undefined node.
@@ -459,7 +477,7 @@ ConfigDocument::ConfigDocument(const std::string& text, const std::string& file,
                                const ConfigInputs& inputs)
     : src_{file, {}, inputs.override_flag}, root_(LoadYamlText(text, file)) {
   RequireMap(root_, "", src_);
-  for (const auto& o : inputs.overrides) ApplyOverride(root_, o, src_);
+  for (const auto& o : inputs.overrides) ApplyOverride(root_, o, src_, "");
   for (const auto& f : inputs.flags) ApplyOverride(root_, f.assignment, src_, f.flag);
 }
 

@@ -48,16 +48,6 @@ struct YamlSource {
 /// the line: bytes that are not UTF-8, a duplicate key (YAML says keys are unique; yaml-cpp would
 /// keep the first silently), a second document after "---", nesting deeper than yaml-cpp's limit.
 YAML::Node LoadYamlText(const std::string& text, const std::string& file);
-YAML::Node LoadYamlFile(const std::string& path);
-/// Throws ConfigError(where, key) unless text is valid UTF-8 (for strings from the command line).
-void RequireUtf8(const std::string& text, const std::string& where, const std::string& key);
-
-/// Applies "a.b.c=value" to the tree (value parsed as YAML, so lists work: "gains.rho11=[1,2,3]").
-/// Records the path in source.overridden; messages about it name `flag` when given (a dedicated
-/// flag such as "--samples" that the command turned into this assignment), else
-/// "override_flag a.b.c".
-void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& source,
-                   const std::string& flag = "");
 
 /// A command-line flag that sets a file key: `ftquad verify --samples 0` is {"--samples",
 /// "samples=0"}, so that a message about it blames --samples, the flag the user typed.
@@ -114,13 +104,9 @@ class ConfigDocument {
   YAML::Node root_;
 };
 
-// Typed reads: each fails with a ConfigError naming file:line, key, value and what was expected.
-double ReadDouble(const YAML::Node& n, const std::string& path, const YamlSource& src);
-long long ReadInteger(const YAML::Node& n, const std::string& path, const YamlSource& src);
-bool ReadBool(const YAML::Node& n, const std::string& path, const YamlSource& src);
+/// The text of a scalar node, or a ConfigError naming file:line, key, value and the rule. (The
+/// other typed reads are the YamlReader's Field overloads.)
 std::string ReadString(const YAML::Node& n, const std::string& path, const YamlSource& src);
-/// A number (all three axes) or a list of exactly three numbers.
-Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& src);
 template <class E, size_t N>
 E ReadEnum(const YAML::Node& n, const std::string& path, const YamlSource& src,
            const std::array<const char*, N>& names) {
@@ -132,14 +118,6 @@ E ReadEnum(const YAML::Node& n, const std::string& path, const YamlSource& src,
   for (size_t i = 0; i < N; ++i) list += (i ? ", " : "") + std::string(names[i]);
   src.Fail(n, path, Violation(path, "'" + s + "'", path + " is one of " + list));
 }
-
-/// "prefix.key", or "key" when prefix is empty.
-std::string JoinKey(const std::string& prefix, const std::string& key);
-
-/// The value under `key` of a mapping, or nothing when the key is absent. A key present without a
-/// value is an error pointing at the key's line. `path` is the dotted name used in messages.
-std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
-                                  const std::string& path, const YamlSource& src);
 
 /// The node a dotted path ("gains.rho11", "algorithm.stages[1].name", "parameters.rho11[1]" when
 /// that key is written with its brackets) names in a tree, or an
@@ -154,9 +132,6 @@ std::string WhereInFile(const std::string& file, const std::string& dotted);
 /// a FIFO or a device) of at most kMaxInputBytes (ftq/limits.h) that can be read.
 std::string ReadTextFile(const std::string& path);
 
-/// Fails on the first key of `map` that is not in `known` (with the list of known keys).
-void CheckKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& known,
-               const YamlSource& src);
 /// Fails unless the node is a mapping (an absent node is fine).
 void RequireMap(const YAML::Node& n, const std::string& path, const YamlSource& src);
 
