@@ -11,7 +11,7 @@
 //                         experiments/robustness/paper_uncertainty.yaml (first 5 s of the flight):
 //                         `noisy` as shipped (gusts, random torque, sensor noise), `quiet` with
 //                         its disturbances removed.
-//   BM_VerifyBatch        verify::RunMonteCarlo + Summarize of 2048 samples of
+//   BM_VerifyBatch        verify::RunSettlingStudy + Summarize of 2048 samples of
 //                         experiments/verify/regulation_table1.yaml with box.yaml's sampling (the
 //                         first 2 s of the 20-s horizon).
 // Items are instance-steps; real time (TBB workers do the work); items_per_cpu_second counts the
@@ -26,8 +26,8 @@
 #include "ftq/tuning/cost.h"
 #include "ftq/tuning/scenario_set.h"
 #include "ftq/tuning/tuning_spec.h"
-#include "ftq/verify/monte_carlo.h"
-#include "ftq/verify/montecarlo.h"
+#include "ftq/verify/settling_study.h"
+#include "ftq/verify/robustness_study.h"
 #include "ftq/verify/sampler.h"
 #include "ftq/verify/study.h"
 #include "ftq/verify/verify_options.h"
@@ -106,7 +106,7 @@ void BM_VerifyBatch(benchmark::State& state) {
   o.threads = static_cast<int>(state.range(0));
   const verify::VerifyProblem p = verify::VerifyProblem::Make(s, o);
   Measure(state, [&] {
-    const std::vector<verify::SampleOutcome> out = verify::RunMonteCarlo(p);
+    const std::vector<verify::SampleOutcome> out = verify::RunSettlingStudy(p);
     benchmark::DoNotOptimize(verify::Summarize(p, out).samples);
     return static_cast<double>(o.samples) * static_cast<double>(s.simulation.steps());
   });

@@ -11,14 +11,14 @@ add_library(ftq_verify
   src/bound_report.cc
   src/settling.cc
   src/verify_options.cc
-  src/monte_carlo.cc
+  src/settling_study.cc
   src/falsify.cc
   src/lyapunov.cc
   src/report.cc
   src/run.cc
   src/study.cc
   src/sampler.cc
-  src/montecarlo.cc
+  src/robustness_study.cc
 )
 add_library(ftq::verify ALIAS ftq_verify)
 target_include_directories(ftq_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

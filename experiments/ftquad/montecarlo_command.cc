@@ -13,7 +13,7 @@
 #include <optional>
 
 #include "commands.h"
-#include "ftq/verify/montecarlo.h"
+#include "ftq/verify/robustness_study.h"
 #include "ftq/verify/study.h"
 #include "ftq/result_record.h"
 #include "ftq/limits.h"

@@ -20,7 +20,7 @@
 #include "ftq/scenario_io.h"
 #include "ftq/verify/falsify.h"
 #include "ftq/verify/lyapunov.h"
-#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/settling_study.h"
 #include "ftq/verify/report.h"
 #include "ftq/verify/run.h"
 #include "ftq/yaml_fields.h"
@@ -248,7 +248,7 @@ int RunVerify(const VerifyArgs& a) {
     done = RunRounds<SampleOutcome>(*world, n, done, p.options.chunk, checkpoint.get(),
                                     progress ? &*progress : nullptr, "verify",
                                     [&](long long begin, long long end) {
-                                      return verify::RunMonteCarloRange(shard, begin, end);
+                                      return verify::RunSettlingStudyRange(shard, begin, end);
                                     });
     if (done < 0) return kExitFailure;
     if (!root) return done < n ? kExitFailure : kExitOk;

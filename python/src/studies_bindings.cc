@@ -12,7 +12,7 @@
 #include "ftq/tuning/tuner.h"
 #include "ftq/tuning/tuning_spec.h"
 #include "ftq/verify/bound_report.h"
-#include "ftq/verify/montecarlo.h"
+#include "ftq/verify/robustness_study.h"
 #include "ftq/verify/run.h"
 #include "ftq/verify/study.h"
 #include "ftq/yaml_fields.h"
@@ -74,7 +74,7 @@ py::object Verify(const py::object& scenario, const py::object& config, const py
   Out out = RunReleased(cancel, [&] {
     Out r;
     const auto t0 = std::chrono::steady_clock::now();
-    verify::StreamMonteCarlo(
+    verify::StreamSettlingStudy(
         p, 0, p.options.samples, [&](const verify::SampleOutcome& o) { outcomes.Append(o); },
         [&](long long, long long) {
           if (cancel.flag.load()) throw Cancelled{};

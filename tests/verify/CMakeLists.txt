@@ -3,12 +3,12 @@ add_executable(verify_tests
   sampling_test.cc
   settling_test.cc
   verify_options_test.cc
-  monte_carlo_test.cc
+  settling_study_test.cc
   falsify_test.cc
   lyapunov_test.cc
   study_test.cc
   sampler_test.cc
-  montecarlo_test.cc
+  robustness_study_test.cc
 )
 target_link_libraries(verify_tests PRIVATE ftq::verify GTest::gtest_main)
 gtest_discover_tests(verify_tests DISCOVERY_TIMEOUT 60)

@@ -90,7 +90,7 @@ TEST(Falsify, SettlingSearchReplaysItsBestPoint) {
   o.falsification.evaluations = 8;
   o.lyapunov.runs = 0;
   const VerifyProblem p = VerifyProblem::Make(s, o);
-  const std::vector<SampleOutcome> mc = RunMonteCarlo(p);
+  const std::vector<SampleOutcome> mc = RunSettlingStudy(p);
   const FalsificationResult f = FalsifySettling(p, VectorRecords<SampleOutcome>(mc));
   ASSERT_EQ(f.runs.size(), 2u);
   EXPECT_EQ(f.dims.size(), 6u);  // Δp and ΔΘ; Δv, ΔΩ have zero width

@@ -243,7 +243,7 @@ TEST(Lyapunov, RunLyapunovCheckEndToEnd) {
   o.lyapunov.runs = 2;
   o.falsification.starts = 0;
   const VerifyProblem p = VerifyProblem::Make(s, o);
-  const std::vector<SampleOutcome> mc = RunMonteCarlo(p);
+  const std::vector<SampleOutcome> mc = RunSettlingStudy(p);
   const LyapunovReport r = RunLyapunovCheck(p, VectorRecords<SampleOutcome>(mc));
   ASSERT_TRUE(r.ran);
   ASSERT_EQ(r.runs.size(), 2u);

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/settling_study.h"
 
 namespace ftq::verify {
 

@@ -41,7 +41,7 @@
 #include "ftq/closed_loop.h"
 #include "ftq/fixed_time_bound.h"
 #include "ftq/simulate.h"
-#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/settling_study.h"
 
 namespace ftq::verify {
 

@@ -9,7 +9,7 @@
 
 #include "ftq/verify/falsify.h"
 #include "ftq/verify/lyapunov.h"
-#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/settling_study.h"
 
 namespace ftq::verify {
 

@@ -15,7 +15,7 @@
 #include "ftq/yaml_fields.h"
 #include "ftq/verify/falsify.h"
 #include "ftq/verify/lyapunov.h"
-#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/settling_study.h"
 #include "ftq/verify/report.h"
 
 namespace ftq::verify {

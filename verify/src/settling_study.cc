@@ -1,4 +1,4 @@
-#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/settling_study.h"
 
 #include <algorithm>
 #include <cmath>
@@ -184,19 +184,19 @@ std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::ve
   return out;
 }
 
-std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressFn& progress) {
-  return RunMonteCarloRange(p, 0, p.options.samples, progress);
+std::vector<SampleOutcome> RunSettlingStudy(const VerifyProblem& p, const ProgressFn& progress) {
+  return RunSettlingStudyRange(p, 0, p.options.samples, progress);
 }
 
-std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long begin, long long end,
+std::vector<SampleOutcome> RunSettlingStudyRange(const VerifyProblem& p, long long begin, long long end,
                                               const ProgressFn& progress) {
   std::vector<SampleOutcome> out;
   out.reserve(static_cast<size_t>(std::max(0LL, end - begin)));
-  StreamMonteCarlo(p, begin, end, [&](const SampleOutcome& o) { out.push_back(o); }, progress);
+  StreamSettlingStudy(p, begin, end, [&](const SampleOutcome& o) { out.push_back(o); }, progress);
   return out;
 }
 
-void StreamMonteCarlo(const VerifyProblem& p, long long begin, long long end,
+void StreamSettlingStudy(const VerifyProblem& p, long long begin, long long end,
                       const std::function<void(const SampleOutcome&)>& sink, const ProgressFn& progress) {
   EngineOptions engine;
   engine.threads = p.options.threads;

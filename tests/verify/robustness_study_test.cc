@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "ftq/verify/montecarlo.h"
+#include "ftq/verify/robustness_study.h"
 #include "ftq/scenario_io.h"
 
 namespace ftq::robustness {

@@ -1,4 +1,4 @@
-#include "ftq/verify/montecarlo.h"
+#include "ftq/verify/robustness_study.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-// Monte-Carlo driver: verdicts, determinism for a seed, equality across thread counts, replay of one
-// sample alone, summary counts.
+// The settling study (verify's front end of the Monte-Carlo engine): verdicts, determinism for a
+// seed, equality across thread counts, replay of one sample alone, summary counts.
 #include <gtest/gtest.h>
 
 #include <tuple>
 
 #include "ftq/scenario_io.h"
-#include "ftq/verify/monte_carlo.h"
+#include "ftq/verify/settling_study.h"
 #include "ftq/verify/report.h"
 
 namespace ftq::verify {
@@ -161,11 +161,11 @@ TEST(MonteCarlo, DeterministicForASeedAndAcrossThreadCounts) {
   o.sampling.position = {0.5, 0.5, 0.5};
   o.threads = 1;
   const VerifyProblem p1 = VerifyProblem::Make(Regulation(2.0), o);
-  const std::vector<SampleOutcome> a = RunMonteCarlo(p1);
+  const std::vector<SampleOutcome> a = RunSettlingStudy(p1);
   o.threads = 2;
   o.chunk = 24;  // and the chunking does not matter either
   const VerifyProblem p2 = VerifyProblem::Make(Regulation(2.0), o);
-  const std::vector<SampleOutcome> b = RunMonteCarlo(p2);
+  const std::vector<SampleOutcome> b = RunSettlingStudy(p2);
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].index, static_cast<long long>(i));
@@ -177,7 +177,7 @@ TEST(MonteCarlo, DeterministicForASeedAndAcrossThreadCounts) {
   }
   // A different seed changes the samples.
   o.seed = 6;
-  const std::vector<SampleOutcome> c = RunMonteCarlo(VerifyProblem::Make(Regulation(2.0), o));
+  const std::vector<SampleOutcome> c = RunSettlingStudy(VerifyProblem::Make(Regulation(2.0), o));
   EXPECT_NE(c[0].offsets, a[0].offsets);
 }
 
@@ -186,7 +186,7 @@ TEST(MonteCarlo, DeterministicForASeedAndAcrossThreadCounts) {
 TEST(MonteCarlo, SampleReplaysAlone) {
   VerifyOptions o = SmallOptions(12);
   const VerifyProblem p = VerifyProblem::Make(Regulation(2.0), o);
-  const std::vector<SampleOutcome> all = RunMonteCarlo(p);
+  const std::vector<SampleOutcome> all = RunSettlingStudy(p);
   const SampleOutcome& target = all[7];
   const OffsetVector again = SampleOffsets(o.sampling, 5, 7);
   EXPECT_EQ(again, target.offsets);
@@ -318,7 +318,7 @@ TEST(MonteCarlo, EachSampleHasItsOwnDisturbanceStream) {
   VerifyOptions o = SmallOptions(3);
   o.sampling.position = o.sampling.velocity = o.sampling.attitude = o.sampling.body_rates = {0, 0, 0};
   const VerifyProblem p = VerifyProblem::Make(s, o);
-  const std::vector<SampleOutcome> mc = RunMonteCarlo(p);
+  const std::vector<SampleOutcome> mc = RunSettlingStudy(p);
   EXPECT_EQ(mc[0].offsets, mc[1].offsets);  // the same initial state...
   EXPECT_NE(mc[0].score, mc[1].score);      // ...flown through different gusts
   EXPECT_EQ(mc[1].stream, 1u);
@@ -339,7 +339,7 @@ TEST(Classify, ControllersWithoutABoundGetSettlingStatisticsAndNoVerdict) {
     const VerifyProblem p = VerifyProblem::Make(s, SmallOptions(12));
     EXPECT_FALSE(p.has_bound()) << setting;
     EXPECT_NE(p.no_bound.find("no fixed-time bound"), std::string::npos) << p.no_bound;
-    const std::vector<SampleOutcome> out = RunMonteCarlo(p);
+    const std::vector<SampleOutcome> out = RunSettlingStudy(p);
     const VerifySummary sum = Summarize(p, out);
     long long settled = 0;
     for (const SampleOutcome& o : out) {

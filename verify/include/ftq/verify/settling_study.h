@@ -119,15 +119,15 @@ std::vector<SampleOutcome> EvaluateOffsets(const VerifyProblem& p, const std::ve
 
 using ProgressFn = std::function<void(long long done, long long total)>;
 /// Samples 0..N−1, in chunks of options.chunk; identical for any thread count.
-std::vector<SampleOutcome> RunMonteCarlo(const VerifyProblem& p, const ProgressFn& progress = {});
+std::vector<SampleOutcome> RunSettlingStudy(const VerifyProblem& p, const ProgressFn& progress = {});
 /// Samples [begin, end) only (an MPI rank's shard): the same outcomes as the corresponding slice of
-/// RunMonteCarlo, since every sample is a function of (seed, index) and SimulateBatch's results do
+/// RunSettlingStudy, since every sample is a function of (seed, index) and SimulateBatch's results do
 /// not depend on how instances are grouped. `progress` gets counts within the range.
-std::vector<SampleOutcome> RunMonteCarloRange(const VerifyProblem& p, long long begin, long long end,
+std::vector<SampleOutcome> RunSettlingStudyRange(const VerifyProblem& p, long long begin, long long end,
                                               const ProgressFn& progress = {});
 /// Samples [begin, end) handed to `sink` in index order as each chunk completes: nothing is held
-/// but the engine's chunk (what RunMonteCarloRange collects).
-void StreamMonteCarlo(const VerifyProblem& p, long long begin, long long end,
+/// but the engine's chunk (what RunSettlingStudyRange collects).
+void StreamSettlingStudy(const VerifyProblem& p, long long begin, long long end,
                       const std::function<void(const SampleOutcome&)>& sink, const ProgressFn& progress = {});
 static_assert(std::is_trivially_copyable_v<SampleOutcome>, "outcomes are gathered across ranks as bytes");
 /// The outcomes of a run, in memory or streamed from the checkpoint (ftq/record_store.h): the
