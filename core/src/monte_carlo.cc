@@ -14,13 +14,6 @@ const std::array<const char*, kOffsetDims> kOffsetNames{
 
 namespace {
 
-void RequireHalfWidths(const Vec3& v, const std::string& path) {
-  for (int i = 0; i < 3; ++i) {
-    RequireField(v[i] >= 0.0 && std::isfinite(v[i]), path, v[i],
-                 "half-width >= 0 (component " + std::to_string(i) + ")");
-  }
-}
-
 /// Largest double below 1: erf⁻¹ stays finite.
 constexpr double kAlmostOne = 1.0 - 0x1.0p-53;
 

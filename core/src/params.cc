@@ -59,6 +59,14 @@ void RequireFieldText(bool ok, const std::string& path, const std::string& value
   if (!ok) throw FieldError(path, Violation(path, value, rule));
 }
 
+void RequireHalfWidths(const Vec3& h, const std::string& path) {
+  for (int i = 0; i < 3; ++i) {
+    if (!NonNegative(h[i])) {
+      throw FieldError(path, Violation(path, Num(h[i]), "half-width >= 0 (component " + std::to_string(i) + ")"));
+    }
+  }
+}
+
 void PlantParams::Validate(const std::string& p) const {
   Require(Positive(mass), p, "mass", mass, {"mass > 0"});
   Require(Positive(gravity), p, "gravity", gravity, {"gravity > 0"});

@@ -25,10 +25,6 @@ std::string Quoted(const std::string& s) { return "'" + s + "'"; }
   throw FieldError(at, Violation(key, value, rule));
 }
 
-void RequireHalfWidths(const Vec3& h, const std::string& path) {
-  for (double x : h) RequireField(NonNegative(x), path, x, "half-width >= 0");
-}
-
 bool IsPositionTwin(const std::string& field) {
   return field.rfind("lambda", 0) == 0 || field == "beta_pos" || field == "eps2" || field == "a_tilde";
 }

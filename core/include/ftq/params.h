@@ -39,6 +39,9 @@ template <std::integral I>
 void RequireField(bool ok, const std::string& path, I value, std::string_view rule) {
   if (!ok) RequireFieldText(false, path, std::to_string(value), rule);
 }
+/// The rule of every half-width of a perturbation box (verify's sampling, a tuning scenario set):
+/// each component finite and >= 0.
+void RequireHalfWidths(const Vec3& h, const std::string& path);
 
 enum class GyroModel {
   kSigned,  ///< Ω_r = ϖ1 − ϖ2 + ϖ3 − ϖ4 (rotor pairs spin in opposite senses), SPEC §2 default
