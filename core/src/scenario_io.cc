@@ -55,10 +55,7 @@ std::string ScenarioToYaml(const Scenario& s) {
 }
 
 nlohmann::json ScenarioToJson(const Scenario& s) {
-  nlohmann::json j = nlohmann::json::object();
-  JsonWriter w(j);
-  VisitScenario(w, s);
-  return j;
+  return ToJson(s, [](JsonWriter& w, const Scenario& v) { VisitScenario(w, v); });
 }
 
 nlohmann::json MetricsToJson(const Metrics& m) {

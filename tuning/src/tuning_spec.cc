@@ -374,10 +374,7 @@ TuningSpec LoadTuning(const std::string& path, const std::vector<std::string>& o
 }
 
 nlohmann::json TuningToJson(const TuningSpec& spec) {
-  nlohmann::json j = nlohmann::json::object();
-  JsonWriter w(j);
-  VisitTuning(w, spec);
-  return j;
+  return ToJson(spec, [](JsonWriter& w, const TuningSpec& v) { VisitTuning(w, v); });
 }
 
 }  // namespace ftq::tuning

@@ -14,27 +14,16 @@
 namespace ftq::robustness {
 namespace {
 
-/// A parameter struct as JSON through its core field list (VisitPlant, VisitDisturbances, ...).
-template <class T>
-nlohmann::json FieldsJson(const T& value, void (*visit)(JsonWriter&, const T&)) {
-  nlohmann::json j = nlohmann::json::object();
-  JsonWriter w(j);
-  visit(w, value);
-  return j;
-}
-
 nlohmann::json PlantJson(const PlantParams& p) {
-  return FieldsJson<PlantParams>(p, [](JsonWriter& w, const PlantParams& x) { VisitPlant(w, x); });
+  return ToJson(p, [](JsonWriter& w, const PlantParams& x) { VisitPlant(w, x); });
 }
 
 nlohmann::json DisturbancesJson(const DisturbanceParams& d) {
-  return FieldsJson<DisturbanceParams>(
-      d, [](JsonWriter& w, const DisturbanceParams& x) { VisitDisturbances(w, x); });
+  return ToJson(d, [](JsonWriter& w, const DisturbanceParams& x) { VisitDisturbances(w, x); });
 }
 
 nlohmann::json SettlingJson(const SettlingTolerances& t) {
-  return FieldsJson<SettlingTolerances>(
-      t, [](JsonWriter& w, const SettlingTolerances& x) { VisitSettling(w, x); });
+  return ToJson(t, [](JsonWriter& w, const SettlingTolerances& x) { VisitSettling(w, x); });
 }
 
 /// Up to `k` (column, ρ) of one sensitivity row, largest |ρ| first, ties by column.

@@ -81,10 +81,7 @@ VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::
 }
 
 nlohmann::json VerifyOptionsToJson(const VerifyOptions& o) {
-  nlohmann::json j = nlohmann::json::object();
-  JsonWriter w(j);
-  VisitVerifyOptions(w, o);
-  return j;
+  return ToJson(o, [](JsonWriter& w, const VerifyOptions& v) { VisitVerifyOptions(w, v); });
 }
 
 }  // namespace ftq::verify

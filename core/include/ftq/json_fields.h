@@ -69,4 +69,14 @@ class JsonWriter {
   nlohmann::json& j_;
 };
 
+/// A struct as a JSON object through its field list: ToJson(scenario, [](auto& w, const auto& s) {
+/// VisitScenario(w, s); }).
+template <class T, class F>
+nlohmann::json ToJson(const T& value, F&& visit) {
+  nlohmann::json j = nlohmann::json::object();
+  JsonWriter w(j);
+  visit(w, value);
+  return j;
+}
+
 }  // namespace ftq
