@@ -84,19 +84,8 @@ int RunReplay(const MontecarloArgs& a, const Sampler& sampler, long long index) 
   nlohmann::json summary = robustness::SampleJson(sampler, index, r, ReplayPrefix(a, sampler.study().seed));
   summary["format"] = "ftquad-montecarlo-sample/2";
   summary["study"] = {{"file", sampler.study().file}, {"seed", sampler.study().seed}};
-  const auto out = OpenOutputDir(a.out, a.force, {"summary.json", "trajectory.csv"});
-  out->RecordInput(a.scenario);
-  out->RecordInput(a.study);
-  out->WriteJson("summary.json", summary);
-  CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
-  for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
-  csv.Commit();
-  out->Finish();
-  std::cout << "sample " << index << ": " << summary["status"].get<std::string>();
-  if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, sampler.nominal().simulation);
-  std::cout << "\nmax position error " << r.metrics.max_position << " m, rms "
-            << r.metrics.rms_position << " m\nwrote " << a.out << "/summary.json and " << a.out
-            << "/trajectory.csv\n";
+  WriteInstanceOutputs(a.out, a.force, {a.scenario, a.study}, summary, r, res.recordings[0],
+                       sampler.nominal().simulation, "sample " + std::to_string(index));
   return kExitOk;
 }
 

@@ -41,6 +41,22 @@ std::unique_ptr<OutputDir> OpenOutputDir(const std::string& dir, bool force,
   return std::make_unique<OutputDir>(dir, CommandLine(), std::move(o));
 }
 
+void WriteInstanceOutputs(const std::string& dir, bool force, const std::vector<std::string>& inputs,
+                          const nlohmann::json& summary, const InstanceResult& r, const Recording& recording,
+                          const SimOptions& sim, const std::string& what) {
+  const auto out = OpenOutputDir(dir, force, {"summary.json", "trajectory.csv"});
+  for (const std::string& input : inputs) out->RecordInput(input);
+  out->WriteJson("summary.json", summary);
+  CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
+  for (const RecordRow& row : recording.rows) csv.Row(row.data(), kRecordColumns);
+  csv.Commit();
+  out->Finish();
+  std::cout << what << ": " << summary["status"].get<std::string>();
+  if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, sim);
+  std::cout << "\nrms position error " << r.metrics.rms_position << " m, max " << r.metrics.max_position
+            << " m\nwrote " << dir << "/summary.json and " << dir << "/trajectory.csv\n";
+}
+
 void AddForceFlag(CLI::App* cmd, bool& force) {
   cmd->add_flag("--force", force,
                 "Reuse an --out that holds an earlier run's files: they are removed first");

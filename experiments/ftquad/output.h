@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ftq/output_files.h"
+#include "ftq/simulate.h"
 
 namespace ftq::cli {
 
@@ -31,6 +32,13 @@ const std::vector<std::string>& CommandLine();
 std::unique_ptr<OutputDir> OpenOutputDir(const std::string& dir, bool force,
                                          std::vector<std::string> outputs, bool resume = false,
                                          bool can_resume = false);
+
+/// The outputs of one flown instance, for simulate and every --replay: DIR/summary.json (its
+/// result record) and DIR/trajectory.csv (its recording), with `inputs` in the manifest; then
+/// prints "<what>: <status> [at t = .. s: cause]", the position errors and what it wrote.
+void WriteInstanceOutputs(const std::string& dir, bool force, const std::vector<std::string>& inputs,
+                          const nlohmann::json& summary, const InstanceResult& r, const Recording& recording,
+                          const SimOptions& sim, const std::string& what);
 
 /// Adds --force ("replace the files of an earlier run in --out") to a command.
 void AddForceFlag(CLI::App* cmd, bool& force);

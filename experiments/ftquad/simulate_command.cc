@@ -27,21 +27,10 @@ int RunSimulate(const SimulateArgs& a) {
     return kExitBadInput;
   }
   try {
-    const auto out = OpenOutputDir(a.out, a.force, {"summary.json", "trajectory.csv"});
-    out->RecordInput(a.scenario);
     const BatchResult res = SimulateBatch(ProblemFromScenario(s, /*record=*/true));
     const InstanceResult& r = res.instances[0];
-    const nlohmann::json summary = SimulationSummaryToJson(s, r, a.scenario, a.overrides);
-    out->WriteJson("summary.json", summary);
-    CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
-    for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
-    csv.Commit();
-    out->Finish();
-    std::cout << "status " << summary["status"].get<std::string>();
-    if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, s.simulation);
-    std::cout << "\nrms position error " << r.metrics.rms_position << " m, max "
-              << r.metrics.max_position << " m\nwrote " << a.out << "/summary.json and "
-              << a.out << "/trajectory.csv\n";
+    WriteInstanceOutputs(a.out, a.force, {a.scenario}, SimulationSummaryToJson(s, r, a.scenario, a.overrides), r,
+                         res.recordings[0], s.simulation, "status");
   } catch (const std::exception& e) {
     std::cerr << "ftquad simulate: " << e.what() << '\n';
     return kExitFailure;

@@ -62,17 +62,8 @@ int RunReplay(const TuneArgs& a, const Scenario& base, const tuning::TuningSpec&
         set, k, r, tuning::TuneReplayPrefix(a.scenario, a.tuning, a.tuning_overrides), spec.scenario_set.seed);
     summary["format"] = "ftquad-tune-instance/1";
     summary["scenario_set_instances"] = n;
-    const auto out = OpenOutputDir(a.out, a.force, {"summary.json", "trajectory.csv"});
-    out->RecordInput(a.scenario);
-    out->RecordInput(a.tuning);
-    out->WriteJson("summary.json", summary);
-    CsvWriter csv(*out, "trajectory.csv", kRecordHeader);
-    for (const RecordRow& row : res.recordings[0].rows) csv.Row(row.data(), kRecordColumns);
-    csv.Commit();
-    out->Finish();
-    std::cout << "instance " << k << " (" << set.labels[k] << "): " << summary["status"].get<std::string>();
-    if (r.diverged()) std::cout << " at t = " << r.diverged_at << " s: " << DescribeCause(r, set.simulation);
-    std::cout << "\nwrote " << a.out << "/summary.json and " << a.out << "/trajectory.csv\n";
+    WriteInstanceOutputs(a.out, a.force, {a.scenario, a.tuning}, summary, r, res.recordings[0], set.simulation,
+                         "instance " + std::to_string(k) + " (" + set.labels[k] + ")");
   } catch (const ConfigError& e) {
     std::cerr << "ftquad tune: " << e.what() << '\n';
     return kExitBadInput;
