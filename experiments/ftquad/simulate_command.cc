@@ -30,7 +30,7 @@ int RunSimulate(const SimulateArgs& a) {
     const BatchResult res = SimulateBatch(ProblemFromScenario(s, /*record=*/true));
     const InstanceResult& r = res.instances[0];
     WriteInstanceOutputs(a.out, a.force, {a.scenario}, SimulationSummaryToJson(s, r, a.scenario, a.overrides), r,
-                         res.recordings[0], s.simulation, "status");
+                         res.recordings[0], s.simulation, "flight");
   } catch (const std::exception& e) {
     std::cerr << "ftquad simulate: " << e.what() << '\n';
     return kExitFailure;
