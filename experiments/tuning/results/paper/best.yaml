@@ -1,4 +1,4 @@
-# tuned by ftquad tune --tuning /work/wt/bounds/experiments/tuning/paper.tuning.yaml: cost 19.301813401498684 (start 84.36739257425404)
+# tuned by ftquad tune --tuning /work/wt/lead/experiments/tuning/paper.tuning.yaml: cost 19.301813401498684 (start 84.36739257425404)
 name: paper-tuned
 plant:
   mass: 0.5

@@ -1,0 +1,85 @@
+# tuned by ftquad tune --tuning /work/wt/lead/experiments/tuning/paper.tuning.yaml: cost 19.537969951802776 (start 10584.922338214214)
+name: paper-tuned
+plant:
+  mass: 0.5
+  gravity: 9.8059999999999992
+  inertia: [0.0046235, 0.0046235, 0.0062545999999999999]
+  rotor_inertia: 6.0353999999999998e-05
+  thrust_coefficient: 4.0297999999999999e-05
+  torque_coefficient: 3.5310000000000001e-07
+  arm_length: 0.20000000000000001
+  drag_coefficient: 0.00056229999999999995
+  gyro: signed
+  actuator_limits: false
+  max_rotor_speed: 400
+  wind_force: [0, 0, 0]
+  body_torque: [0, 0, 0]
+gains:
+  rho11: [0.63147237741340223, 0.63147237741340223, 0.63147237741340223]
+  rho12: [0.95885212829358502, 0.95885212829358502, 0.95885212829358502]
+  rho21: [92.918249635083811, 92.918249635083811, 92.918249635083811]
+  rho22: [14.020608290369688, 14.020608290369688, 14.020608290369688]
+  lambda11: [0.32308222711268153, 0.32308222711268153, 0.32308222711268153]
+  lambda12: [1.6033751484424157, 1.6033751484424157, 1.6033751484424157]
+  lambda21: [1.1795237276656378, 1.1795237276656378, 1.1795237276656378]
+  lambda22: [2.7394234201238645, 2.7394234201238645, 2.7394234201238645]
+  beta_att: [6.3492082625012314, 6.3492082625012314, 6.3492082625012314]
+  beta_pos: [6.1178184204376524, 6.1178184204376524, 6.1178184204376524]
+  mu: 1.7410065430042077
+  nu: 0.79909668554543534
+  eps1: 0.42107040481492453
+  eps2: 0.073581827150988946
+  a: 0.99685647063117799
+  a_tilde: 7.5717737719034517
+pid:
+  kp_pos: [4, 4, 4]
+  kd_pos: [3, 3, 3]
+  ki_pos: [0.5, 0.5, 0.5]
+  kp_att: [400, 400, 100]
+  kd_att: [36, 36, 18]
+  ki_att: [0, 0, 0]
+se3:
+  kx: [2, 2, 2]
+  kv: [1.5, 1.5, 1.5]
+  kr: [1.8500000000000001, 1.8500000000000001, 0.59999999999999998]
+  komega: [0.17000000000000001, 0.17000000000000001, 0.11]
+controller:
+  type: ftbnn
+  network: true
+  switching: component
+  safeguard: true
+  kappa: 0.10000000000000001
+  tilt_max: 0.59999999999999998
+  filter_bandwidth: 60
+  control_rate: 0
+trajectory:
+  type: paper
+  position: [0, 0, 0]
+  yaw: 0
+  radius: 1
+  angular_rate: 0.5
+  climb_rate: 0
+initial:
+  position: [0, 0, 0]
+  velocity: [0, 0, 0]
+  attitude: [0, 0, 0]
+  body_rates: [0, 0, 0]
+  vartheta_hat: [0, 0, 0]
+  theta_hat: [0, 0, 0]
+simulation:
+  t_start: 0
+  t_end: 50
+  dt: 0.001
+  record_interval: 0.01
+  max_position_error: 100
+  divergence_angle_deg: 89
+disturbances:
+  seed: 1
+  gust_sigma: [0, 0, 0]
+  gust_time_constant: 1
+  torque_sigma: [0, 0, 0]
+  torque_time_constant: 0.10000000000000001
+  noise_position: [0, 0, 0]
+  noise_velocity: [0, 0, 0]
+  noise_attitude: [0, 0, 0]
+  noise_body_rates: [0, 0, 0]
