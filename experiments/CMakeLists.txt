@@ -1,5 +1,5 @@
 # The ftquad command and the experiments built on it.
-add_library(ftq_cli STATIC ftquad/output.cc)
+add_library(ftq_cli STATIC ftquad/output.cc ftquad/output_dir.cc)
 target_include_directories(ftq_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ftquad)
 target_link_libraries(ftq_cli PUBLIC ftq::core nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(ftq_cli PRIVATE FTQ_SOURCE_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot")

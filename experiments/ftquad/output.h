@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ftq/output_files.h"
+#include "output_dir.h"
 #include "ftq/simulate.h"
 
 namespace ftq::cli {

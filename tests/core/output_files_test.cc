@@ -1,5 +1,5 @@
 // The output writer: SHA-256 against FIPS 180-4 vectors, temp-and-rename, a failed write reported
-// with the path and leaving no temp file, the directory lock and the reuse rule.
+// with the path and leaving no temp file (the run directory's tests: tests/experiments).
 #include "ftq/output_files.h"
 
 #include <gtest/gtest.h>
@@ -63,36 +63,6 @@ TEST(AppendFile, AFullDeviceIsAnErrorWithThePath) {
   } catch (const OutputError& e) {
     EXPECT_EQ(std::string(e.what()), "/dev/full: write failed (No space left on device)");
   }
-}
-
-TEST(OutputDir, RefusesAnotherRunsFilesAndASecondUser) {
-  const auto dir = Fresh("dir");
-  {
-    OutputDir out(dir, {"ftquad", "test"}, {});
-    out.Write("report.json", "{}\n");
-    try {
-      OutputDir second(dir, {"ftquad", "test"}, {});
-      FAIL() << "a second OutputDir on a locked directory";
-    } catch (const OutputError& e) {
-      EXPECT_NE(std::string(e.what()).find("in use by another ftquad process"), std::string::npos);
-    }
-    out.Finish();
-  }
-  try {
-    OutputDir again(dir, {"ftquad", "test"}, {});
-    FAIL() << "reused a directory holding another run's files";
-  } catch (const OutputError& e) {
-    EXPECT_NE(std::string(e.what()).find("holds another run's files (manifest.json, report.json)"),
-              std::string::npos)
-        << e.what();
-  }
-  OutputDir::Options force;
-  force.force = true;
-  OutputDir replaced(dir, {"ftquad", "test"}, force);
-  EXPECT_FALSE(std::filesystem::exists(dir / "report.json"));  // the earlier run's output is gone
-  std::ifstream in(dir / OutputDir::kManifest);
-  const auto m = nlohmann::json::parse(in);
-  EXPECT_EQ(m["complete"], false);  // until Finish()
 }
 
 }  // namespace

@@ -1,4 +1,9 @@
 # End-to-end tests of the ftquad command (exit codes, files, no NaN in outputs).
+
+# The command's own code: the run directory (its lock and reuse rule).
+add_executable(cli_tests output_dir_test.cc)
+target_link_libraries(cli_tests PRIVATE ftq_cli GTest::gtest_main)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.simulate
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simulate_cli_test.sh $<TARGET_FILE:ftquad>
                  ${PROJECT_SOURCE_DIR}/experiments/scenarios ${CMAKE_CURRENT_BINARY_DIR}/simulate_cli)
