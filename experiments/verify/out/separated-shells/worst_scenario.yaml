@@ -59,7 +59,7 @@ trajectory:
   angular_rate: 0.5
   climb_rate: 0
 initial:
-  position: [-30.95559325125889, 55.202521769071332, -15.624533064758308]
+  position: [3.1525042116354651, -29.149229419905311, -38.052091034035193]
   velocity: [0, 0, 0]
   attitude: [0, 0, 0]
   body_rates: [0, 0, 0]
