@@ -258,6 +258,38 @@ TEST(Lyapunov, RunLyapunovCheckEndToEnd) {
   const nlohmann::json j = LyapunovReportToJson(r);
   EXPECT_TRUE(j["attitude"].contains("delta_bar"));
   EXPECT_TRUE(j["position"]["full"].contains("violations"));
+  EXPECT_EQ(j["bound"], "printed");
+}
+
+// --bound corrected checks (41) as SPEC 5a reads it: the same fit, C plus the switching term of (22),
+// the corrected ρ̃_h in the residual radius.
+TEST(Lyapunov, TheCorrectedReadingAddsTheSwitchingTermToC) {
+  const Scenario s = ShortRun();
+  VerifyOptions o;
+  o.samples = 4;
+  o.lyapunov.runs = 2;
+  o.lyapunov.ridge_sweep = false;  // one fit, so both readings use the same θ and δ̄
+  o.falsification.starts = 0;
+  const VerifyProblem printed = VerifyProblem::Make(s, o);
+  o.bound = BoundKind::kCorrected;
+  const VerifyProblem corrected = VerifyProblem::Make(s, o);
+  const std::vector<SampleOutcome> mc = RunSettlingStudy(printed);
+  const LyapunovReport a = RunLyapunovCheck(printed, VectorRecords<SampleOutcome>(mc));
+  const LyapunovReport b = RunLyapunovCheck(corrected, VectorRecords<SampleOutcome>(mc));
+  ASSERT_TRUE(a.ran && b.ran);
+  EXPECT_EQ(b.bound, BoundKind::kCorrected);
+  EXPECT_EQ(LyapunovReportToJson(b)["bound"], "corrected");
+  const FixedTimeBounds bounds = ComputeFixedTimeBounds(s.gains);
+  const std::pair<const SubsystemLyapunov*, const SubsystemLyapunov*> pairs[] = {{&a.position, &b.position},
+                                                                               {&a.attitude, &b.attitude}};
+  const SubsystemBound* subs[] = {&bounds.position, &bounds.attitude};
+  for (int k = 0; k < 2; ++k) {
+    const auto [pa, pb] = pairs[k];
+    ASSERT_EQ(pa->fit.theta, pb->fit.theta);
+    EXPECT_DOUBLE_EQ(pb->C, pa->C + subs[k]->C_switching);
+    EXPECT_DOUBLE_EQ(pb->residual_radius,
+                     ResidualRadius(*subs[k], pb->C, s.gains.mu, s.gains.nu, BoundKind::kCorrected));
+  }
 }
 
 }  // namespace

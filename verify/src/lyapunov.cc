@@ -167,7 +167,7 @@ DecayCheck CheckDecay(const std::vector<const SubsystemSeries*>& series,
       if (!(v[k] > radius)) continue;
       ++c.outside_residual;
       const double vdot = (v[k + 1] - v[k - 1]) / (s.t[k + 1] - s.t[k - 1]);
-      const double decay = -b.rho_h_tilde * std::pow(v[k], spec.mu) - b.rho_l * std::pow(v[k], spec.nu);
+      const double decay = -b.RhoHTilde(spec.kind) * std::pow(v[k], spec.mu) - b.rho_l * std::pow(v[k], spec.nu);
       const double bound = decay + spec.C;
       if (vdot > bound) {
         ++c.violations;
@@ -390,16 +390,17 @@ void CheckSubsystem(const VerifyProblem& p, const std::vector<const SubsystemSer
   }
   for (double ridge : ridges) {
     const RbfFit fit = FitNetworks(series, lo, ridge);
-    const double C = ResidualConstant(bound, fit.theta, fit.delta_bar, a, g.mu, g.nu);
+    const double C = ResidualConstant(bound, fit.theta, fit.delta_bar, a, g.mu, g.nu, p.options.bound);
     out.ridge_tried.emplace_back(ridge, C);
     if (out.ridge_tried.size() == 1 || C < out.C) {
       out.fit = fit;
       out.C = C;
     }
   }
-  out.residual_radius = ResidualRadius(bound, out.C, g.mu, g.nu);
+  out.residual_radius = ResidualRadius(bound, out.C, g.mu, g.nu, p.options.bound);
   DecaySpec spec;
   spec.bound = bound;
+  spec.kind = p.options.bound;
   spec.mu = g.mu;
   spec.nu = g.nu;
   spec.theta = out.fit.theta;
@@ -467,6 +468,7 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& mc) 
   }
   for (RunReconstruction& r : rep.runs) r.position = r.attitude = SubsystemSeries{};
   rep.ran = true;
+  rep.bound = p.options.bound;
   return rep;
 }
 
@@ -497,7 +499,11 @@ nlohmann::json LyapunovReportToJson(const LyapunovReport& r) {
                           {"full", DecayToJson(s.full)},
                           {"ideal", DecayToJson(s.ideal)}};
   };
-  return {{"ran", true}, {"runs", runs}, {"position", sub(r.position)}, {"attitude", sub(r.attitude)}};
+  return {{"ran", true},
+          {"bound", BoundKindName(r.bound)},
+          {"runs", runs},
+          {"position", sub(r.position)},
+          {"attitude", sub(r.attitude)}};
 }
 
 }  // namespace ftq::verify

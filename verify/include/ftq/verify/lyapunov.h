@@ -102,7 +102,10 @@ struct DecayCheck {
 /// What CheckDecay needs besides the series: the bound's constants and the form of V.
 struct DecaySpec {
   SubsystemBound bound;       ///< ρ̃_h, ρ_l
-  double C = 0.0;             ///< C of (37)
+  /// The reading of Lemma 4 checked (SPEC §5a): printed ρ̃_h, or the corrected one (corrected and
+  /// tight share it; C then includes the switching term of (22)).
+  BoundKind kind = BoundKind::kPrinted;
+  double C = 0.0;             ///< C of (37), of `kind`
   double residual_radius = 0.0;
   double mu = 1.01, nu = 0.99;
   Vec3 theta{};               ///< fitted θ_j (full form only)
@@ -129,6 +132,7 @@ struct LyapunovReport {
   bool ran = false;
   std::string skipped;  ///< why not, when !ran
   std::vector<RunReconstruction> runs;  ///< series cleared after the check; errors kept
+  BoundKind bound = BoundKind::kPrinted;  ///< the reading of Lemma 4 checked: options.bound
   SubsystemLyapunov position, attitude;
 };
 
