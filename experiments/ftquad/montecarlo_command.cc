@@ -142,10 +142,6 @@ int RunMontecarlo(const MontecarloArgs& a) {
     return kExitBadInput;
   }
   if (a.replay) {
-    if (*a.replay < 0) {
-      if (world->root()) std::cerr << "ftquad montecarlo: --replay: " << Violation("replay", std::to_string(*a.replay), "replay >= 0") << '\n';
-      return kExitBadInput;
-    }
     if (!world->root()) return kExitOk;
     try {
       return RunReplay(a, *sampler, *a.replay);

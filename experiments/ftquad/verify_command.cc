@@ -194,10 +194,6 @@ int RunVerify(const VerifyArgs& a) {
   try {
     if (a.replay) {
       if (!root) return kExitOk;  // a replay is one simulation: rank 0 alone
-      if (*a.replay < 0) {
-        std::cerr << "ftquad verify: --replay " << *a.replay << " is not a sample index\n";
-        return kExitBadInput;
-      }
       const auto out = OpenOutputDir(a.out, a.force, {"sample.json", "trajectory.csv", "scenario.yaml"});
       out->RecordInput(a.scenario);
       out->RecordInput(a.config);

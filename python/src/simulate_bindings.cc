@@ -205,18 +205,13 @@ py::object SimulateBatchPy(const py::object& scenarios, const py::object& overri
   Record r;
   r.fields["shape"] = py::tuple(py::cast(shape));
   py::dict metrics;
-  for (const MetricDef& d : MetricTable()) {
-    const auto field = d.value;
-    metrics[d.name] = Column<double>(rs, shape, [field](const InstanceResult& x) { return x.metrics.*field; });
-  }
   // SPEC §6: an error that did not settle has no settling time (null in summary.json, NaN here)
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  metrics["settling_time_position"] = Column<double>(rs, shape, [nan](const InstanceResult& x) {
-    return x.metrics.position_settled ? x.metrics.settling_time_position : nan;
-  });
-  metrics["settling_time_attitude"] = Column<double>(rs, shape, [nan](const InstanceResult& x) {
-    return x.metrics.attitude_settled ? x.metrics.settling_time_attitude : nan;
-  });
+  for (int k = 0; k < kMetricCount; ++k) {
+    metrics[MetricTable()[k].name] = Column<double>(rs, shape, [k, nan](const InstanceResult& x) {
+      return MetricValue(x.metrics, k).value_or(nan);
+    });
+  }
   metrics["duration"] = Column<double>(rs, shape, [](const InstanceResult& x) { return x.metrics.duration; });
   metrics["position_settled"] = Column<bool>(rs, shape, [](const InstanceResult& x) { return x.metrics.position_settled; });
   metrics["attitude_settled"] = Column<bool>(rs, shape, [](const InstanceResult& x) { return x.metrics.attitude_settled; });
