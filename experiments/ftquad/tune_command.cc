@@ -56,7 +56,7 @@ int RunReplay(const TuneArgs& a, const Scenario& base, const tuning::TuningSpec&
     // the set's other instances are not flown: one instance alone, recorded
     tuning::ScenarioSet one = set;
     one.instances = {set.instances[k]};
-    const BatchResult res = tuning::FlyScenarioSet(one, tuning::GainsOf(base), {0}, a.threads);
+    const BatchResult res = tuning::FlyScenarioSet(one, tuning::CandidateGains::Of(base), {0}, a.threads);
     const InstanceResult& r = res.instances[0];
     nlohmann::json summary = tuning::InstanceRecordJson(
         set, k, r, tuning::TuneReplayPrefix(a.scenario, a.tuning, a.tuning_overrides), spec.scenario_set.seed);
@@ -130,10 +130,9 @@ int RunTune(const TuneArgs& a) {
   }
   try {
     dir->Write("best.yaml", tuning::BestYaml(base, result, a.tuning));
-    nlohmann::json report = tuning::TuneReportToJson(base, spec, result, a.scenario, a.tuning);
-    report["best_instances"] = tuning::BestInstancesJson(
-        base, spec, result, (std::filesystem::path(a.out) / "best.yaml").string(), a.tuning_overrides, a.threads);
-    dir->WriteJson("report.json", report);
+    dir->WriteJson("report.json", tuning::TuneReportWithInstances(base, spec, result, a.scenario,
+                                                                  (*dir / "best.yaml").string(),
+                                                                  a.tuning_overrides, a.threads));
     dir->WriteJson("run.json", tuning::TuneRunJson(result));
     for (const char* journal : {"history.csv", "residuals.bin", "tuning_setup.json"}) {
       if (std::filesystem::exists(*dir / journal)) dir->RecordExisting(journal);

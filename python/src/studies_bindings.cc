@@ -166,16 +166,14 @@ py::object Tune(const py::object& tuning_path, const py::object& out, const py::
       }
     };
   }
-  std::filesystem::create_directories(options.out_dir);
   const tuning::TuneResult r = RunReleased(cancel, [&] { return tuning::Tune(base, spec, options); });
   // best.yaml as the command writes it: the replay of every best_instances record flies its gains
   const std::string best_yaml = (std::filesystem::path(options.out_dir) / "best.yaml").string();
   WriteFileAtomically(best_yaml, tuning::BestYaml(base, r, tuning_file));
-  nlohmann::json report = tuning::TuneReportToJson(base, spec, r, ScenarioPath(scenario), tuning_file);
-  report["best_instances"] = RunReleased(cancel, [&] {
-    return tuning::BestInstancesJson(base, spec, r, best_yaml, Assignments(tuning_set), threads);
-  });
-  Record rec = MakeRecord(report);
+  Record rec = MakeRecord(RunReleased(cancel, [&] {
+    return tuning::TuneReportWithInstances(base, spec, r, ScenarioPath(scenario), best_yaml, Assignments(tuning_set),
+                                           threads);
+  }));
   rec.extras["best_scenario"] = py::cast(tuning::TunedScenario(base, r));
   rec.extras["timing"] = py::cast(MakeRecord(tuning::TuneRunJson(r)));
   return py::cast(std::move(rec));

@@ -20,13 +20,6 @@ BatchResult FlyScenarioSet(const ScenarioSet& set, const CandidateGains& gains,
   return SimulateBatch(pb, options);
 }
 
-CandidateGains GainsOf(const Scenario& s) {
-  CandidateGains g(s.gains);
-  g.pid = s.pid;
-  g.se3 = s.se3;
-  return g;
-}
-
 std::string TuneReplayPrefix(const std::string& scenario_file, const std::string& tuning_file,
                              const std::vector<std::string>& tuning_overrides) {
   std::string command = "ftquad tune";
@@ -55,6 +48,14 @@ nlohmann::json BestInstancesJson(const Scenario& base, const TuningSpec& spec, c
     records.push_back(InstanceRecordJson(set, k, flown.instances[k], prefix, spec.scenario_set.seed));
   }
   return records;
+}
+
+nlohmann::json TuneReportWithInstances(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
+                                       const std::string& scenario_file, const std::string& best_yaml,
+                                       const std::vector<std::string>& tuning_overrides, int threads) {
+  nlohmann::json report = TuneReportToJson(base, spec, r, scenario_file, spec.file);
+  report["best_instances"] = BestInstancesJson(base, spec, r, best_yaml, tuning_overrides, threads);
+  return report;
 }
 
 std::string BestYaml(const Scenario& base, const TuneResult& r, const std::string& tuning_file) {

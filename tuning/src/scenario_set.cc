@@ -5,6 +5,7 @@
 #include "ftq/format.h"
 #include "ftq/monte_carlo.h"
 #include "ftq/random.h"
+#include "ftq/tuning/parameter_space.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::tuning {
@@ -73,9 +74,7 @@ ScenarioSet BuildScenarioSet(const Scenario& base, const ScenarioSetSpec& spec) 
         Instance in;
         in.plant = SamplePlant(base.plant, spec.plant, spec.seed, p);
         if (!Nominal(spec.plant.include_nominal, p)) in.controller_model = base.plant;
-        in.gains = base.gains;
-        in.pid = base.pid;
-        in.se3 = base.se3;
+        CandidateGains::Of(base).ApplyTo(in);
         in.controller = base.controller;
         in.initial = initial;
         in.trajectory = static_cast<int>(t);

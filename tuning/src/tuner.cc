@@ -90,11 +90,7 @@ CandidateGains BaseGains(const Scenario& base, const TuningSpec& spec) {
                       Violation(key, RoundTrip(*spec.constraint.bound_s),
                                 "no constraint (t_max: none) when the controller has no bound: " + no_bound));
   }
-  CandidateGains g;
-  g.gains = base.gains;
-  g.pid = base.pid;
-  g.se3 = base.se3;
-  return g;
+  return CandidateGains::Of(base);
 }
 
 class Run {

@@ -26,9 +26,6 @@ namespace ftq::tuning {
 BatchResult FlyScenarioSet(const ScenarioSet& set, const CandidateGains& gains,
                            const std::vector<int>& record = {}, int threads = 0);
 
-/// The gains of every block of a scenario, as a candidate.
-CandidateGains GainsOf(const Scenario& s);
-
 /// "ftquad tune --scenario FILE --tuning FILE [--tuning-set a=b ...]": the replay command of an
 /// instance without its " --replay k --out DIR".
 std::string TuneReplayPrefix(const std::string& scenario_file, const std::string& tuning_file,
@@ -44,6 +41,12 @@ nlohmann::json InstanceRecordJson(const ScenarioSet& set, int k, const InstanceR
 nlohmann::json BestInstancesJson(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
                                  const std::string& best_yaml,
                                  const std::vector<std::string>& tuning_overrides, int threads = 0);
+
+/// report.json of a run: TuneReportToJson with its best_instances (written to `best_yaml`'s run).
+/// The command and the Python module both write it.
+nlohmann::json TuneReportWithInstances(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
+                                       const std::string& scenario_file, const std::string& best_yaml,
+                                       const std::vector<std::string>& tuning_overrides, int threads = 0);
 
 /// best.yaml: the tuned scenario (TunedScenario) behind a comment line with its cost.
 std::string BestYaml(const Scenario& base, const TuneResult& r, const std::string& tuning_file);

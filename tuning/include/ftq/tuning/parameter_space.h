@@ -29,6 +29,14 @@ struct CandidateGains {
     s.pid = pid;
     s.se3 = se3;
   }
+  /// The gain blocks of a scenario (or an instance).
+  template <class S>
+  static CandidateGains Of(const S& s) {
+    CandidateGains g(s.gains);
+    g.pid = s.pid;
+    g.se3 = s.se3;
+    return g;
+  }
 };
 
 /// A gain by name: a field of one controller type's gain block (the keys of VisitGains,
