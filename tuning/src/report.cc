@@ -10,11 +10,12 @@
 namespace ftq::tuning {
 namespace {
 
-nlohmann::json BoundsJson(const Scenario& base, const Gains& g) {
+/// The three bounds at the constraint's η (the η of history.csv's t_max_s).
+nlohmann::json BoundsJson(const Scenario& base, const Gains& g, double eta) {
   const std::string no_bound = NoBoundReason(base.controller.type, g);
   if (!no_bound.empty()) return {{"none", no_bound}};
   try {
-    const FixedTimeBounds b = ComputeFixedTimeBounds(g);
+    const FixedTimeBounds b = ComputeFixedTimeBounds(g, eta);
     const auto one = [&](BoundKind k) {
       return nlohmann::json{{"attitude_s", b.attitude.Time(k)}, {"position_s", b.position.Time(k)},
                             {"max_s", std::max(b.attitude.Time(k), b.position.Time(k))}};
@@ -142,7 +143,8 @@ nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, co
       {"best_gains", GainBlockJson(base, r.best_gains)},
       {"initial_gains", GainBlockJson(base, r.initial_gains)},
       {"t_max",
-       {{"initial", BoundsJson(base, r.initial_gains.gains)}, {"best", BoundsJson(base, r.best_gains.gains)}}},
+       {{"initial", BoundsJson(base, r.initial_gains.gains, spec.constraint.eta)},
+        {"best", BoundsJson(base, r.best_gains.gains, spec.constraint.eta)}}},
       {"t_max_bound_s", OrNull(spec.constraint.bound_s)},
       {"cost_metrics", CostMetricsJson(spec, r)},
       {"metrics_before", MetricsJson(r.initial.result)},
