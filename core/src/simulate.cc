@@ -226,6 +226,13 @@ void ValidatePart(const char* array, std::size_t i, const char* field, F&& valid
 
 }  // namespace
 
+void SettlingTolerances::Validate(const std::string& p) const {
+  // the paths are joined only on failure: a valid batch validates without allocating
+  for (const auto& [key, v] : {std::pair{".position", position}, {".attitude", attitude}}) {
+    if (!(v > 0.0 && std::isfinite(v))) RequireField(false, p + key, v, p + key + " > 0");
+  }
+}
+
 void BatchProblem::Validate() const {
   simulation.Validate();
   if (trajectories.empty()) throw FieldError("trajectories", "trajectories is empty");
@@ -263,9 +270,7 @@ void BatchProblem::Validate() const {
                            "one controller rate");
     }
   }
-  if (!(settling.position > 0.0) || !(settling.attitude > 0.0)) {
-    throw FieldError("settling", "settling tolerances must be > 0");
-  }
+  settling.Validate("settling");
   for (int r : record) {
     if (r < 0 || r >= static_cast<int>(instances.size())) {
       throw FieldError("record", "record index " + std::to_string(r) + " is not an instance");

@@ -119,10 +119,7 @@ void Study::Validate() const {
   d.Validate("disturbances");
   for (const UncertainParameter& u : uncertain) ValidateUncertain(u, plant);
   success.Validate("success");
-  RequireField(settling.position > 0.0 && std::isfinite(settling.position), "settling.position",
-               settling.position, "settling.position > 0");
-  RequireField(settling.attitude > 0.0 && std::isfinite(settling.attitude), "settling.attitude",
-               settling.attitude, "settling.attitude > 0");
+  settling.Validate("settling");
   RequireField(worst_count >= 0 && worst_count <= 1000, "worst.count", worst_count,
                "0 <= worst.count <= 1000");
 }

@@ -65,6 +65,7 @@ struct Metrics {
 struct SettlingTolerances {
   double position = 0.05;  ///< δ_pos [m], > 0
   double attitude = 0.02;  ///< δ_att [rad], > 0
+  void Validate(const std::string& prefix = "settling") const;
 };
 
 struct InstanceResult {
