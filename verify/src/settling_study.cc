@@ -18,7 +18,6 @@ Verdict SubsystemVerdict(const InstanceResult& r, bool settled, double t_s, doub
 }
 
 Verdict Combine(Verdict a, Verdict b) {
-  if (a == Verdict::kNoBound || b == Verdict::kNoBound) return Verdict::kNoBound;
   if (a == Verdict::kViolation || b == Verdict::kViolation) return Verdict::kViolation;
   if (a == Verdict::kInconclusive || b == Verdict::kInconclusive) return Verdict::kInconclusive;
   return Verdict::kHolds;
@@ -128,15 +127,16 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
   o.attitude.settled = !r.diverged() && m.attitude_settled && sim.t_end - m.settling_time_attitude >= dwell;
   o.position.settling_time = o.position.settled ? m.settling_time_position - sim.t_start : 0.0;
   o.attitude.settling_time = o.attitude.settled ? m.settling_time_attitude - sim.t_start : 0.0;
-  for (BoundKind b : kBoundKinds) {
-    const auto k = static_cast<size_t>(b);
-    o.position.verdicts[k] = SubsystemVerdict(r, o.position.settled, o.position.settling_time,
-                                              p.bounds.position.Time(b), p.horizon, st.diverged_is_violation);
-    o.attitude.verdicts[k] = SubsystemVerdict(r, o.attitude.settled, o.attitude.settling_time,
-                                              p.bounds.attitude.Time(b), p.horizon, st.diverged_is_violation);
-    o.verdicts[k] = Combine(o.position.verdicts[k], o.attitude.verdicts[k]);
-  }
-  if (!p.has_bound()) {  // pid, se3, μ = ν = 1 (SPEC §7): nothing to hold the settling times against
+  if (p.has_bound()) {
+    for (BoundKind b : kBoundKinds) {
+      const auto k = static_cast<size_t>(b);
+      o.position.verdicts[k] = SubsystemVerdict(r, o.position.settled, o.position.settling_time,
+                                                p.bounds.position.Time(b), p.horizon, st.diverged_is_violation);
+      o.attitude.verdicts[k] = SubsystemVerdict(r, o.attitude.settled, o.attitude.settling_time,
+                                                p.bounds.attitude.Time(b), p.horizon, st.diverged_is_violation);
+      o.verdicts[k] = Combine(o.position.verdicts[k], o.attitude.verdicts[k]);
+    }
+  } else {  // pid, se3, μ = ν = 1 (SPEC §7): nothing to hold the settling times against
     o.position.verdicts.fill(Verdict::kNoBound);
     o.attitude.verdicts.fill(Verdict::kNoBound);
     o.verdicts.fill(Verdict::kNoBound);
@@ -263,7 +263,6 @@ void CountSample(long long i, const SampleOutcome& o, VerifySummary& s) {
 /// beyond the initial error of its first violation (a second pass over the stream).
 void FinishBound(const VerifyProblem& p, const OutcomeStore& outcomes, BoundKind kind,
                  const VerifySummary& s, BoundSummary& b) {
-  b.kind = kind;
   b.position_s = p.bounds.position.Time(kind);
   b.attitude_s = p.bounds.attitude.Time(kind);
   b.violation_upper_bound = ClopperPearsonUpper(b.violations, s.samples - b.inconclusive, s.confidence);

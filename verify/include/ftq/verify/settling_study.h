@@ -136,7 +136,6 @@ using OutcomeStore = RecordStore<SampleOutcome>;
 
 /// The verdicts against one bound, over all samples.
 struct BoundSummary {
-  BoundKind kind = BoundKind::kPrinted;
   double position_s = 0.0, attitude_s = 0.0;  ///< the bound of each subsystem [s]
   long long holds = 0, violations = 0, inconclusive = 0;
   long long position_violations = 0, attitude_violations = 0;
