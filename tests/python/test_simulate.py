@@ -35,13 +35,13 @@ def test_simulate_equals_command(run_cmd, tmp_path):
 
 def test_diverged_run_equals_command(run_cmd, tmp_path):
     path = os.path.join(SOURCE_DIR, "experiments", "scenarios", "hover.yaml")
-    args = ["simulation.t_end=3", "initial.attitude=[1.4, 0, 0]", "simulation.divergence_angle_deg=85"]
+    args = ["simulation.t_end=3", "initial.velocity=[6, 0, 0]", "simulation.max_position_error=1.5"]
     summary, csv = command_run(run_cmd, tmp_path, "--scenario", path, *sum([["--set", a] for a in args], []))
     r = ftquad.simulate(path, set=args)
     assert r.to_dict() == summary
     assert_trajectory_equals_csv(r.trajectory, csv)
-    if summary["status"] == "diverged":
-        assert r.diverged_at > 0 and r.cause
+    assert summary["status"] == "diverged"
+    assert r.diverged_at > 0 and r.cause
 
 
 def test_batch_grid_equals_single_runs():

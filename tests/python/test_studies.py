@@ -58,7 +58,8 @@ def test_verify_equals_command(run_cmd, tmp_path):
     assert r.to_dict() == read_json(tmp_path / "report.json")
     assert_columns_equal_csv(r.per_sample, read_csv(tmp_path / "samples.csv"))
     assert r.worst_scenario.to_yaml() == (tmp_path / "worst_scenario.yaml").read_text()
-    assert set(r.timing.to_dict()) <= set(read_json(tmp_path / "run.json"))
+    assert {"monte_carlo_s", "falsification_s", "lyapunov_s"} <= set(r.timing.to_dict()) <= set(
+        read_json(tmp_path / "run.json"))
 
 
 def test_verify_bad_option_is_the_command_message(run_cmd, tmp_path):
