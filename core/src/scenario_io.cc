@@ -62,8 +62,7 @@ nlohmann::json MetricsToJson(const Metrics& m) {
   nlohmann::json j = nlohmann::json::object();
   // SPEC §6: a settling time the run did not reach is null, never a number.
   for (int k = 0; k < kMetricCount; ++k) {
-    const auto v = MetricValue(m, k);
-    j[MetricTable()[k].name] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+    j[MetricTable()[k].name] = OrNull(MetricValue(m, k));
   }
   j["duration"] = m.duration;
   j["position_settled"] = m.position_settled;

@@ -312,23 +312,6 @@ std::string JoinKey(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
-                                  const std::string& path, const YamlSource& src) {
-  if (!map.IsDefined() || !map.IsMap()) return std::nullopt;
-  const YAML::Node n = map[key];
-  if (!n.IsDefined()) return std::nullopt;
-  if (n.IsNull()) {
-    // yaml-cpp marks an empty value at the next line; point at the key instead
-    YAML::Node at = n;
-    for (const auto& kv : map) {
-      if (kv.first.Scalar() == key) at = kv.first;
-    }
-    src.Fail(at, path, path + " has no value");
-  }
-  return n;
-}
-
-
 /// The key node of `key` in a mapping (its line is the key's even when the value is a block that
 /// starts on the next line), or an undefined node.
 YAML::Node KeyOf(const YAML::Node& map, const std::string& key) {
@@ -336,6 +319,19 @@ YAML::Node KeyOf(const YAML::Node& map, const std::string& key) {
     if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first;
   }
   return YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
+                                  const std::string& path, const YamlSource& src) {
+  if (!map.IsDefined() || !map.IsMap()) return std::nullopt;
+  const YAML::Node n = map[key];
+  if (!n.IsDefined()) return std::nullopt;
+  if (n.IsNull()) {
+    // yaml-cpp marks an empty value at the next line; point at the key instead
+    const YAML::Node at = KeyOf(map, key);
+    src.Fail(at.IsDefined() ? at : n, path, path + " has no value");
+  }
+  return n;
 }
 
 /// The walk of NodeAt; `line_node` receives the node that gives the line of the path's last step:

@@ -12,17 +12,22 @@
 
 namespace ftq {
 
+/// The value, or null where there is none: how every report prints a missing number.
+template <class T>
+nlohmann::json OrNull(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
 class JsonWriter {
  public:
   explicit JsonWriter(nlohmann::json& j) : j_(j) {}
   /// Numbers, bools, strings and Vec3 (as a list of three). The reader's counterpart is
-  /// YamlReader (yaml_fields.h): the same Field, Enum, Section, List and Entries.
+  /// YamlReader (yaml_fields.h): the same Field, Enum, Section and List (a file's named entries are
+  /// written as a List).
   template <class T>
   void Field(const char* key, const T& v) { j_[key] = v; }
   /// An absent optional number is null.
-  void Field(const char* key, const std::optional<double>& v) {
-    j_[key] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-  }
+  void Field(const char* key, const std::optional<double>& v) { j_[key] = OrNull(v); }
   /// A mapping of name -> number (cost weights, success bounds).
   void Field(const char* key, const std::vector<std::pair<std::string, double>>& v) {
     nlohmann::json m = nlohmann::json::object();
@@ -40,18 +45,6 @@ class JsonWriter {
       a.push_back(child);
     }
     j_[key] = a;
-  }
-  /// An object of item.*name -> object written by visit(writer, item).
-  template <class T, class F>
-  void Entries(const char* key, const std::vector<T>& items, std::string T::*name, F&& visit) {
-    nlohmann::json m = nlohmann::json::object();
-    for (const T& item : items) {
-      nlohmann::json child = nlohmann::json::object();
-      JsonWriter w(child);
-      visit(w, item);
-      m[item.*name] = child;
-    }
-    j_[key] = m;
   }
   template <class E, std::size_t N>
   void Enum(const char* key, E v, const std::array<const char*, N>& names) {

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ftq/json_fields.h"
 #include "ftq/simulate.h"
 
 namespace ftq {
@@ -29,12 +30,6 @@ struct ReplayRecord {
   std::optional<long long> index;
 };
 nlohmann::json ReplayToJson(const ReplayRecord& replay);
-
-/// The value, or null where there is none: how every report prints a missing number.
-template <class T>
-nlohmann::json OrNull(const std::optional<T>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
 
 /// The record of one run (the fields above).
 nlohmann::json ResultRecordJson(const InstanceResult& r, const SimOptions& sim, const ReplayRecord& replay);

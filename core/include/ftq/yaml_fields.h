@@ -97,7 +97,6 @@ class ConfigDocument {
   std::string Where(const std::string& dotted) const;
   [[noreturn]] void Fail(const std::string& dotted, const std::string& message) const;
   const YAML::Node& root() const { return root_; }
-  const YamlSource& source() const { return src_; }
 
  private:
   YamlSource src_;
