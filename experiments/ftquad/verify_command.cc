@@ -173,22 +173,10 @@ int RunVerify(const VerifyArgs& a) {
   const bool root = world->root();
   VerifyProblem p;
   try {
-    const Scenario s = verify::LoadVerifyScenario(a.scenario, a.overrides);
-    const std::vector<FlagValue> flags = verify::FlagOverrides(a.flags);
-    const verify::VerifyOptions o = verify::LoadVerifyOptions(a.config, a.options, flags);
-    RequireStudySize(static_cast<double>(o.samples), static_cast<double>(s.simulation.steps()));
-    p = VerifyProblem::Make(s, o);
-    std::vector<std::string> assignments = a.options;
-    for (const FlagValue& f : flags) assignments.push_back(f.assignment);
-    verify::SetReplayPrefixes(p, a.scenario, a.config, a.overrides, assignments);
-  } catch (const ConfigError& e) {
+    p = verify::MakeVerifyProblem(verify::LoadVerifyScenario(a.scenario, a.overrides), a.config, a.options,
+                                  a.flags, a.scenario, a.overrides);
+  } catch (const std::invalid_argument& e) {  // ConfigError: bad input
     if (root) std::cerr << "ftquad verify: " << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const FieldError& e) {  // a rule across scenario and options: point into the options file
-    if (root) {
-      const std::string where = a.config.empty() ? "(default verify options)" : WhereInFile(a.config, e.path());
-      std::cerr << "ftquad verify: " << where << ": " << e.what() << '\n';
-    }
     return kExitBadInput;
   }
   try {

@@ -55,13 +55,8 @@ py::object Verify(const py::object& scenario, const py::object& config, const py
   const Scenario s = ResolveScenario(scenario, Assignments(set),
                                      [](const std::string& path, const std::vector<std::string>& o,
                                         const ScenarioCheck&) { return verify::LoadVerifyScenario(path, o); });
-  const std::vector<FlagValue> flag_values = verify::FlagOverrides(flags);
-  const verify::VerifyOptions o = verify::LoadVerifyOptions(ScenarioPath(config), Assignments(options), flag_values);
-  RequireStudySize(static_cast<double>(o.samples), static_cast<double>(s.simulation.steps()));
-  verify::VerifyProblem p = verify::VerifyProblem::Make(s, o);
-  std::vector<std::string> assignments = Assignments(options);
-  for (const FlagValue& f : flag_values) assignments.push_back(f.assignment);
-  verify::SetReplayPrefixes(p, ReplayScenarioFile(scenario), ScenarioPath(config), Assignments(set), assignments);
+  const verify::VerifyProblem p = verify::MakeVerifyProblem(s, ScenarioPath(config), Assignments(options), flags,
+                                                            ReplayScenarioFile(scenario), Assignments(set));
 
   // The outcomes stream into an anonymous temporary file, as the command's into its checkpoint:
   // the reductions read them back in blocks, so memory does not grow with the samples.

@@ -69,6 +69,17 @@ def test_verify_bad_option_is_the_command_message(run_cmd, tmp_path):
     assert str(e.value) == expected
 
 
+def test_verify_rule_across_scenario_and_options_names_the_options_line(run_cmd, tmp_path):
+    """A rule of VerifyProblem::Make (not of the options alone) is placed in the options file, as the command does."""
+    config = tmp_path / "att.yaml"
+    config.write_text("sampling: {attitude: 1.6}\n")
+    expected = command_error(run_cmd("verify", "--config", config, "--out", tmp_path / "out", check=False), "verify")
+    assert expected.startswith(f"{config}:1: sampling.attitude = 1.6")
+    with pytest.raises(ftquad.ConfigError) as e:
+        ftquad.verify(config=str(config))
+    assert str(e.value) == expected
+
+
 def test_montecarlo_equals_command(run_cmd, tmp_path):
     run_cmd("montecarlo", "--study", STUDY, "--out", tmp_path, "--no-plots", "--threads", 2,
             "--set", "simulation.t_end=3")

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "ftq/format.h"
+#include "ftq/limits.h"
 #include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 
@@ -67,6 +68,28 @@ void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const
     // the thread count changes no sample: equivalent runs print the same replay
     if (opt.rfind("threads=", 0) != 0) p.replay_prefix += " --option " + ShellWord(opt);
   }
+}
+
+VerifyProblem MakeVerifyProblem(const Scenario& s, const std::string& config_file,
+                                const std::vector<std::string>& option_overrides, const VerifyFlags& flags,
+                                const std::string& scenario_file,
+                                const std::vector<std::string>& scenario_overrides) {
+  const std::vector<FlagValue> flag_values = FlagOverrides(flags);
+  const VerifyOptions o = LoadVerifyOptions(config_file, option_overrides, flag_values);
+  RequireStudySize(static_cast<double>(o.samples), static_cast<double>(s.simulation.steps()));
+  VerifyProblem p;
+  try {
+    p = VerifyProblem::Make(s, o);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const FieldError& e) {  // a rule across scenario and options: point into the options file
+    const std::string where = config_file.empty() ? "(default verify options)" : WhereInFile(config_file, e.path());
+    throw ConfigError(where, e.path(), e.what());
+  }
+  std::vector<std::string> assignments = option_overrides;
+  for (const FlagValue& f : flag_values) assignments.push_back(f.assignment);
+  SetReplayPrefixes(p, scenario_file, config_file, scenario_overrides, assignments);
+  return p;
 }
 
 Verification CompleteVerification(const VerifyProblem& p, const OutcomeStore& store,

@@ -43,6 +43,17 @@ void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const
                        const std::vector<std::string>& overrides,
                        const std::vector<std::string>& option_overrides);
 
+/// The problem `ftquad verify` and the Python module's verify() solve: the (resolved) scenario with
+/// the options of `config_file` ("" = the defaults), their --option overrides and the flags; the
+/// study size checked; the replay commands set (SetReplayPrefixes, `scenario_file` and
+/// `scenario_overrides` as the replay lines name them). Every bad input is a ConfigError: a rule
+/// across the scenario and the options (VerifyProblem::Make) is placed at its key's line in the
+/// options file.
+VerifyProblem MakeVerifyProblem(const Scenario& s, const std::string& config_file,
+                                const std::vector<std::string>& option_overrides, const VerifyFlags& flags,
+                                const std::string& scenario_file,
+                                const std::vector<std::string>& scenario_overrides);
+
 /// What follows the Monte Carlo.
 struct Verification {
   VerifySummary summary;
