@@ -9,7 +9,7 @@
 // (OMPI_COMM_WORLD_SIZE or PMIX_RANK in the environment); a plain `ftquad ...` needs no MPI
 // runtime and is a world of one rank.
 //
-// Typical use (montecarlo_command.cc, and the same for verify):
+// Typical use (one round of RunRounds in study_stream.h, which montecarlo and verify call):
 //
 //   MpiWorld world;                                          // MPI_Init under mpirun
 //   auto all = ShardAndGather<InstanceResult>(world, n, "montecarlo", [&](IndexRange r) {

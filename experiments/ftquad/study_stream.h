@@ -17,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -104,21 +105,16 @@ long long RunRounds(const MpiWorld& world, long long n, long long done, long lon
   while (result < n) {
     if (world.BroadcastFromRoot(StudyInterrupted().load() ? 1 : 0) != 0) break;
     const long long last = std::min(n, result + round);
-    const IndexRange part = ShardRange(last - result, world.rank(), world.size());
-    std::vector<Record> local;
-    bool ok = true;
-    try {
-      local = work(result + part.begin, result + part.end);
-    } catch (const std::exception& e) {
-      std::cerr << "ftquad " << command << " (rank " << world.rank() << "): " << e.what() << '\n';
-      ok = false;
-    }
-    if (!world.AllOk(ok)) {
+    const long long first = result;
+    const std::optional<std::vector<Record>> round_records = ShardAndGather<Record>(
+        world, last - first, command,
+        [&](const IndexRange& part) { return work(first + part.begin, first + part.end); });
+    if (!round_records) {  // a rank failed (it printed why); no rank waits in the gather
       result = -1;
       break;
     }
-    const std::vector<Record> gathered = world.GatherToRoot(std::move(local), last - result);
-    ok = true;
+    const std::vector<Record>& gathered = *round_records;
+    bool ok = true;
     if (checkpoint) {
       try {
         checkpoint->Append(gathered);
