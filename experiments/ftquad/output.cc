@@ -9,6 +9,7 @@
 
 #include <charconv>
 #include <cerrno>
+#include <csignal>
 #include <cmath>
 #include <fstream>
 #include <cstdlib>
@@ -56,6 +57,22 @@ void WriteInstanceOutputs(const std::string& dir, bool force, const std::vector<
   std::cout << "\nrms position error " << r.metrics.rms_position << " m, max " << r.metrics.max_position
             << " m\nwrote " << dir << "/summary.json and " << dir << "/trajectory.csv\n";
 }
+
+std::atomic<bool>& Interrupted() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+namespace {
+extern "C" void OnSigint(int) { Interrupted().store(true); }
+}  // namespace
+
+SigintGuard::SigintGuard() {
+  Interrupted().store(false);
+  previous_ = std::signal(SIGINT, OnSigint);
+}
+
+SigintGuard::~SigintGuard() { std::signal(SIGINT, previous_); }
 
 void AddForceFlag(CLI::App* cmd, bool& force) {
   cmd->add_flag("--force", force,

@@ -2,6 +2,7 @@
 // figures, number formatting, and the progress line on stderr.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -40,6 +41,21 @@ std::unique_ptr<OutputDir> OpenOutputDir(const std::string& dir, bool force,
 void WriteInstanceOutputs(const std::string& dir, bool force, const std::vector<std::string>& inputs,
                           const nlohmann::json& summary, const InstanceResult& r, const Recording& recording,
                           const SimOptions& sim, const std::string& what);
+
+/// While a guard lives, SIGINT (Ctrl-C) only raises Interrupted() (cleared when the guard is made),
+/// which long jobs check at their next stopping point; the previous handler comes back when the
+/// guard goes, also when an exception leaves its scope.
+std::atomic<bool>& Interrupted();
+class SigintGuard {
+ public:
+  SigintGuard();
+  ~SigintGuard();
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  void (*previous_)(int);
+};
 
 /// Adds --force ("replace the files of an earlier run in --out") to a command.
 void AddForceFlag(CLI::App* cmd, bool& force);

@@ -30,12 +30,6 @@
 
 namespace ftq::cli {
 
-inline std::atomic<bool>& StudyInterrupted() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
-inline void OnStudyInterrupt(int) { StudyInterrupted().store(true); }
-
 /// The checks of --resume on DIR/samples.ckpt before it is continued: it exists and belongs to this
 /// study (its first line is `header`); ConfigError otherwise. Returns `path`.
 inline std::filesystem::path ResumableCheckpoint(const std::filesystem::path& path, const std::string& header) {
@@ -98,12 +92,11 @@ template <class Record, class Work>
 long long RunRounds(const MpiWorld& world, long long n, long long done, long long chunk,
                     Checkpoint<Record>* checkpoint, Progress* progress, const std::string& command,
                     Work&& work) {
-  StudyInterrupted().store(false);
-  const auto previous = std::signal(SIGINT, OnStudyInterrupt);
+  const SigintGuard sigint;
   const long long round = static_cast<long long>(world.size()) * chunk;
   long long result = done;
   while (result < n) {
-    if (world.BroadcastFromRoot(StudyInterrupted().load() ? 1 : 0) != 0) break;
+    if (world.BroadcastFromRoot(Interrupted().load() ? 1 : 0) != 0) break;
     const long long last = std::min(n, result + round);
     const long long first = result;
     const std::optional<std::vector<Record>> round_records = ShardAndGather<Record>(
@@ -130,7 +123,6 @@ long long RunRounds(const MpiWorld& world, long long n, long long done, long lon
     result = last;
     if (progress) progress->Update(result);
   }
-  std::signal(SIGINT, previous);
   if (progress) progress->Finish();
   return result;
 }

@@ -37,8 +37,6 @@ struct TuneArgs {
   std::optional<long long> replay;
 };
 
-std::atomic<bool> g_interrupt{false};
-extern "C" void OnInterrupt(int) { g_interrupt.store(true); }
 
 /// --replay K: instance K of the scenario set alone, with the scenario's gains.
 int RunReplay(const TuneArgs& a, const Scenario& base, const tuning::TuningSpec& spec) {
@@ -101,7 +99,7 @@ int RunTune(const TuneArgs& a) {
     options.out_dir = dir->path();
     options.resume = a.resume;
     options.threads = a.threads;
-    options.interrupt = &g_interrupt;
+    options.interrupt = &Interrupted();
     options.on_progress = [&progress](const tuning::TuneProgress& p) {
       if (!progress) progress = std::make_unique<Progress>("tune", p.budget);
       char extra[160];
@@ -109,15 +107,10 @@ int RunTune(const TuneArgs& a) {
                     p.evaluations, p.stage.c_str());
       progress->Update(p.objective_calls, extra);
     };
-    g_interrupt.store(false);
-    const auto previous = std::signal(SIGINT, OnInterrupt);
-    try {
+    {
+      const SigintGuard sigint;
       result = tuning::Tune(base, spec, options);
-    } catch (...) {
-      std::signal(SIGINT, previous);
-      throw;
     }
-    std::signal(SIGINT, previous);
     if (progress) progress->Finish();
   } catch (const ConfigError& e) {
     if (progress) progress->Finish();
