@@ -106,7 +106,8 @@ def main():
                        ("control_effort_torque", "torque effort [N² m² s]")):
         w(f"| nominal flight: {label} | {g(m1[key])} | {g(m2[key])} |")
     ti, tb = paper["t_max"]["initial"], paper["t_max"]["best"]
-    w(f"| T_max (Lemma 4 as printed, η = 0.5): attitude / position [s] | {g(ti['attitude_s'])} / {g(ti['position_s'])} | "
+    eta = g(paper["tuning"]["constraint"]["eta"])  # the η of report.json's t_max (constraint.eta)
+    w(f"| T_max (Lemma 4 as printed, η = {eta}): attitude / position [s] | {g(ti['attitude_s'])} / {g(ti['position_s'])} | "
       f"{g(tb['attitude_s'])} / {g(tb['position_s'])} |")
     if "corrected" in ti and "corrected" in tb:
         for key, name in (("corrected", "T_max corrected (SPEC §5a)"), ("tight", "T*, least upper bound (SPEC §5a)")):
@@ -191,7 +192,8 @@ def main():
     w("## Trade-off: best cost under T_max ≤ bound")
     w("")
     w("The same tuning with `--tuning-set constraint.t_max=<bound>` (barrier method: a candidate above the "
-      "bound is not simulated and costs more than any diverged one). T_max = max(attitude, position), η = 0.5.")
+      f"bound is not simulated and costs more than any diverged one). T_max = max(attitude, position), "
+      f"η = {g(paper['tuning']['constraint']['eta'])}.")
     w("")
     w("| T_max bound [s] | best cost | vs. unconstrained | T_max of best: attitude / position [s] | μ / ν / β_att / β_pos of best | RMS / max position error, set mean [m] | evaluations (infeasible: not simulated) | wall time [s] |")
     w("|---|---|---|---|---|---|---|---|")
