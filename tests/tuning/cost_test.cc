@@ -166,7 +166,7 @@ TEST(Cost, ResidualsSumToTheWeightedIse) {
   const TuningSpec spec = Parse(kTwoInstances);
   const Scenario base = testing::ShortScenario();
   CandidateEvaluator ev = MakeEvaluator(spec, base);
-  ResidualRequest req;
+  RefineSpec req;
   req.sample_interval_s = 0.01;
   req.position_weight = 1.0;
   req.attitude_weight = 2.0;

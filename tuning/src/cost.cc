@@ -13,6 +13,12 @@ namespace {
 /// every diverged cost (≤ 2P), so the optimiser moves away, and finite.
 constexpr double kErrorPenaltyFactor = 4.0;
 
+void MarkError(CandidateResult& c, double penalty, std::string message) {
+  c.status = CandidateStatus::kError;
+  c.cost = kErrorPenaltyFactor * penalty;
+  c.message = std::move(message);
+}
+
 }  // namespace
 
 double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s, BoundKind kind) {
@@ -45,12 +51,14 @@ CandidateEvaluator::CandidateEvaluator(ScenarioSet set, CostSpec cost, TmaxConst
 }
 
 double CandidateEvaluator::Tmax(const CandidateGains& g) const {
-  if (!NoBoundReason(type(), g.gains).empty()) return 0.0;
+  const ControllerType type = set_.instances.empty() ? ControllerType::kFtbnn
+                                                     : set_.instances[0].controller.type;
+  if (!NoBoundReason(type, g.gains).empty()) return 0.0;
   return SubsystemTmax(ComputeFixedTimeBounds(g.gains, constraint_.eta), constraint_.subsystem,
                        constraint_.bound);
 }
 
-int CandidateEvaluator::ResidualCount(const ResidualRequest& r) const {
+int CandidateEvaluator::ResidualCount(const RefineSpec& r) const {
   SimOptions sim = set_.simulation;
   sim.record_interval = r.sample_interval_s;
   const long long rows = sim.steps() / sim.record_every() + 1;
@@ -58,7 +66,7 @@ int CandidateEvaluator::ResidualCount(const ResidualRequest& r) const {
 }
 
 CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const Recording* recordings,
-                                          const ResidualRequest* residuals, double t_max) const {
+                                          const RefineSpec* residuals, double t_max) const {
   CandidateResult c;
   c.simulated = true;
   c.t_max_s = t_max;
@@ -83,11 +91,7 @@ CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const R
   }
   c.cost = sum / n;
   c.status = c.diverged > 0 ? CandidateStatus::kDiverged : CandidateStatus::kOk;
-  if (!std::isfinite(c.cost)) {
-    c.status = CandidateStatus::kError;
-    c.message = "non-finite cost from the metrics";
-    c.cost = kErrorPenaltyFactor * cost_.divergence_penalty;
-  }
+  if (!std::isfinite(c.cost)) MarkError(c, cost_.divergence_penalty, "non-finite cost from the metrics");
   if (residuals != nullptr) {
     SimOptions rs = sim;
     rs.record_interval = residuals->sample_interval_s;
@@ -117,20 +121,17 @@ CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const R
 }
 
 std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<CandidateGains>& candidates,
-                                                          const ResidualRequest* residuals) {
+                                                          const RefineSpec* residuals) {
   std::vector<CandidateResult> out(candidates.size());
   std::vector<int> to_simulate;
   std::vector<double> t_max(candidates.size(), 0.0);
   std::vector<bool> infeasible(candidates.size(), false);
-  const double error_cost = kErrorPenaltyFactor * cost_.divergence_penalty;
   for (size_t c = 0; c < candidates.size(); ++c) {
     try {
       candidates[c].Validate();
       t_max[c] = Tmax(candidates[c]);
     } catch (const std::exception& e) {
-      out[c].status = CandidateStatus::kError;
-      out[c].cost = error_cost;
-      out[c].message = e.what();
+      MarkError(out[c], cost_.divergence_penalty, e.what());
       continue;
     }
     out[c].t_max_s = t_max[c];
@@ -168,11 +169,7 @@ std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<Cand
     simulation_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++batch_calls_;
   } catch (const std::exception& e) {
-    for (int c : to_simulate) {
-      out[c].status = CandidateStatus::kError;
-      out[c].cost = error_cost;
-      out[c].message = e.what();
-    }
+    for (int c : to_simulate) MarkError(out[c], cost_.divergence_penalty, e.what());
     return out;
   }
   const long long steps = pb.simulation.steps();

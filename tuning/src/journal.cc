@@ -96,7 +96,7 @@ std::string Journal::Header() const {
     h += ',';
     h += n;
   }
-  for (const MetricInfo& m : MetricTable()) {
+  for (const MetricDef& m : MetricTable()) {
     h += ",mean_";
     h += m.name;
   }

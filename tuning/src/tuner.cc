@@ -4,18 +4,15 @@
 
 #include <nlopt.h>
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <fstream>
 #include <memory>
 #include <type_traits>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "ftq/scenario_io.h"
-#include "ftq/tuning/cost.h"
-#include "ftq/tuning/parameter_space.h"
-#include "ftq/tuning/scenario_set.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::tuning {
@@ -103,9 +100,6 @@ class Run {
                    options.threads),
         journal_(Open(base, spec, options, space_.names())),
         start_(Clock::now()) {
-    residual_request_.sample_interval_s = spec.refine.sample_interval_s;
-    residual_request_.position_weight = spec.refine.position_weight;
-    residual_request_.attitude_weight = spec.refine.attitude_weight;
     budget_ = 1;
     for (const StageSpec& s : spec.algorithm.stages) budget_ += s.max_evaluations;
     if (spec.refine.enabled) budget_ += (spec.refine.max_iterations + 1) * (2LL * space_.size() + 2) + 1;
@@ -132,12 +126,11 @@ class Run {
     result_.simulation_s = evaluator_.simulation_seconds();
     result_.run_s = Seconds();
     result_.elapsed_s = journal_.elapsed_offset() + result_.run_s;
-    if (stop_reason_.empty()) {
-      stop_reason_ = result_.stages.empty()
-                         ? "no stages"
-                         : result_.stages.back().algorithm + ": " + result_.stages.back().result;
+    if (result_.stop_reason.empty()) {
+      result_.stop_reason = result_.stages.empty()
+                                ? "no stages"
+                                : result_.stages.back().algorithm + ": " + result_.stages.back().result;
     }
-    result_.stop_reason = stop_reason_;
     return result_;
   }
 
@@ -151,49 +144,42 @@ class Run {
   }
 
   double Seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  Point At(const double* u) const { return {std::vector<double>(u, u + space_.size()), space_.ToValues(u)}; }
 
   /// Scores points: journal hits are answered from the journal, the others simulated in one
   /// batched call and journaled. With `residuals`, a hit also needs its stored residual vector.
   std::vector<JournalEntry> EvaluatePoints(const std::vector<Point>& points,
                                            std::vector<std::vector<double>>* residuals) {
-    std::vector<JournalEntry> out(points.size());
     std::vector<std::string> keys(points.size());
-    std::vector<int> pending;                       // index into points, first of each new key
-    std::unordered_map<std::string, int> first_of;  // key -> index into pending
-    std::vector<int> slot(points.size(), -1);
+    std::vector<int> pending;  // index into points, first of each new key
     for (size_t i = 0; i < points.size(); ++i) {
       keys[i] = Journal::Key(points[i].values);
-      const JournalEntry* hit = journal_.Find(keys[i]);
       const bool have_residuals = residuals == nullptr || journal_.FindResiduals(keys[i]) != nullptr;
-      if (hit != nullptr && have_residuals) {
-        out[i] = *hit;
+      if (journal_.Find(keys[i]) != nullptr && have_residuals) {
         ++result_.journal_hits;
-        continue;
+      } else if (std::none_of(pending.begin(), pending.end(), [&](int j) { return keys[j] == keys[i]; })) {
+        pending.push_back(static_cast<int>(i));
       }
-      const auto [it, inserted] = first_of.emplace(keys[i], static_cast<int>(pending.size()));
-      if (inserted) pending.push_back(static_cast<int>(i));
-      slot[i] = it->second;
     }
     if (!pending.empty()) {
       std::vector<CandidateGains> gains;
       for (int i : pending) gains.push_back(space_.ToGains(points[i].values));
-      std::vector<CandidateResult> scored =
-          evaluator_.Evaluate(gains, residuals != nullptr ? &residual_request_ : nullptr);
+      std::vector<CandidateResult> scored = evaluator_.Evaluate(gains, residuals ? &spec_.refine : nullptr);
       for (size_t s = 0; s < pending.size(); ++s) {
         const int i = pending[s];
         if (residuals != nullptr) journal_.AppendResiduals(keys[i], scored[s].residuals);
-        if (const JournalEntry* known = journal_.Find(keys[i])) {
-          out[i] = *known;  // simulated again only for its residuals: keep the journaled row
-          ++result_.resimulated_for_residuals;
-          continue;
+        if (journal_.Find(keys[i]) != nullptr) {
+          ++result_.resimulated_for_residuals;  // only for its residuals: the journaled row stays
+        } else {
+          AppendToJournal(points[i].values, std::move(scored[s]));
         }
-        out[i] = AppendToJournal(points[i].values, std::move(scored[s]));
-      }
-      for (size_t i = 0; i < points.size(); ++i) {
-        if (slot[i] >= 0) out[i] = out[pending[slot[i]]];
       }
     }
-    for (size_t i = 0; i < points.size(); ++i) Consider(out[i], points[i].u);
+    std::vector<JournalEntry> out;  // every point is in the journal now
+    for (size_t i = 0; i < points.size(); ++i) {
+      out.push_back(*journal_.Find(keys[i]));
+      Consider(out[i], points[i].u);
+    }
     if (residuals != nullptr) {
       residuals->clear();
       for (const std::string& k : keys) residuals->push_back(*journal_.FindResiduals(k));
@@ -214,10 +200,8 @@ class Run {
   }
 
   void Consider(const JournalEntry& e, const std::vector<double>& u) {
-    const int rank = Rank(e.result);
-    if (!have_best_ || rank < best_rank_ || (rank == best_rank_ && e.result.cost < best_.result.cost)) {
-      have_best_ = true;
-      best_rank_ = rank;
+    const int rank = Rank(e.result), best_rank = Rank(best_.result);
+    if (best_.evaluation == 0 || rank < best_rank || (rank == best_rank && e.result.cost < best_.result.cost)) {
       best_ = e;
       best_u_ = u;
     }
@@ -242,37 +226,35 @@ class Run {
       Interrupted();
     } else if (spec_.algorithm.max_time_s > 0 && Seconds() >= spec_.algorithm.max_time_s) {
       stop_ = true;
-      stop_reason_ = "max_time_s";
+      result_.stop_reason = "max_time_s";
     }
     return stop_;
   }
 
   /// Keeps the exception in flight, to be rethrown after NLopt returns, and stops the stage.
-  void Fail(nlopt_opt opt) noexcept {
+  void Fail() noexcept {
     fatal_ = std::current_exception();
     stop_ = true;
-    stop_reason_ = "error";
-    nlopt_force_stop(opt);
+    result_.stop_reason = "error";
+    nlopt_force_stop(opt_);
   }
 
   void Interrupted() {
     stop_ = true;
     result_.interrupted = true;
-    stop_reason_ = "interrupted";
+    result_.stop_reason = "interrupted";
   }
 
   /// The NLopt objective. Never throws: a journal failure is kept and rethrown after NLopt returns.
-  double Objective(const double* u, nlopt_opt opt) noexcept {
+  double Objective(const double* u) noexcept {
     if (ShouldStop()) {
-      nlopt_force_stop(opt);
+      nlopt_force_stop(opt_);
       return last_cost_;
     }
     try {
-      Point p{std::vector<double>(u, u + space_.size()), space_.ToValues(u)};
-      const JournalEntry e = EvaluatePoints({p}, nullptr).front();
-      last_cost_ = e.result.cost;
+      last_cost_ = EvaluatePoints({At(u)}, nullptr).front().result.cost;
     } catch (...) {
-      Fail(opt);
+      Fail();
     }
     ++result_.objective_calls;
     if (current_summary_ != nullptr) ++current_summary_->objective_calls;
@@ -283,27 +265,20 @@ class Run {
     return last_cost_;
   }
 
-  struct Context {
-    Run* run;
-    nlopt_opt opt;
-  };
-
-  static double ObjectiveThunk(unsigned, const double* u, double* grad, void* data) {
-    auto* c = static_cast<Context*>(data);
-    return c->run->Objective(u, c->opt);
-  }
-
   /// (T_max − bound)/bound ≤ 0 for constraint.method: nlopt.
-  static double ConstraintThunk(unsigned, const double* u, double*, void* data) {
-    auto* c = static_cast<Context*>(data);
-    Run& r = *c->run;
+  double Constraint(const double* u) noexcept {
     try {
-      const CandidateGains g = r.space_.ToGains(r.space_.ToValues(u));
-      const double bound = *r.spec_.constraint.bound_s;
-      return (r.evaluator_.Tmax(g) - bound) / bound;
+      const double bound = *spec_.constraint.bound_s;
+      return (evaluator_.Tmax(space_.ToGains(space_.ToValues(u))) - bound) / bound;
     } catch (...) {
       return 1.0;  // invalid gains: infeasible
     }
+  }
+
+  /// NLopt's callback for member F of the Run passed as `data`.
+  template <double (Run::*F)(const double*)>
+  static double Thunk(unsigned, const double* u, double*, void* data) {
+    return (static_cast<Run*>(data)->*F)(u);
   }
 
   void RunStage(size_t index) {
@@ -317,8 +292,7 @@ class Run {
     summary.algorithm = nlopt_algorithm_to_string(algorithm);
     current_stage_ = summary.algorithm;
     current_summary_ = &summary;
-
-    Context ctx{this, opt.get()};
+    opt_ = opt.get();
     auto check = [&](nlopt_result r, const std::string& what) {
       if (r < 0) {
         throw ConfigError(stage.where, "algorithm.stages",
@@ -328,7 +302,7 @@ class Run {
     };
     check(nlopt_set_lower_bounds1(opt.get(), 0.0), "the bounds");
     check(nlopt_set_upper_bounds1(opt.get(), 1.0), "the bounds");
-    check(nlopt_set_min_objective(opt.get(), &Run::ObjectiveThunk, &ctx), "the objective");
+    check(nlopt_set_min_objective(opt.get(), &Run::Thunk<&Run::Objective>, this), "the objective");
     check(nlopt_set_maxeval(opt.get(), stage.max_evaluations), "max_evaluations");
     if (stage.max_time_s > 0) check(nlopt_set_maxtime(opt.get(), stage.max_time_s), "max_time_s");
     if (stage.ftol_rel > 0) check(nlopt_set_ftol_rel(opt.get(), stage.ftol_rel), "ftol_rel");
@@ -350,8 +324,8 @@ class Run {
       }
       check(nlopt_set_local_optimizer(opt.get(), local.get()), "local_algorithm");
     }
-    if (spec_.constraint.bound_s && spec_.constraint.method == ConstraintMethod::kNlopt) {
-      check(nlopt_add_inequality_constraint(opt.get(), &Run::ConstraintThunk, &ctx, 0.0),
+    if (spec_.constraint.nlopt()) {
+      check(nlopt_add_inequality_constraint(opt.get(), &Run::Thunk<&Run::Constraint>, this, 0.0),
             "the T_max constraint");
     }
     // Deterministic: the same seed per stage, so a resumed run retraces the same points.
@@ -359,7 +333,7 @@ class Run {
     std::vector<double> x = best_u_.empty() ? space_.initial_unit() : best_u_;
     double f = 0;
     const nlopt_result r = Speculates(stage.algorithm) && options_.speculative_batch > 1
-                               ? RunSpeculativeStage(opt.get(), stage, index, x)
+                               ? RunSpeculativeStage(stage, index, x)
                                : nlopt_optimize(opt.get(), x.data(), &f);
     current_summary_ = nullptr;
     if (fatal_) std::rethrow_exception(fatal_);
@@ -382,10 +356,10 @@ class Run {
   // points simulated ahead that the path never reaches are dropped (TuneResult::speculative_unused).
   // NLopt's own work per pass is microseconds per point.
 
-  double SpeculativeObjective(const double* u, nlopt_opt opt) noexcept {
+  double SpeculativeObjective(const double* u) noexcept {
     try {
       const long long call = pass_calls_++;
-      Point p{std::vector<double>(u, u + space_.size()), space_.ToValues(u)};
+      Point p = At(u);
       const std::string key = Journal::Key(p.values);
       const JournalEntry* hit = journal_.Find(key);
       if (call < path_done_) return hit->result.cost;  // on the path, handled by an earlier pass
@@ -407,31 +381,26 @@ class Run {
         }
         on_path_ = false;  // the first unknown point: the values from here on are placeholders
         if (!speculate_) {
-          nlopt_force_stop(opt);  // stopping: the path ends where sequential evaluation would
+          nlopt_force_stop(opt_);  // stopping: the path ends where sequential evaluation would
           return last_cost_;
         }
       } else {
         if (hit != nullptr) return hit->result.cost;
         if (auto it = ahead_.find(key); it != ahead_.end()) return it->second.cost;
       }
-      if (pending_keys_.insert(key).second) pending_.push_back(std::move(p));
-      if (static_cast<int>(pending_.size()) >= options_.speculative_batch) nlopt_force_stop(opt);
+      if (std::none_of(pending_.begin(), pending_.end(), [&](const Point& q) { return q.values == p.values; })) {
+        pending_.push_back(std::move(p));  // equal values <=> equal keys (RoundTrip is exact)
+      }
+      if (static_cast<int>(pending_.size()) >= options_.speculative_batch) nlopt_force_stop(opt_);
     } catch (...) {
-      Fail(opt);
+      Fail();
     }
     return last_cost_;  // placeholder: the last true value on the path
   }
 
-  static double SpeculativeThunk(unsigned, const double* u, double*, void* data) {
-    auto* c = static_cast<Context*>(data);
-    return c->run->SpeculativeObjective(u, c->opt);
-  }
-
-  nlopt_result RunSpeculativeStage(nlopt_opt opt, const StageSpec& stage, size_t index,
-                                   const std::vector<double>& start) {
-    Context ctx{this, opt};
-    nlopt_set_min_objective(opt, &Run::SpeculativeThunk, &ctx);
-    nlopt_set_maxtime(opt, 0.0);  // a pass is short; the stage's time budget is kept below
+  nlopt_result RunSpeculativeStage(const StageSpec& stage, size_t index, const std::vector<double>& start) {
+    nlopt_set_min_objective(opt_, &Run::Thunk<&Run::SpeculativeObjective>, this);
+    nlopt_set_maxtime(opt_, 0.0);  // a pass is short; the stage's time budget is kept below
     const auto stage_start = Clock::now();
     bool timed_out = false;
     path_done_ = 0;
@@ -441,12 +410,11 @@ class Run {
       pass_calls_ = 0;
       on_path_ = true;
       pending_.clear();
-      pending_keys_.clear();
       last_cost_ = best_.result.cost;
       std::vector<double> x = start;
       double f = 0;
       nlopt_srand(static_cast<unsigned long>(spec_.algorithm.seed + index));
-      const nlopt_result r = nlopt_optimize(opt, x.data(), &f);
+      const nlopt_result r = nlopt_optimize(opt_, x.data(), &f);
       if (fatal_) return NLOPT_FORCED_STOP;
       if (!speculate_ || pending_.empty()) {
         result_.speculative_unused += static_cast<long long>(ahead_.size());
@@ -473,10 +441,10 @@ class Run {
   void RunRefine() {
     current_stage_ = "refine";
     result_.refine_cost_before = best_.result.cost;
-    const int m = evaluator_.ResidualCount(residual_request_);
+    const int m = evaluator_.ResidualCount(spec_.refine);
     RefineOracle oracle = [this](const std::vector<std::vector<double>>& us) {
       std::vector<Point> points;
-      for (const auto& u : us) points.push_back({u, space_.ToValues(u)});
+      for (const auto& u : us) points.push_back(At(u.data()));
       std::vector<std::vector<double>> residuals;
       const std::vector<JournalEntry> entries = EvaluatePoints(points, &residuals);
       result_.objective_calls += static_cast<long long>(us.size());
@@ -491,8 +459,7 @@ class Run {
     };
     result_.refine = Refine(oracle, best_u_, m, spec_.refine, options_.interrupt);
     if (options_.interrupt != nullptr && options_.interrupt->load()) Interrupted();
-    const Point end{result_.refine.u, space_.ToValues(result_.refine.u)};
-    result_.refine_cost_after = EvaluatePoints({end}, nullptr).front().result.cost;
+    result_.refine_cost_after = EvaluatePoints({At(result_.refine.u.data())}, nullptr).front().result.cost;
   }
 
   const TuningSpec& spec_;
@@ -501,28 +468,24 @@ class Run {
   CandidateEvaluator evaluator_;
   Journal journal_;
   Clock::time_point start_;
-  ResidualRequest residual_request_;
   TuneResult result_;
   long long budget_ = 0;
 
-  bool have_best_ = false;
-  int best_rank_ = 0;
-  JournalEntry best_;
+  JournalEntry best_;  ///< evaluation 0 until the first point is considered
   std::vector<double> best_u_;
 
   std::string current_stage_;
   StageSummary* current_summary_ = nullptr;
+  nlopt_opt opt_ = nullptr;  ///< the running stage's optimiser
   double last_cost_ = 0;
   // speculative DIRECT stages (RunSpeculativeStage)
   long long pass_calls_ = 0;  ///< objective calls of the current pass
   long long path_done_ = 0;   ///< calls of NLopt's path already answered with true values
   bool on_path_ = true;       ///< no placeholder value returned yet in this pass
   bool speculate_ = true;     ///< false: the pass stops at the first unknown point
-  std::vector<Point> pending_;
-  std::unordered_set<std::string> pending_keys_;
+  std::vector<Point> pending_;  ///< unknown points of this pass, to simulate together
   std::unordered_map<std::string, CandidateResult> ahead_;  ///< simulated, not yet on the path
   bool stop_ = false;
-  std::string stop_reason_;
   std::exception_ptr fatal_;
 };
 

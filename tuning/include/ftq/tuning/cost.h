@@ -1,11 +1,7 @@
-// The cost of a candidate gain set over a scenario set, and the batched evaluation of many
-// candidates in one ftq::SimulateBatch call.
-//
-//   cost = (1/N) Σ_i J_i,   J_i = Σ_k w_k m_k(i)                          (instance reached t_end)
-//                           J_i = P (2 − (t_div − t_0)/(t_end − t_0))     (diverged at t_div)
-// The divergence term lies in (P, 2P]: finite, so the optimiser keeps moving, and larger the
-// earlier the run diverged. Under the barrier method an infeasible candidate (T_max > bound) is
-// not simulated and costs 2P (1 + ln(T_max/bound)).
+// The cost of a candidate gain set over a scenario set (the formula: tuning_spec.h, CostSpec), and
+// the batched evaluation of many candidates in one ftq::SimulateBatch call. The divergence term
+// lies in (P, 2P]: finite, so the optimiser keeps moving. Under the barrier method an infeasible
+// candidate (T_max > bound) is not simulated and costs 2P (1 + ln(T_max/bound)).
 #pragma once
 
 #include <array>
@@ -21,13 +17,6 @@
 #include "ftq/tuning/tuning_spec.h"
 
 namespace ftq::tuning {
-
-/// The metrics of ftq::Metrics under their report names: core's one table (metric_table.h).
-using MetricInfo = ftq::MetricDef;
-using ftq::kMetricCount;
-using ftq::MetricIndex;
-using ftq::MetricTable;
-using MetricValues = std::array<double, kMetricCount>;
 
 enum class CandidateStatus {
   kOk,          ///< every instance reached t_end
@@ -45,7 +34,7 @@ struct CandidateResult {
   int diverged = 0;            ///< instances that diverged
   double first_divergence_s = 0;  ///< earliest t_div (0 when none diverged)
   bool simulated = false;      ///< false for barrier-infeasible and error candidates
-  MetricValues mean_metrics{};  ///< mean over instances (a diverged one contributes [t_0, t_div))
+  std::array<double, kMetricCount> mean_metrics{};  ///< mean over instances (a diverged one contributes [t_0, t_div))
   /// mean_missing[k]: some instance has no value of metric k (a settling time it did not reach,
   /// SPEC §6), so the mean is not a number: reports write null, the journal an empty cell.
   /// mean_metrics[k] then still holds the mean of the raw values (what a weight on it charges).
@@ -68,22 +57,15 @@ double DivergenceCost(double penalty, double t_div, double t_start, double t_end
 /// Barrier cost of an infeasible candidate.
 double InfeasibleCost(double penalty, double t_max, double bound);
 
-/// What the refinement asks for besides the cost (tuning_spec.h: RefineSpec).
-struct ResidualRequest {
-  double sample_interval_s = 0.05;
-  double position_weight = 1.0;
-  double attitude_weight = 1.0;
-};
-
 class CandidateEvaluator {
  public:
   CandidateEvaluator(ScenarioSet set, CostSpec cost, TmaxConstraint constraint, int threads = 0);
 
   /// Scores every candidate; all instances of all simulated candidates go into ONE SimulateBatch
-  /// call. With `residuals`, every candidate is simulated (infeasible ones too, still marked
-  /// infeasible) and its residual vector filled. Never throws.
+  /// call. With `residuals` (the refinement's sampling and weights), every candidate is simulated
+  /// (infeasible ones too, still marked infeasible) and its residual vector filled. Never throws.
   std::vector<CandidateResult> Evaluate(const std::vector<CandidateGains>& candidates,
-                                        const ResidualRequest* residuals = nullptr);
+                                        const RefineSpec* residuals = nullptr);
   CandidateResult Evaluate(const CandidateGains& g) {
     return Evaluate(std::vector<CandidateGains>{g}).front();
   }
@@ -92,14 +74,10 @@ class CandidateEvaluator {
   /// the set's controller has no bound (pid, se3, μ = ν = 1: NoBoundReason), which the journal
   /// writes as t_max_s = 0.
   double Tmax(const CandidateGains& g) const;
-  /// The controller type every instance of the set flies.
-  ControllerType type() const {
-    return set_.instances.empty() ? ControllerType::kFtbnn : set_.instances[0].controller.type;
-  }
   int instances() const { return static_cast<int>(set_.instances.size()); }
   const ScenarioSet& set() const { return set_; }
   /// Residuals per candidate for a request (6 per instance and sample).
-  int ResidualCount(const ResidualRequest& r) const;
+  int ResidualCount(const RefineSpec& r) const;
 
   long long instance_steps() const { return instance_steps_; }  ///< simulated so far
   double simulation_seconds() const { return simulation_s_; }   ///< wall time inside SimulateBatch
@@ -107,7 +85,7 @@ class CandidateEvaluator {
 
  private:
   CandidateResult Score(const InstanceResult* results, const Recording* recordings,
-                        const ResidualRequest* residuals, double t_max) const;
+                        const RefineSpec* residuals, double t_max) const;
 
   ScenarioSet set_;
   CostSpec cost_;
