@@ -12,7 +12,6 @@ add_library(ftq_tuning
   src/refine.cc
   src/tuner.cc
   src/report.cc
-  src/instances.cc
 )
 add_library(ftq::tuning ALIAS ftq_tuning)
 target_include_directories(ftq_tuning PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -15,7 +15,6 @@
 #include "ftq/fixed_time_bound.h"
 #include "ftq/scenario_io.h"
 #include "ftq/result_record.h"
-#include "ftq/tuning/instances.h"
 #include "ftq/tuning/report.h"
 #include "ftq/tuning/tuner.h"
 #include "ftq/tuning/tuning_spec.h"

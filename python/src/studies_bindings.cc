@@ -7,7 +7,6 @@
 #include "ftq/scenario_io.h"
 #include "ftq/output_files.h"
 #include "ftq/record_store.h"
-#include "ftq/tuning/instances.h"
 #include "ftq/tuning/report.h"
 #include "ftq/tuning/tuner.h"
 #include "ftq/tuning/tuning_spec.h"

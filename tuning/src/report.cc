@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ftq/fixed_time_bound.h"
+#include "ftq/format.h"
 #include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
 #include "ftq/tuning/cost.h"
@@ -117,9 +118,17 @@ nlohmann::json RefineJson(const TuneResult& r) {
 
 }  // namespace
 
-nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
-                                const std::string& scenario_file, const std::string& tuning_file) {
+nlohmann::json TuneReportWithInstances(const Scenario& base, const TuningSpec& spec, const TuneResult& r,
+                                       const std::string& scenario_file, const std::string& best_yaml,
+                                       const std::vector<std::string>& tuning_overrides, int threads) {
   using nlohmann::json;
+  const ScenarioSet set = BuildScenarioSet(base, spec.scenario_set);
+  const BatchResult flown = FlyScenarioSet(set, r.best_gains, {}, threads);
+  const std::string prefix = TuneReplayPrefix(best_yaml, spec.file, tuning_overrides);
+  json best_instances = json::array();
+  for (int k = 0; k < static_cast<int>(set.instances.size()); ++k) {
+    best_instances.push_back(InstanceRecordJson(set, k, flown.instances[k], prefix, spec.scenario_set.seed));
+  }
   return {
       {"format", "ftquad-tune-report/2"},
       {"algorithm", AlgorithmChain(spec)},
@@ -155,9 +164,10 @@ nlohmann::json TuneReportToJson(const Scenario& base, const TuningSpec& spec, co
       {"stop_reason", r.stop_reason},
       {"interrupted", r.interrupted},
       {"scenario_file", scenario_file.empty() ? json(nullptr) : json(scenario_file)},
-      {"tuning_file", tuning_file},
+      {"tuning_file", spec.file},
       {"refine", RefineJson(r)},
       {"tuning", TuningToJson(spec)},
+      {"best_instances", best_instances},
   };
 }
 
@@ -174,6 +184,42 @@ Scenario TunedScenario(const Scenario& base, const TuneResult& r) {
   r.best_gains.ApplyTo(tuned);
   tuned.name = base.name + "-tuned";
   return tuned;
+}
+
+std::string BestYaml(const Scenario& base, const TuneResult& r, const std::string& tuning_file) {
+  return "# " + std::string(r.interrupted ? "best so far (interrupted)" : "tuned") +
+         " by ftquad tune --tuning " + tuning_file + ": cost " + FormatRoundTrip(r.best.result.cost) +
+         " (start " + FormatRoundTrip(r.initial.result.cost) + ")\n" + ScenarioToYaml(TunedScenario(base, r));
+}
+
+BatchResult FlyScenarioSet(const ScenarioSet& set, const CandidateGains& gains,
+                           const std::vector<int>& record, int threads) {
+  BatchProblem pb;
+  pb.simulation = set.simulation;
+  pb.trajectories = set.trajectories;
+  pb.instances = set.instances;
+  for (Instance& in : pb.instances) gains.ApplyTo(in);
+  pb.record = record;
+  BatchOptions options;
+  options.threads = threads;
+  return SimulateBatch(pb, options);
+}
+
+std::string TuneReplayPrefix(const std::string& scenario_file, const std::string& tuning_file,
+                             const std::vector<std::string>& tuning_overrides) {
+  std::string command = "ftquad tune";
+  if (!scenario_file.empty()) command += " --scenario " + ShellWord(scenario_file);
+  command += " --tuning " + ShellWord(tuning_file);
+  for (const std::string& o : tuning_overrides) command += " --tuning-set " + ShellWord(o);
+  return command;
+}
+
+nlohmann::json InstanceRecordJson(const ScenarioSet& set, int k, const InstanceResult& r,
+                                  const std::string& replay_prefix, std::uint64_t seed) {
+  nlohmann::json j{{"instance", k}, {"label", set.labels[k]}};
+  const ReplayRecord replay{replay_prefix + " --replay " + std::to_string(k) + " --out DIR", seed, k};
+  j.update(ResultRecordJson(r, set.simulation, replay));
+  return j;
 }
 
 }  // namespace ftq::tuning
