@@ -151,45 +151,21 @@ int RunMontecarlo(const MontecarloArgs& a) {
     }
   }
 
-  std::unique_ptr<OutputDir> out;
-  std::unique_ptr<Checkpoint<InstanceResult>> checkpoint;
-  long long done = 0;
-  int ready = kExitOk;
-  if (world->root()) {
-    try {
-      out = OpenOutputDir(a.out, a.force,
-                          {"report.json", "samples.csv", "run.json", "histograms.png", "sensitivity.png",
-                           Checkpoint<InstanceResult>::kName},
-                          a.resume, /*can_resume=*/true);
-      out->RecordInput(a.scenario);
-      out->RecordInput(a.study);
-      checkpoint = std::make_unique<Checkpoint<InstanceResult>>(*out, CheckpointHeader(a, *sampler), a.resume);
-      done = checkpoint->done();
-      if (checkpoint->resumed()) std::cerr << "montecarlo: resuming after " << done << " samples\n";
-    } catch (const ConfigError& e) {
-      std::cerr << "ftquad montecarlo: " << e.what() << '\n';
-      ready = kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "ftquad montecarlo: " << e.what() << '\n';
-      ready = kExitFailure;
-    }
-  }
-  ready = world->BroadcastFromRoot(ready);
-  if (ready != kExitOk) return ready;
-  done = world->BroadcastFromRoot(done);
+  OpenedStudy<InstanceResult> study = OpenStudy<InstanceResult>(
+      *world, "montecarlo", a.out, a.force, a.resume,
+      {"report.json", "samples.csv", "run.json", "histograms.png", "sensitivity.png"}, {a.scenario, a.study},
+      [&] { return CheckpointHeader(a, *sampler); });
+  if (study.exit != kExitOk) return study.exit;
+  OutputDir* out = study.out.get();
+  Checkpoint<InstanceResult>* checkpoint = study.checkpoint.get();
+  long long done = study.done;
 
   const long long n = sampler->study().samples;
   const int threads = a.threads > 0 ? a.threads : world->DefaultThreads();
-  std::optional<Progress> progress;
-  if (world->root()) {
-    progress.emplace(world->size() > 1 ? "montecarlo (" + std::to_string(world->size()) + " ranks)"
-                                       : std::string("montecarlo"),
-                     n, done);
-  }
   const auto sim_start = std::chrono::steady_clock::now();
   const long long first_done = done;
-  done = RunRounds<InstanceResult>(*world, n, done, sampler->study().chunk_size, checkpoint.get(),
-                                   progress ? &*progress : nullptr, "montecarlo",
+  done = RunRounds<InstanceResult>(*world, n, done, sampler->study().chunk_size, checkpoint, "montecarlo",
+                                   "montecarlo",
                                    [&](long long begin, long long end) {
                                      robustness::RunOptions opts;
                                      opts.threads = threads;
@@ -205,9 +181,7 @@ int RunMontecarlo(const MontecarloArgs& a) {
     const RecordFile<InstanceResult>& store = checkpoint->records();
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
       WriteSamplesCsv(*out, *sampler, store);
-      std::cerr << "ftquad montecarlo: interrupted after " << done << " of " << n << " samples; "
-                << (*out / "samples.csv").string() << " holds them; continue with --resume\n";
-      return kExitFailure;
+      return StoppedEarly("montecarlo", done, n, *out);
     }
     const robustness::Summary summary = robustness::Summarize(*sampler, store);
     const nlohmann::json report =

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -83,16 +84,61 @@ class Checkpoint {
   bool resumed_ = false;
 };
 
+/// A study's run directory and checkpoint as rank 0 opened them, and the samples already done
+/// (every rank knows `done` and `exit`).
+template <class Record>
+struct OpenedStudy {
+  std::unique_ptr<OutputDir> out;                  ///< rank 0 only
+  std::unique_ptr<Checkpoint<Record>> checkpoint;  ///< rank 0 only
+  long long done = 0;                              ///< samples on disk (after --resume), else 0
+  int exit = kExitOk;                              ///< kExitOk, or what every rank returns (rank 0 said why)
+};
+
+/// Rank 0 opens DIR (the study's `outputs` plus the checkpoint; with `resume` the checkpoint there,
+/// whose first line must be `header()`), records `inputs` in the manifest, and broadcasts the
+/// outcome: bad input (a foreign or missing checkpoint) is kExitBadInput, any other failure
+/// kExitFailure, both said on stderr as "ftquad COMMAND: ...".
+template <class Record, class Header>
+OpenedStudy<Record> OpenStudy(const MpiWorld& world, const std::string& command, const std::string& dir,
+                              bool force, bool resume, std::vector<std::string> outputs,
+                              const std::vector<std::string>& inputs, Header&& header) {
+  OpenedStudy<Record> s;
+  if (world.root()) {
+    try {
+      outputs.push_back(Checkpoint<Record>::kName);
+      s.out = OpenOutputDir(dir, force, outputs, resume, /*can_resume=*/true);
+      for (const std::string& input : inputs) s.out->RecordInput(input);
+      s.checkpoint = std::make_unique<Checkpoint<Record>>(*s.out, header(), resume);
+      s.done = s.checkpoint->done();
+      if (s.checkpoint->resumed()) std::cerr << command << ": resuming after " << s.done << " samples\n";
+    } catch (const ConfigError& e) {
+      std::cerr << "ftquad " << command << ": " << e.what() << '\n';
+      s.exit = kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "ftquad " << command << ": " << e.what() << '\n';
+      s.exit = kExitFailure;
+    }
+  }
+  s.exit = world.BroadcastFromRoot(s.exit);
+  if (s.exit == kExitOk) s.done = world.BroadcastFromRoot(s.done);
+  return s;
+}
+
 /// Flies samples [done, n) in rounds of `chunk` samples per rank: `work(begin, end)` returns the
 /// records of [begin, end) in index order on every rank, rank 0 appends each gathered round to
-/// `checkpoint` (null on the other ranks) and updates `progress`. SIGINT on rank 0 stops every
-/// rank at the next round. Returns the samples done (< n when interrupted), or −1 when a rank
+/// `checkpoint` (null on the other ranks) and updates its progress line `label`. SIGINT on rank 0
+/// stops every rank at the next round. Returns the samples done (< n when interrupted), or −1 when a rank
 /// failed (it printed why; no rank is left waiting).
 template <class Record, class Work>
 long long RunRounds(const MpiWorld& world, long long n, long long done, long long chunk,
-                    Checkpoint<Record>* checkpoint, Progress* progress, const std::string& command,
+                    Checkpoint<Record>* checkpoint, const std::string& label, const std::string& command,
                     Work&& work) {
   const SigintGuard sigint;
+  std::optional<Progress> progress;  // rank 0's progress line, "LABEL (K ranks)" under mpirun
+  if (world.root()) {
+    const std::string ranks = " (" + std::to_string(world.size()) + " ranks)";
+    progress.emplace(world.size() > 1 ? label + ranks : label, n, done);
+  }
   const long long round = static_cast<long long>(world.size()) * chunk;
   long long result = done;
   while (result < n) {
@@ -125,6 +171,14 @@ long long RunRounds(const MpiWorld& world, long long n, long long done, long lon
   }
   if (progress) progress->Finish();
   return result;
+}
+
+/// A study stopped by Ctrl-C after `done` of `n` samples, which DIR/samples.csv holds: says so and
+/// returns the exit code.
+inline int StoppedEarly(const std::string& command, long long done, long long n, const OutputDir& out) {
+  std::cerr << "ftquad " << command << ": interrupted after " << done << " of " << n << " samples; "
+            << (out / "samples.csv").string() << " holds them; continue with --resume\n";
+  return kExitFailure;
 }
 
 }  // namespace ftq::cli

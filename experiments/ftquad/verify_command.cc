@@ -187,33 +187,15 @@ int RunVerify(const VerifyArgs& a) {
       out->RecordInput(a.config);
       return RunReplay(p, *a.replay, *out);
     }
-    std::unique_ptr<OutputDir> out;
-    std::unique_ptr<Checkpoint<SampleOutcome>> checkpoint;
-    long long done = 0;
-    int ready = kExitOk;
-    if (root) {
-      try {
-        out = OpenOutputDir(a.out, a.force,
-                            {"report.json", "run.json", "samples.csv", "worst_scenario.yaml",
-                             "settling_vs_initial_error.png", "settling_hist.png",
-                             Checkpoint<SampleOutcome>::kName},
-                            a.resume, /*can_resume=*/true);
-        out->RecordInput(a.scenario);
-        out->RecordInput(a.config);
-        checkpoint = std::make_unique<Checkpoint<SampleOutcome>>(*out, CheckpointHeader(p), a.resume);
-        done = checkpoint->done();
-        if (checkpoint->resumed()) std::cerr << "verify: resuming after " << done << " samples\n";
-      } catch (const ConfigError& e) {
-        std::cerr << "ftquad verify: " << e.what() << '\n';
-        ready = kExitBadInput;
-      } catch (const std::exception& e) {
-        std::cerr << "ftquad verify: " << e.what() << '\n';
-        ready = kExitFailure;
-      }
-    }
-    ready = world->BroadcastFromRoot(ready);
-    if (ready != kExitOk) return ready;
-    done = world->BroadcastFromRoot(done);
+    OpenedStudy<SampleOutcome> study = OpenStudy<SampleOutcome>(
+        *world, "verify", a.out, a.force, a.resume,
+        {"report.json", "run.json", "samples.csv", "worst_scenario.yaml", "settling_vs_initial_error.png",
+         "settling_hist.png"},
+        {a.scenario, a.config}, [&] { return CheckpointHeader(p); });
+    if (study.exit != kExitOk) return study.exit;
+    OutputDir* out = study.out.get();
+    Checkpoint<SampleOutcome>* checkpoint = study.checkpoint.get();
+    long long done = study.done;
     // threads per rank for the Monte Carlo (the options, which go into report.json, stay as given)
     VerifyProblem shard = p;
     if (world->size() > 1 && shard.options.threads == 0) shard.options.threads = world->DefaultThreads();
@@ -223,14 +205,7 @@ int RunVerify(const VerifyArgs& a) {
 
     auto t0 = std::chrono::steady_clock::now();
     const long long n = p.options.samples;
-    std::optional<Progress> progress;
-    if (root) {
-      progress.emplace(world->size() > 1 ? "verify: samples (" + std::to_string(world->size()) + " ranks)"
-                                         : std::string("verify: samples"),
-                       n, done);
-    }
-    done = RunRounds<SampleOutcome>(*world, n, done, p.options.chunk, checkpoint.get(),
-                                    progress ? &*progress : nullptr, "verify",
+    done = RunRounds<SampleOutcome>(*world, n, done, p.options.chunk, checkpoint, "verify: samples", "verify",
                                     [&](long long begin, long long end) {
                                       return verify::RunSettlingStudyRange(shard, begin, end);
                                     });
@@ -243,9 +218,7 @@ int RunVerify(const VerifyArgs& a) {
     const RecordFile<SampleOutcome>& outcomes = checkpoint->records();
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
       WriteSamplesCsv(*out, outcomes);
-      std::cerr << "ftquad verify: interrupted after " << done << " of " << n << " samples; "
-                << (*out / "samples.csv").string() << " holds them; continue with --resume\n";
-      return kExitFailure;
+      return StoppedEarly("verify", done, n, *out);
     }
     timing.monte_carlo_s = Seconds(t0);
     const verify::Verification v =
