@@ -71,8 +71,8 @@ std::string CheckpointHeader(const VerifyProblem& p) {
 
 /// --replay I: sample I alone with its trajectory recorded.
 int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
-  const verify::OffsetVector d =
-      verify::SampleOffsets(p.options.sampling, static_cast<std::uint64_t>(p.options.seed),
+  const OffsetVector d =
+      SampleOffsets(p.options.sampling, static_cast<std::uint64_t>(p.options.seed),
                             static_cast<std::uint64_t>(index));
   const auto stream = static_cast<std::uint64_t>(index);
   BatchProblem pb = verify::MakeBatch(p, {d}, {stream});

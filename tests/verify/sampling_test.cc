@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "ftq/verify/sampling.h"
+#include "ftq/verify/verify_options.h"
 
 namespace ftq::verify {
 namespace {
@@ -57,7 +57,10 @@ TEST(Sampling, SobolIsBalancedPerDimension) {
   // so counts are exact up to the one point that is missing.
   for (int d = 0; d < kOffsetDims; ++d) {
     int positive = 0;
-    for (int i = 0; i < n; ++i) positive += UnitSample(o, 3, i)[d] >= 0.0;
+    for (int i = 0; i < n; ++i) {
+      Rng rng(3, i);
+      positive += UnitSample(o, 3, i, rng)[d] >= 0.0;
+    }
     EXPECT_NEAR(positive, n / 2, 1) << "dimension " << d;
   }
 }

@@ -50,6 +50,32 @@ nlohmann::json SubsystemSummaryToJson(const VerifyProblem& p, const SubsystemSum
 
 nlohmann::json Vec(const Vec3& v) { return nlohmann::json::array({v[0], v[1], v[2]}); }
 
+nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationResult& f) {
+  nlohmann::json dims = nlohmann::json::array();
+  for (int d : f.dims) dims.push_back(kOffsetNames[d]);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const FalsificationRun& r : f.runs) {
+    runs.push_back({{"start_sample", r.start_sample},
+                    {"start_score", r.search.start_value},
+                    {"best_score", r.search.best_value},
+                    {"confirmed_score", r.best.score},
+                    {"evaluations", r.search.evaluations},
+                    {"failed", r.search.failed},
+                    {"stop", r.search.stop},
+                    {"best", OutcomeToJson(p, r.best)}});
+  }
+  nlohmann::json best = nullptr;
+  if (f.best_run >= 0) best = OutcomeToJson(p, f.runs[f.best_run].best);
+  return {{"ran", !f.runs.empty()},
+          {"algorithm", p.options.falsification.algorithm},
+          {"dimensions", dims},
+          {"simulations", f.simulations},
+          {"failed", f.failed},
+          {"best_run", f.best_run >= 0 ? nlohmann::json(f.best_run) : nlohmann::json(nullptr)},
+          {"worst", best},
+          {"runs", runs}};
+}
+
 }  // namespace
 
 Scenario ReplayScenario(const VerifyProblem& p, const OffsetVector& offsets) {
@@ -114,32 +140,6 @@ nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
                           {"mode", kSampleModeNames[static_cast<size_t>(p.options.sampling.mode)]}};
   }
   return j;
-}
-
-nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationResult& f) {
-  nlohmann::json dims = nlohmann::json::array();
-  for (int d : f.dims) dims.push_back(kOffsetNames[d]);
-  nlohmann::json runs = nlohmann::json::array();
-  for (const FalsificationRun& r : f.runs) {
-    runs.push_back({{"start_sample", r.start_sample},
-                    {"start_score", r.search.start_value},
-                    {"best_score", r.search.best_value},
-                    {"confirmed_score", r.best.score},
-                    {"evaluations", r.search.evaluations},
-                    {"failed", r.search.failed},
-                    {"stop", r.search.stop},
-                    {"best", OutcomeToJson(p, r.best)}});
-  }
-  nlohmann::json best = nullptr;
-  if (f.best_run >= 0) best = OutcomeToJson(p, f.runs[f.best_run].best);
-  return {{"ran", !f.runs.empty()},
-          {"algorithm", p.options.falsification.algorithm},
-          {"dimensions", dims},
-          {"simulations", f.simulations},
-          {"failed", f.failed},
-          {"best_run", f.best_run >= 0 ? nlohmann::json(f.best_run) : nlohmann::json(nullptr)},
-          {"worst", best},
-          {"runs", runs}};
 }
 
 nlohmann::json TimingToJson(const Timing& t) {

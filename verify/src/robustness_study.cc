@@ -4,12 +4,9 @@
 #include <cmath>
 #include <tuple>
 
-#include "ftq/format.h"
 #include "ftq/json_fields.h"
-#include "ftq/limits.h"
 #include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
-#include "ftq/yaml_fields.h"
 
 namespace ftq::robustness {
 namespace {

@@ -2,7 +2,6 @@
 
 #include <chrono>
 
-#include "ftq/format.h"
 #include "ftq/limits.h"
 #include "ftq/result_record.h"
 #include "ftq/scenario_io.h"
@@ -18,13 +17,6 @@ constexpr const char* kBuiltinRegulation =
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-}  // namespace
-
-Scenario LoadVerifyScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  if (path.empty()) return ParseScenario(kBuiltinRegulation, "(built-in regulation scenario)", overrides);
-  return LoadScenario(path, overrides);
 }
 
 std::vector<FlagValue> FlagOverrides(const VerifyFlags& f) {
@@ -68,6 +60,13 @@ void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const
     // the thread count changes no sample: equivalent runs print the same replay
     if (opt.rfind("threads=", 0) != 0) p.replay_prefix += " --option " + ShellWord(opt);
   }
+}
+
+}  // namespace
+
+Scenario LoadVerifyScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (path.empty()) return ParseScenario(kBuiltinRegulation, "(built-in regulation scenario)", overrides);
+  return LoadScenario(path, overrides);
 }
 
 VerifyProblem MakeVerifyProblem(const Scenario& s, const std::string& config_file,

@@ -76,30 +76,17 @@ VerifyProblem VerifyProblem::Make(const Scenario& scenario, const VerifyOptions&
   return p;
 }
 
-namespace {
-
-SampleDraw DrawOf(const OffsetVector& offsets, std::uint64_t stream) {
-  SampleDraw d;
-  d.index = stream;
-  d.offsets = offsets;
-  return d;
-}
-
-}  // namespace
-
-Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets, std::uint64_t stream) {
-  return SampleInstance(p.model, DrawOf(offsets, stream));
-}
-
 BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
                        const std::vector<std::uint64_t>& streams) {
   if (streams.size() != offsets.size()) {
     throw std::invalid_argument("MakeBatch: " + std::to_string(offsets.size()) + " offsets but " +
                                 std::to_string(streams.size()) + " streams");
   }
-  std::vector<SampleDraw> draws;
-  draws.reserve(offsets.size());
-  for (size_t i = 0; i < offsets.size(); ++i) draws.push_back(DrawOf(offsets[i], streams[i]));
+  std::vector<SampleDraw> draws(offsets.size());
+  for (size_t i = 0; i < offsets.size(); ++i) {
+    draws[i].index = streams[i];
+    draws[i].offsets = offsets[i];
+  }
   return SampleBatch(p.model, draws);
 }
 

@@ -3,12 +3,9 @@
 #include <nlopt.h>
 
 #include <cmath>
-#include <optional>
-#include <sstream>
 
 #include "ftq/json_fields.h"
 #include "ftq/limits.h"
-#include "ftq/yaml_fields.h"
 
 namespace ftq::verify {
 
@@ -51,24 +48,14 @@ void VerifyOptions::Validate() const {
                "ridge >= 0");
 }
 
-namespace {
-
-VerifyOptions ParseVerifyOptionsOrThrow(const std::string& text, const std::string& file,
-                                        const std::vector<std::string>& overrides,
-                                        const std::vector<FlagValue>& flags) {
+VerifyOptions ParseVerifyOptions(const std::string& text, const std::string& file,
+                                 const std::vector<std::string>& overrides,
+                                 const std::vector<FlagValue>& flags) {
   const ConfigDocument doc(text, file, {overrides, flags, "--option"});
   VerifyOptions opts;
   doc.Read(opts, [](YamlReader& r, VerifyOptions& o) { VisitVerifyOptions(r, o); });
   doc.Check([&] { opts.Validate(); });
   return opts;
-}
-
-}  // namespace
-
-VerifyOptions ParseVerifyOptions(const std::string& text, const std::string& file,
-                                 const std::vector<std::string>& overrides,
-                                 const std::vector<FlagValue>& flags) {
-  return ParseVerifyOptionsOrThrow(text, file, overrides, flags);
 }
 
 VerifyOptions LoadVerifyOptions(const std::string& path, const std::vector<std::string>& overrides,

@@ -21,7 +21,6 @@ std::vector<std::string> ReplayOverrides(const VerifyProblem& p, const OffsetVec
 
 /// One sample: index, shell, offsets, initial state, status, settling times, verdicts, score.
 nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o);
-nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationResult& f);
 
 struct Timing {
   double monte_carlo_s = 0, falsification_s = 0, lyapunov_s = 0;

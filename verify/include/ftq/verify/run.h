@@ -32,23 +32,13 @@ struct VerifyFlags {
   std::optional<std::string> mode, bound;
   std::optional<double> position_tol, attitude_tol, confidence;
 };
-/// The given flags as the option keys they set, each with the flag's name, so that one rule set
-/// judges them and a message names the flag the user typed (LoadVerifyOptions).
-std::vector<FlagValue> FlagOverrides(const VerifyFlags& flags);
-
-/// The replay commands of the report (VerifyProblem::replay_prefix, simulate_prefix) for a run of
-/// `ftquad verify` on these inputs (empty files: the built-in scenario, no options file); the
-/// thread count, which changes no sample, is left out.
-void SetReplayPrefixes(VerifyProblem& p, const std::string& scenario_file, const std::string& config_file,
-                       const std::vector<std::string>& overrides,
-                       const std::vector<std::string>& option_overrides);
-
 /// The problem `ftquad verify` and the Python module's verify() solve: the (resolved) scenario with
-/// the options of `config_file` ("" = the defaults), their --option overrides and the flags; the
-/// study size checked; the replay commands set (SetReplayPrefixes, `scenario_file` and
-/// `scenario_overrides` as the replay lines name them). Every bad input is a ConfigError: a rule
-/// across the scenario and the options (VerifyProblem::Make) is placed at its key's line in the
-/// options file.
+/// the options of `config_file` ("" = the defaults), their --option overrides and the flags (each
+/// given flag an option override that a message names by the flag); the study size checked; the
+/// replay commands of the report set (VerifyProblem::replay_prefix, simulate_prefix; `scenario_file`
+/// and `scenario_overrides` as the replay lines name them, "" = the built-in scenario; the thread
+/// count, which changes no sample, left out). Every bad input is a ConfigError: a rule across the
+/// scenario and the options (VerifyProblem::Make) is placed at its key's line in the options file.
 VerifyProblem MakeVerifyProblem(const Scenario& s, const std::string& config_file,
                                 const std::vector<std::string>& option_overrides, const VerifyFlags& flags,
                                 const std::string& scenario_file,

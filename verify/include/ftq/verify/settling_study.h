@@ -19,8 +19,6 @@
 // before t_end counts as not settled.
 #pragma once
 
-#include <nlohmann/json.hpp>
-
 #include <array>
 #include <functional>
 #include <optional>
@@ -34,7 +32,6 @@
 #include "ftq/params.h"
 #include "ftq/record_store.h"
 #include "ftq/simulate.h"
-#include "ftq/verify/sampling.h"
 #include "ftq/statistics.h"
 #include "ftq/verify/verify_options.h"
 
@@ -102,12 +99,10 @@ struct VerifyProblem {
   static VerifyProblem Make(const Scenario& scenario, const VerifyOptions& options);
 };
 
-/// The scenario's instance with the initial state offset by Δ; `stream` is the instance's stream of
-/// random disturbances (Instance::noise_stream): the sample index, so that with the scenario's
+/// One batch of instances (no recording) with the settling tolerances of the options: the scenario
+/// with the initial state offset by offsets[i]; streams[i] is that instance's stream of random
+/// disturbances (Instance::noise_stream): the sample index, so that with the scenario's
 /// `disturbances` every sample has its own realisation, replayable from (seed, index).
-Instance MakeInstance(const VerifyProblem& p, const OffsetVector& offsets, std::uint64_t stream);
-/// One batch of instances (no recording) with the settling tolerances of the options;
-/// streams[i] belongs to offsets[i].
 BatchProblem MakeBatch(const VerifyProblem& p, const std::vector<OffsetVector>& offsets,
                        const std::vector<std::uint64_t>& streams);
 /// Status, settling times, verdicts and score of one simulated run.

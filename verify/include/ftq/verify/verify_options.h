@@ -6,15 +6,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <string>
 #include <vector>
 
 #include "ftq/fixed_time_bound.h"
-#include "ftq/verify/sampling.h"
+#include "ftq/monte_carlo.h"
 #include "ftq/yaml_fields.h"
 
 namespace ftq::verify {
+
+/// Initial conditions around the scenario's start: the engine's model (ftq/monte_carlo.h documents
+/// the draws).
+using SamplingOptions = InitialStateSampling;
 
 /// Tolerances δ of SPEC §6.
 struct SettlingOptions {
