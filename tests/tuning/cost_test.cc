@@ -114,7 +114,6 @@ TEST(Cost, BarrierSkipsInfeasibleCandidatesAndNloptMethodSimulatesThem) {
   const Gains table1 = base.gains;  // T_max ≈ 4.4e3 s: infeasible
   const CandidateResult r = barrier.Evaluate(table1);
   EXPECT_EQ(r.status, CandidateStatus::kInfeasible);
-  EXPECT_FALSE(r.simulated);
   EXPECT_EQ(barrier.instance_steps(), 0);
   EXPECT_GT(r.t_max_s, 1000.0);
   EXPECT_EQ(r.cost, InfeasibleCost(1000.0, r.t_max_s, 1000.0));
@@ -124,7 +123,7 @@ TEST(Cost, BarrierSkipsInfeasibleCandidatesAndNloptMethodSimulatesThem) {
   CandidateEvaluator nlopt = MakeEvaluator(spec, base);
   const CandidateResult s = nlopt.Evaluate(table1);
   EXPECT_EQ(s.status, CandidateStatus::kInfeasible);
-  EXPECT_TRUE(s.simulated);
+  EXPECT_GT(nlopt.instance_steps(), 0);
   EXPECT_LT(s.cost, 1000.0);  // the plain cost: NLopt handles the constraint itself
   EXPECT_FALSE(s.feasible());
 }

@@ -24,7 +24,6 @@ struct CountingOracle {
         RefinePoint p;
         p.residuals = Valley(u);
         p.ok = ok(u);
-        p.cost = 0.5 * (p.residuals[0] * p.residuals[0] + p.residuals[1] * p.residuals[1]);
         out.push_back(p);
       }
       return out;

@@ -68,7 +68,6 @@ int CandidateEvaluator::ResidualCount(const RefineSpec& r) const {
 CandidateResult CandidateEvaluator::Score(const InstanceResult* results, const Recording* recordings,
                                           const RefineSpec* residuals, double t_max) const {
   CandidateResult c;
-  c.simulated = true;
   c.t_max_s = t_max;
   const int n = instances();
   const SimOptions& sim = set_.simulation;

@@ -2,7 +2,9 @@
 
 #include "ftq/format.h"
 
+#include <algorithm>
 #include <charconv>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -40,27 +42,24 @@ JournalEntry ParseRow(const std::vector<std::string>& cells, const std::vector<s
     if (!ParseNumber(cell, v)) throw std::runtime_error(where + ": " + column + " = '" + cell + "' is not a number");
     return v;
   };
+  const auto leading = [&](int i) { return number(cells[i], kLeadingColumns[i]); };
   JournalEntry e;
-  double num[kLeading] = {};
-  for (int i : {0, 2, 3, 5, 6, 7}) num[i] = number(cells[i], kLeadingColumns[i]);
-  e.evaluation = static_cast<long long>(num[0]);
+  e.evaluation = static_cast<long long>(leading(0));
   e.stage = cells[1];
-  e.elapsed_s = num[2];
-  e.result.cost = num[3];
-  int status = -1;
-  for (size_t s = 0; s < kCandidateStatusNames.size(); ++s) {
-    if (cells[4] == kCandidateStatusNames[s]) status = static_cast<int>(s);
+  e.elapsed_s = leading(2);
+  e.result.cost = leading(3);
+  e.result.diverged = static_cast<int>(leading(5));
+  e.result.first_divergence_s = leading(6);
+  e.result.t_max_s = leading(7);
+  const auto status = std::find(kCandidateStatusNames.begin(), kCandidateStatusNames.end(), cells[4]);
+  if (status == kCandidateStatusNames.end()) {
+    throw std::runtime_error(where + ": unknown status '" + cells[4] + "'");
   }
-  if (status < 0) throw std::runtime_error(where + ": unknown status '" + cells[4] + "'");
-  e.result.status = static_cast<CandidateStatus>(status);
-  e.result.diverged = static_cast<int>(num[5]);
-  e.result.first_divergence_s = num[6];
-  e.result.t_max_s = num[7];
+  e.result.status = static_cast<CandidateStatus>(status - kCandidateStatusNames.begin());
   for (size_t p = 0; p < names.size(); ++p) {
     const std::string& cell = cells[kLeading + p];
     e.values.push_back(number(cell, names[p]));
-    if (p) e.key += ',';
-    e.key += cell;
+    e.key += (p ? "," : "") + cell;
   }
   for (int k = 0; k < kMetricCount; ++k) {
     const std::string& cell = cells[kLeading + names.size() + k];
@@ -79,27 +78,15 @@ std::string RoundTrip(double x) { return FormatRoundTrip(x); }
 
 std::string Journal::Key(const std::vector<double>& values) {
   std::string key;
-  for (size_t i = 0; i < values.size(); ++i) {
-    if (i) key += ',';
-    key += RoundTrip(values[i]);
-  }
+  for (size_t i = 0; i < values.size(); ++i) key.append(i ? "," : "").append(RoundTrip(values[i]));
   return key;
 }
 
 std::string Journal::Header() const {
-  std::string h;
-  for (int i = 0; i < kLeading; ++i) {
-    if (i) h += ',';
-    h += kLeadingColumns[i];
-  }
-  for (const auto& n : names_) {
-    h += ',';
-    h += n;
-  }
-  for (const MetricDef& m : MetricTable()) {
-    h += ",mean_";
-    h += m.name;
-  }
+  std::string h = kLeadingColumns[0];
+  for (int i = 1; i < kLeading; ++i) h += std::string(",") + kLeadingColumns[i];
+  for (const auto& n : names_) h += "," + n;
+  for (const MetricDef& m : MetricTable()) h += std::string(",mean_") + m.name;
   return h;
 }
 
@@ -126,9 +113,7 @@ Journal::Journal(const std::filesystem::path& dir, const std::vector<std::string
 void Journal::ReadHistory() {
   std::ifstream in(path_, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path_.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   // A run killed while writing leaves a last line without its newline: drop it (that evaluation
   // is the one in flight) and cut the file back to the last complete row.
   const size_t complete = text.rfind('\n');

@@ -34,6 +34,11 @@ struct NameCollector {
   void Field(const char* key, V&) { names.push_back(key); }
 };
 
+/// Position gain -> its attitude twin (TieOptions::attitude_equals_position).
+constexpr std::pair<const char*, const char*> kTwins[] = {
+    {"lambda11", "rho11"},    {"lambda12", "rho12"}, {"lambda21", "rho21"}, {"lambda22", "rho22"},
+    {"beta_pos", "beta_att"}, {"eps2", "eps1"},      {"a_tilde", "a"}};
+
 FieldFinder Find(CandidateGains& g, const std::string& field) {
   FieldFinder f{field.c_str()};
   VisitGains(f, g.gains);
@@ -106,18 +111,21 @@ bool GainRef::Overlaps(const GainRef& o) const {
   return field == o.field && (axis < 0 || o.axis < 0 || axis == o.axis);
 }
 
-void ApplyTies(const TieOptions& ties, CandidateGains& c) {
-  Gains& g = c.gains;
-  if (ties.attitude_equals_position) {
-    g.lambda11 = g.rho11;
-    g.lambda12 = g.rho12;
-    g.lambda21 = g.rho21;
-    g.lambda22 = g.rho22;
-    g.beta_pos = g.beta_att;
-    g.eps2 = g.eps1;
-    g.a_tilde = g.a;
+std::string AttitudeTwin(const std::string& field) {
+  for (const auto& [position, attitude] : kTwins) {
+    if (field == position) return attitude;
   }
-  if (ties.nu_is_inverse_mu) g.nu = 1.0 / g.mu;
+  return "";
+}
+
+void ApplyTies(const TieOptions& ties, CandidateGains& c) {
+  for (const auto& [position, attitude] : kTwins) {
+    if (!ties.attitude_equals_position) break;
+    const FieldFinder to = Find(c, position), from = Find(c, attitude);
+    if (to.vec != nullptr) *to.vec = *from.vec;
+    else *to.scalar = *from.scalar;
+  }
+  if (ties.nu_is_inverse_mu) c.gains.nu = 1.0 / c.gains.mu;
 }
 
 ParameterSpace::ParameterSpace(const TuningSpec& spec, const CandidateGains& base,
@@ -147,12 +155,8 @@ ParameterSpace::ParameterSpace(const TuningSpec& spec, const CandidateGains& bas
     } else {
       start = ref->Get(base_);
       if (ref->vector && ref->axis < 0) {
-        Vec3 v{};
-        for (int i = 0; i < 3; ++i) {
-          GainRef axis_ref = *ref;
-          axis_ref.axis = i;
-          v[i] = axis_ref.Get(base_);
-        }
+        CandidateGains copy = base_;  // the field list visits mutable references
+        const Vec3 v = *Find(copy, ref->field).vec;
         if (v[0] != v[1] || v[1] != v[2]) {
           throw ConfigError(p.where, path + ".initial",
                             Violation(path + ".initial",
@@ -179,11 +183,9 @@ std::vector<double> ParameterSpace::ToValues(const double* u) const {
   for (size_t i = 0; i < params_.size(); ++i) {
     const ParameterSpec& p = params_[i];
     const double t = std::clamp(u[i], 0.0, 1.0);
-    if (p.scale == Scale::kLog) {
-      v[i] = t >= 1.0 ? p.upper : p.lower * std::pow(p.upper / p.lower, t);
-    } else {
-      v[i] = t >= 1.0 ? p.upper : p.lower + t * (p.upper - p.lower);
-    }
+    v[i] = t >= 1.0                  ? p.upper
+           : p.scale == Scale::kLog ? p.lower * std::pow(p.upper / p.lower, t)
+                                    : p.lower + t * (p.upper - p.lower);
   }
   return v;
 }

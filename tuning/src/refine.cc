@@ -39,11 +39,8 @@ class BatchedDifferenceCost : public ceres::CostFunction {
     }
     ++summary_.oracle_calls;
     if (want_jacobian) ++summary_.jacobians;
-    if (res.size() != points.size()) return false;
-    for (const RefinePoint& r : res) {
-      if (static_cast<int>(r.residuals.size()) != m_) return false;
-    }
-    if (!res[0].ok) return false;
+    const auto wrong_size = [&](const RefinePoint& r) { return static_cast<int>(r.residuals.size()) != m_; };
+    if (res.size() != points.size() || std::any_of(res.begin(), res.end(), wrong_size) || !res[0].ok) return false;
     std::copy(res[0].residuals.begin(), res[0].residuals.end(), residuals);
     if (want_jacobian) {
       double* J = jacobians[0];  // row-major m × p
@@ -85,8 +82,7 @@ RefineSummary Refine(const RefineOracle& oracle, const std::vector<double>& u0, 
   for (double& x : summary.u) x = std::clamp(x, 0.0, 1.0);
   const int p = static_cast<int>(u0.size());
 
-  ceres::Problem::Options problem_options;
-  ceres::Problem problem(problem_options);
+  ceres::Problem problem;
   problem.AddResidualBlock(
       new BatchedDifferenceCost(oracle, p, residual_count, spec.step, summary), nullptr,
       summary.u.data());
@@ -103,7 +99,6 @@ RefineSummary Refine(const RefineOracle& oracle, const std::vector<double>& u0, 
   options.initial_trust_region_radius = spec.initial_trust_region_radius;
   options.max_trust_region_radius = std::max(options.max_trust_region_radius, spec.initial_trust_region_radius);
   options.logging_type = ceres::SILENT;
-  options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;  // the oracle parallelises the simulations itself
   // With bounds, Ceres would line-search along the projected step, evaluating a full Jacobian
   // (2p + 1 simulated gain sets) at every candidate before knowing whether it is accepted; a

@@ -9,6 +9,10 @@
 #include "ftq/tuning/cost.h"
 
 namespace ftq::tuning {
+
+/// report.json's `stages`: one object per stage, keyed by the member names.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StageSummary, algorithm, result, objective_calls, simulated, best_cost)
+
 namespace {
 
 /// The three bounds at the constraint's η (the η of history.csv's t_max_s).
@@ -52,23 +56,9 @@ nlohmann::json EntryJson(const JournalEntry& e) {
 /// "A -> B -> ceres": the search stages in order, then the refinement when enabled.
 std::string AlgorithmChain(const TuningSpec& spec) {
   std::string algorithm;
-  for (const auto& s : spec.algorithm.stages) {
-    algorithm += (algorithm.empty() ? "" : " -> ") + std::string(s.algorithm);
-  }
+  for (const auto& s : spec.algorithm.stages) algorithm += (algorithm.empty() ? "" : " -> ") + s.algorithm;
   if (spec.refine.enabled) algorithm += " -> ceres";
   return algorithm;
-}
-
-nlohmann::json StagesJson(const TuneResult& r) {
-  nlohmann::json stages = nlohmann::json::array();
-  for (const auto& s : r.stages) {
-    stages.push_back({{"algorithm", s.algorithm},
-                      {"result", s.result},
-                      {"objective_calls", s.objective_calls},
-                      {"simulated", s.simulated},
-                      {"best_cost", s.best_cost}});
-  }
-  return stages;
 }
 
 /// Every free parameter: its initial and best value, box and scale.
@@ -132,7 +122,7 @@ nlohmann::json TuneReportWithInstances(const Scenario& base, const TuningSpec& s
   return {
       {"format", "ftquad-tune-report/2"},
       {"algorithm", AlgorithmChain(spec)},
-      {"stages", StagesJson(r)},
+      {"stages", r.stages},
       {"evaluations", r.evaluations},
       {"objective_calls", r.objective_calls},
       {"simulated_this_run", r.simulated},

@@ -45,11 +45,8 @@ int ScenarioSetSpec::size() const {
 InitialState SampleInitial(const InitialState& nominal, const InitialPerturbation& p,
                            std::uint64_t seed, int k) {
   if (Nominal(p.include_nominal, k)) return nominal;
-  InitialStateSampling box;
-  box.position = p.position;
-  box.velocity = p.velocity;
-  box.attitude = p.attitude;
-  box.body_rates = p.body_rates;
+  const InitialStateSampling box{
+      .position = p.position, .velocity = p.velocity, .attitude = p.attitude, .body_rates = p.body_rates};
   return ApplyOffsets(nominal, SampleOffsets(box, seed, 2 * static_cast<std::uint64_t>(k)));
 }
 

@@ -200,8 +200,8 @@ class Run {
   }
 
   void Consider(const JournalEntry& e, const std::vector<double>& u) {
-    const int rank = Rank(e.result), best_rank = Rank(best_.result);
-    if (best_.evaluation == 0 || rank < best_rank || (rank == best_rank && e.result.cost < best_.result.cost)) {
+    const int rank = Rank(e.result), best = Rank(best_.result);
+    if (best_.evaluation == 0 || rank < best || (rank == best && e.result.cost < best_.result.cost)) {
       best_ = e;
       best_u_ = u;
     }
@@ -388,9 +388,9 @@ class Run {
         if (hit != nullptr) return hit->result.cost;
         if (auto it = ahead_.find(key); it != ahead_.end()) return it->second.cost;
       }
-      if (std::none_of(pending_.begin(), pending_.end(), [&](const Point& q) { return q.values == p.values; })) {
-        pending_.push_back(std::move(p));  // equal values <=> equal keys (RoundTrip is exact)
-      }
+      // equal values <=> equal keys (RoundTrip is exact)
+      const auto same = [&](const Point& q) { return q.values == p.values; };
+      if (std::none_of(pending_.begin(), pending_.end(), same)) pending_.push_back(std::move(p));
       if (static_cast<int>(pending_.size()) >= options_.speculative_batch) nlopt_force_stop(opt_);
     } catch (...) {
       Fail();
@@ -449,11 +449,9 @@ class Run {
       const std::vector<JournalEntry> entries = EvaluatePoints(points, &residuals);
       result_.objective_calls += static_cast<long long>(us.size());
       Progress(entries.empty() ? best_.result.cost : entries.back().result.cost);
-      std::vector<RefinePoint> out(us.size());
+      std::vector<RefinePoint> out;
       for (size_t i = 0; i < us.size(); ++i) {
-        out[i].ok = entries[i].result.feasible();
-        out[i].cost = entries[i].result.cost;
-        out[i].residuals = std::move(residuals[i]);
+        out.push_back({entries[i].result.feasible(), std::move(residuals[i])});
       }
       return out;
     };

@@ -25,17 +25,6 @@ std::string Quoted(const std::string& s) { return "'" + s + "'"; }
   throw FieldError(at, Violation(key, value, rule));
 }
 
-bool IsPositionTwin(const std::string& field) {
-  return field.rfind("lambda", 0) == 0 || field == "beta_pos" || field == "eps2" || field == "a_tilde";
-}
-
-std::string AttitudeTwin(const std::string& field) {
-  if (field.rfind("lambda", 0) == 0) return "rho" + field.substr(6);
-  if (field == "beta_pos") return "beta_att";
-  if (field == "eps2") return "eps1";
-  return "a";
-}
-
 /// "ftbnn: rho11, ...; pid: ...; se3: ...": the names a free parameter can have.
 std::string KnownGains() {
   std::string list;
@@ -58,8 +47,7 @@ bool NeedsSubAlgorithm(const std::string& code) {
   return code == "AUGLAG" || code == "AUGLAG_EQ" || code == "G_MLSL" || code == "G_MLSL_LDS";
 }
 bool TakesSubAlgorithm(const std::string& code) {
-  return NeedsSubAlgorithm(code) || code.find("MLSL") != std::string::npos ||
-         code.find("AUGLAG") != std::string::npos;
+  return code.find("MLSL") != std::string::npos || code.find("AUGLAG") != std::string::npos;
 }
 
 /// Rejects what NLopt cannot run here: unknown names, algorithms not compiled in, gradient-based
@@ -112,7 +100,19 @@ void ValidateParameters(const std::vector<ParameterSpec>& params, const TieOptio
     }
     refs.push_back(*ref);
   }
-  ties.Validate(params);
+  // the ties leave free neither a position gain (attitude_equals_position) nor nu (nu_is_inverse_mu)
+  for (size_t i = 0; i < params.size(); ++i) {
+    const std::string& field = refs[i].field;
+    if (ties.attitude_equals_position && !AttitudeTwin(field).empty()) {
+      FailAt(params[i].path(), "parameters", Quoted(params[i].name),
+             "a gain the ties leave free (ties.attitude_equals_position sets " + field +
+                 " from its attitude twin): free " + AttitudeTwin(field) + " instead");
+    }
+    if (ties.nu_is_inverse_mu && field == "nu") {
+      FailAt(params[i].path(), "parameters", Quoted(params[i].name),
+             "a gain the ties leave free (ties.nu_is_inverse_mu sets nu = 1/mu): free mu instead");
+    }
+  }
   const bool tied = ties.attitude_equals_position || ties.nu_is_inverse_mu;
   for (size_t i = 0; i < params.size(); ++i) {
     const ParameterSpec& p = params[i];
@@ -147,22 +147,6 @@ void ParameterSpec::Validate() const {
   }
 }
 
-void TieOptions::Validate(const std::vector<ParameterSpec>& free) const {
-  for (const ParameterSpec& p : free) {
-    const std::optional<GainRef> ref = GainRef::Parse(p.name);
-    if (!ref) continue;  // TuningSpec::Validate names it
-    if (attitude_equals_position && IsPositionTwin(ref->field)) {
-      FailAt(p.path(), "parameters", Quoted(p.name),
-             "a gain the ties leave free (ties.attitude_equals_position sets " + ref->field +
-                 " from its attitude twin): free " + AttitudeTwin(ref->field) + " instead");
-    }
-    if (nu_is_inverse_mu && ref->field == "nu") {
-      FailAt(p.path(), "parameters", Quoted(p.name),
-             "a gain the ties leave free (ties.nu_is_inverse_mu sets nu = 1/mu): free mu instead");
-    }
-  }
-}
-
 void CostSpec::Validate() const {
   RequireFieldText(!weights.empty(), "cost.weights", "{}", "at least one metric -> weight");
   double total = 0;
@@ -181,14 +165,15 @@ void CostSpec::Validate() const {
                divergence_penalty, "divergence_penalty > 0 (finite)");
 }
 
-void InitialPerturbation::Validate(const std::string& p) const {
-  for (const auto& [key, h] : {std::pair{".position", &position}, {".velocity", &velocity},
-                               {".attitude", &attitude}, {".body_rates", &body_rates}}) {
-    RequireHalfWidths(*h, p + key);
+void InitialPerturbation::Validate() const {
+  for (const auto& [key, h] : {std::pair{"position", &position}, {"velocity", &velocity},
+                               {"attitude", &attitude}, {"body_rates", &body_rates}}) {
+    RequireHalfWidths(*h, std::string("scenario_set.initial.") + key);
   }
 }
 
-void PlantPerturbation::Validate(const std::string& p) const {
+void PlantPerturbation::Validate() const {
+  const std::string p = "scenario_set.plant";
   for (const auto& [key, r] : {std::pair{".mass", mass}, {".rotor_inertia", rotor_inertia},
                                {".thrust_coefficient", thrust_coefficient},
                                {".torque_coefficient", torque_coefficient},

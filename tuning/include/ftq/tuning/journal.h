@@ -63,8 +63,6 @@ class Journal {
   const std::vector<double>* FindResiduals(const std::string& key) const;
   void AppendResiduals(const std::string& key, const std::vector<double>& residuals);
 
-  const std::filesystem::path& path() const { return path_; }
-
  private:
   void ReadHistory();
   void ReadResiduals();

@@ -59,6 +59,9 @@ struct GainRef {
 /// Every gain name of one controller type (the fields of its block), for messages.
 std::vector<std::string> GainNames(ControllerType type = ControllerType::kFtbnn);
 
+/// The attitude twin of a position gain ("lambda21" -> "rho21", "beta_pos" -> "beta_att", "eps2" ->
+/// "eps1", "a_tilde" -> "a"), "" for any other gain.
+std::string AttitudeTwin(const std::string& field);
 /// Applies the ties to a complete set of gains (tuning_spec.h: TieOptions; they tie ftbnn gains).
 void ApplyTies(const TieOptions& ties, CandidateGains& g);
 

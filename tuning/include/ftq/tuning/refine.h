@@ -19,7 +19,6 @@ namespace ftq::tuning {
 /// The oracle's answer for one unit point.
 struct RefinePoint {
   bool ok = false;          ///< false: a failed evaluation (infeasible, error): Ceres rejects the step
-  double cost = 0;          ///< the tuning cost of the point (reported, not minimised)
   std::vector<double> residuals;
 };
 /// Evaluates many unit points at once (one batched simulation for the uncached ones).

@@ -4,11 +4,8 @@
 // one field list per struct (the Visit* templates at the bottom) that serves the reader
 // (ParseTuning, via ftq::ConfigDocument), the canonical JSON (TuningToJson) and --tuning-set
 // overrides. Validate() checks the rules; every message is "FILE:LINE: key = value violates rule".
-//
-// A candidate is a point u ∈ [0, 1]^p of the unit box, one coordinate per free parameter:
-//   linear scale: value = lower + u (upper − lower)
-//   log scale:    value = lower · (upper / lower)^u
-// so every NLopt algorithm sees a well-scaled problem whatever the units of the gains.
+// A candidate is a point of the unit box (parameter_space.h), so every NLopt algorithm sees a
+// well-scaled problem whatever the units of the gains.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -56,9 +53,7 @@ struct TieOptions {
   bool attitude_equals_position = false;
   /// ν = 1/μ for every candidate (ν cannot then be free; μ < 2 keeps ν > 1/2).
   bool nu_is_inverse_mu = false;
-  /// Every combination is valid alone; the rule is which gains may then be free: not a position
-  /// gain under attitude_equals_position, not nu under nu_is_inverse_mu.
-  void Validate(const std::vector<ParameterSpec>& free) const;
+  // Every combination is valid alone; which gains may then be free is TuningSpec::Validate's.
 };
 
 /// cost = (1/N) Σ_i J_i over the N instances of the scenario set, with
@@ -83,7 +78,7 @@ struct InitialPerturbation {
   Vec3 attitude{0, 0, 0};      ///< [rad]
   Vec3 body_rates{0, 0, 0};    ///< [rad/s]
   /// Half-widths >= 0 (count is the scenario set's rule: ScenarioSetSpec::Validate).
-  void Validate(const std::string& prefix = "scenario_set.initial") const;
+  void Validate() const;
 };
 
 /// Plant-parameter perturbations of the truth model: relative half-widths r ∈ [0, 1) scale a
@@ -101,7 +96,7 @@ struct PlantPerturbation {
   Vec3 wind_force{0, 0, 0};    ///< absolute [N]
   Vec3 body_torque{0, 0, 0};   ///< absolute [N m]
   /// Relative half-widths in [0, 1), absolute ones >= 0 (count: ScenarioSetSpec::Validate).
-  void Validate(const std::string& prefix = "scenario_set.plant") const;
+  void Validate() const;
 };
 
 /// Instances = trajectories × initial samples × plant samples (in that nesting order). Initial
@@ -172,8 +167,7 @@ struct AlgorithmSpec {
 ///   r = ( sqrt(w_p Δt / N) (p − p_d)(t_k), sqrt(w_a Δt / N) (Θ − Θ_d)(t_k) )   k = 0, Δt, 2Δt, ...
 /// of every instance (yaw error wrapped), so ½‖r‖² ≈ ½ mean_i (w_p ISE_pos + w_a ISE_att). Samples
 /// after a divergence are padded with the constants max_position_error (m) and π (rad). The
-/// Jacobian is by central differences in unit coordinates; the 2p + 1 gain sets of one Jacobian
-/// are simulated in one batched call.
+/// Jacobian: refine.h.
 struct RefineSpec {
   bool enabled = false;
   int max_iterations = 5;         ///< LM iterations, > 0
