@@ -45,9 +45,9 @@ struct VerifyArgs {
   bool resume = false;
 };
 
-void WriteSamplesCsv(OutputDir& out, const verify::OutcomeStore& outs) {
+void WriteSamplesCsv(OutputDir& out, const VerifyProblem& p, const verify::OutcomeStore& outs) {
   CsvWriter csv(out, "samples.csv", verify::SamplesCsvHeader());
-  outs.ForEach([&](long long, const SampleOutcome& o) { csv.Row(verify::SamplesCsvCells(o)); });
+  outs.ForEach([&](long long, const SampleOutcome& o) { csv.Row(verify::SamplesCsvCells(p, o)); });
   csv.Commit();
 }
 
@@ -97,13 +97,14 @@ int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
   out.Write("scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, d)));
   out.Finish();
   std::cout << "sample " << index << ": " << verify::StatusName(o.status) << ", verdict "
-            << verify::VerdictName(o.verdict) << "\nwrote " << (out / "sample.json").string() << ", "
+            << verify::VerdictName(p.verdict(o.verdicts)) << "\nwrote " << (out / "sample.json").string() << ", "
             << (out / "trajectory.csv").string() << " and " << (out / "scenario.yaml").string() << "\n";
   return kExitOk;
 }
 
 void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double mc_worst_score,
                   const verify::FalsificationResult& f, const verify::Timing& t) {
+  const verify::BoundSummary& sel = s.selected();  // the summary line's bound
   auto stats = [](const Stats& ts) {
     if (ts.count == 0) return std::string("none settled");
     char b[200];
@@ -140,7 +141,7 @@ void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double
   }
   if (p.has_bound()) {
     std::printf("verdicts (%s bound): holds %lld, violations %lld, inconclusive %lld\n",
-                BoundKindName(s.bound), s.holds, s.violations, s.inconclusive);
+                BoundKindName(s.bound), sel.holds, sel.violations, sel.inconclusive);
   }
   std::printf("settling time (both): %s\n", stats(s.settling).c_str());
   std::printf("  position (%lld settled): %s\n", s.position.settled, stats(s.position.settling).c_str());
@@ -148,8 +149,8 @@ void PrintSummary(const VerifyProblem& p, const verify::VerifySummary& s, double
   if (p.has_bound()) {
     std::printf("P(violation of the %s bound) in [%.4g, %.4g] at confidence %.3g each side (conclusive "
                 "samples); <= %.4g counting inconclusive as violations\n",
-                BoundKindName(s.bound), s.violation_lower_bound, s.violation_upper_bound, s.confidence,
-                s.violation_upper_bound_conservative);
+                BoundKindName(s.bound), sel.violation_lower_bound, sel.violation_upper_bound,
+                p.options.statistics.confidence, sel.violation_upper_bound_conservative);
   }
   if (f.best_run >= 0) {
     std::printf("falsification: %lld simulations, worst score %.6g (Monte-Carlo worst %.6g)\n",
@@ -217,7 +218,7 @@ int RunVerify(const VerifyArgs& a) {
     // and the Python module's.
     const RecordFile<SampleOutcome>& outcomes = checkpoint->records();
     if (done < n) {  // interrupted: what is done is on disk, and in samples.csv
-      WriteSamplesCsv(*out, outcomes);
+      WriteSamplesCsv(*out, p, outcomes);
       return StoppedEarly("verify", done, n, *out);
     }
     timing.monte_carlo_s = Seconds(t0);
@@ -227,7 +228,7 @@ int RunVerify(const VerifyArgs& a) {
     timing.lyapunov_s = v.lyapunov_s;
     out->WriteJson("report.json", v.report);
     out->WriteJson("run.json", verify::TimingToJson(timing));
-    WriteSamplesCsv(*out, outcomes);
+    WriteSamplesCsv(*out, p, outcomes);
     checkpoint->Remove();
     // The worst case found (falsification if it beat the Monte Carlo) as a plain scenario.
     if (v.worst) out->Write("worst_scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, *v.worst)));

@@ -81,7 +81,7 @@ py::object Verify(const py::object& scenario, const py::object& config, const py
   Record rec = MakeRecord(out.v.report);
   if (per_sample) {
     rec.extras["per_sample"] = TableColumns(SplitHeader(verify::SamplesCsvHeader()), [&](const auto& row) {
-      outcomes.ForEach([&](long long, const verify::SampleOutcome& o) { row(verify::SamplesCsvRow(o)); });
+      outcomes.ForEach([&](long long, const verify::SampleOutcome& o) { row(verify::SamplesCsvRow(p, o)); });
     });
   }
   rec.extras["worst_scenario"] =

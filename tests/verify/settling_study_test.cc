@@ -48,16 +48,16 @@ TEST(Classify, VerdictsAgainstTmax) {
 
   SampleOutcome o = Classify(p, FakeRun(true, 3.0, true, 1.5), zero, 0);
   EXPECT_EQ(o.status, SampleStatus::kSettled);
-  EXPECT_EQ(o.verdict, Verdict::kHolds);
+  EXPECT_EQ(p.verdict(o.verdicts), Verdict::kHolds);
   EXPECT_EQ(o.score, 3.0);
 
   o = Classify(p, FakeRun(true, 60.0, true, 1.0), zero, 1);  // settled after T_max
-  EXPECT_EQ(o.position.verdict, Verdict::kViolation);
-  EXPECT_EQ(o.verdict, Verdict::kViolation);
+  EXPECT_EQ(p.verdict(o.position.verdicts), Verdict::kViolation);
+  EXPECT_EQ(p.verdict(o.verdicts), Verdict::kViolation);
 
   o = Classify(p, FakeRun(false, 0.0, true, 1.0), zero, 2);  // never settles although h ≥ T_max
   EXPECT_EQ(o.status, SampleStatus::kNotSettled);
-  EXPECT_EQ(o.verdict, Verdict::kViolation);
+  EXPECT_EQ(p.verdict(o.verdicts), Verdict::kViolation);
   EXPECT_EQ(o.score, p.horizon + 1.0);  // max‖ξ1‖ = 0: the bottom of its band
   InstanceResult strayed = FakeRun(false, 0.0, false, 0.0);
   strayed.metrics.max_position = 50.0;  // half of max_position_error = 100 m
@@ -69,18 +69,18 @@ TEST(Classify, VerdictsAgainstTmax) {
   div.cause = DivergenceCause::kAttitudeLimit;
   o = Classify(p, div, zero, 3);
   EXPECT_EQ(o.status, SampleStatus::kDiverged);
-  EXPECT_EQ(o.verdict, Verdict::kViolation);
+  EXPECT_EQ(p.verdict(o.verdicts), Verdict::kViolation);
   EXPECT_GT(o.score, p.horizon + 3.0);
   VerifyProblem lenient = p;
   lenient.options.statistics.diverged_is_violation = false;
-  EXPECT_EQ(Classify(lenient, div, zero, 3).verdict, Verdict::kInconclusive);
+  EXPECT_EQ(p.verdict(Classify(lenient, div, zero, 3).verdicts), Verdict::kInconclusive);
 
   // Horizon shorter than T_max: a run that does not settle decides nothing.
   const VerifyProblem short_p = VerifyProblem::Make(Regulation(20.0), SmallOptions(1));
   o = Classify(short_p, FakeRun(false, 0.0, true, 1.0), zero, 4);
-  EXPECT_EQ(o.verdict, Verdict::kInconclusive);
+  EXPECT_EQ(short_p.verdict(o.verdicts), Verdict::kInconclusive);
   o = Classify(short_p, FakeRun(true, 2.0, true, 19.0), zero, 5);
-  EXPECT_EQ(o.verdict, Verdict::kHolds);  // 19 s ≪ T_max = 4389 s
+  EXPECT_EQ(short_p.verdict(o.verdicts), Verdict::kHolds);  // 19 s ≪ T_max = 4389 s
 }
 
 // SPEC §5a, §6: a verdict against each bound. μ = 5/3, ν = 3/5: printed T_max = 54.23 s, corrected
@@ -101,20 +101,21 @@ TEST(Classify, VerdictsAgainstEachBound) {
   EXPECT_EQ(o.verdicts[kT], Verdict::kViolation);
   EXPECT_EQ(o.position.verdicts[kT], Verdict::kViolation);
   EXPECT_EQ(o.attitude.verdicts[kT], Verdict::kHolds);
-  EXPECT_EQ(o.verdict, Verdict::kHolds);  // default: the printed bound drives `verdict`
+  EXPECT_EQ(p.verdict(o.verdicts), Verdict::kHolds);  // default: the printed bound is selected
   o = Classify(p, FakeRun(true, 1.0, true, 54.5), zero, 1);  // printed 54.23 < 54.5 < corrected 54.94
   EXPECT_EQ(o.verdicts[kP], Verdict::kViolation);
   EXPECT_EQ(o.verdicts[kC], Verdict::kHolds);
-  EXPECT_EQ(o.attitude.verdict, Verdict::kViolation);
+  EXPECT_EQ(p.verdict(o.attitude.verdicts), Verdict::kViolation);
   // A horizon between T* and T_max: not settled violates T* only.
   s.simulation.t_end = 30.0;
   const VerifyProblem mid = VerifyProblem::Make(s, opt);
   o = Classify(mid, FakeRun(false, 0.0, true, 1.0), zero, 2);
   EXPECT_EQ(o.verdicts[kP], Verdict::kInconclusive);
   EXPECT_EQ(o.verdicts[kT], Verdict::kViolation);
-  // --bound tight: `verdict` follows it.
+  // --bound tight: the selected verdict follows it.
   opt.bound = BoundKind::kTight;
-  EXPECT_EQ(Classify(VerifyProblem::Make(s, opt), FakeRun(false, 0.0, true, 1.0), zero, 2).verdict,
+  const VerifyProblem tight = VerifyProblem::Make(s, opt);
+  EXPECT_EQ(tight.verdict(Classify(tight, FakeRun(false, 0.0, true, 1.0), zero, 2).verdicts),
             Verdict::kViolation);
 }
 
@@ -214,7 +215,6 @@ TEST(MonteCarlo, SummaryCountsAndBounds) {
     SampleOutcome o;
     o.index = static_cast<long long>(outs.size());
     o.status = st;
-    o.verdict = v;
     o.verdicts.fill(v);
     o.score = score;
     o.position.settled = o.attitude.settled = st == SampleStatus::kSettled;
@@ -232,14 +232,14 @@ TEST(MonteCarlo, SummaryCountsAndBounds) {
   EXPECT_EQ(s.settled, 2);
   EXPECT_EQ(s.not_settled, 1);
   EXPECT_EQ(s.diverged, 1);
-  EXPECT_EQ(s.violations, 1);
-  EXPECT_EQ(s.inconclusive, 1);
+  EXPECT_EQ(s.selected().violations, 1);
+  EXPECT_EQ(s.selected().inconclusive, 1);
   EXPECT_EQ(s.settling.count, 2);
   EXPECT_EQ(s.settling.max, 2.0);
   EXPECT_EQ(s.worst, 3);
   EXPECT_EQ(s.divergence_causes.at("attitude_limit"), 1);
-  EXPECT_DOUBLE_EQ(s.violation_upper_bound, ClopperPearsonUpper(1, 3, 0.95));
-  EXPECT_DOUBLE_EQ(s.violation_upper_bound_conservative, ClopperPearsonUpper(2, 4, 0.95));
+  EXPECT_DOUBLE_EQ(s.selected().violation_upper_bound, ClopperPearsonUpper(1, 3, 0.95));
+  EXPECT_DOUBLE_EQ(s.selected().violation_upper_bound_conservative, ClopperPearsonUpper(2, 4, 0.95));
 }
 
 // Per bound: counts, Clopper–Pearson bounds and from which initial error on the bound is violated.
@@ -261,7 +261,6 @@ TEST(MonteCarlo, SummaryPerBound) {
     o.initial_position_error = e;
     o.verdicts = {vp, vc, vt};
     o.position.verdicts = o.verdicts;
-    o.verdict = vt;
     outs.push_back(o);
   }
   const VerifySummary s = Summarize(p, outs);
@@ -283,8 +282,7 @@ TEST(MonteCarlo, SummaryPerBound) {
   EXPECT_EQ(tight.position_s, p.bounds.position.T_star);
   // The summary line follows options.bound.
   EXPECT_EQ(s.bound, BoundKind::kTight);
-  EXPECT_EQ(s.violations, 3);
-  EXPECT_DOUBLE_EQ(s.violation_upper_bound, tight.violation_upper_bound);
+  EXPECT_EQ(&s.selected(), &tight);
   const nlohmann::json j = ReportToJson(p, outs, s, nullptr, nullptr);
   EXPECT_EQ(j["bound"], "tight");
   EXPECT_EQ(j["by_bound"]["tight"]["first_violation_initial_error"], 0.4);
@@ -343,10 +341,10 @@ TEST(Classify, ControllersWithoutABoundGetSettlingStatisticsAndNoVerdict) {
     const VerifySummary sum = Summarize(p, out);
     long long settled = 0;
     for (const SampleOutcome& o : out) {
-      EXPECT_EQ(o.verdict, Verdict::kNoBound) << setting;
+      EXPECT_EQ(p.verdict(o.verdicts), Verdict::kNoBound) << setting;
       settled += o.status == SampleStatus::kSettled;
     }
-    EXPECT_EQ(sum.holds + sum.violations + sum.inconclusive, 0) << setting;
+    EXPECT_EQ(sum.selected().holds + sum.selected().violations + sum.selected().inconclusive, 0) << setting;
     EXPECT_EQ(sum.settled, settled);
     EXPECT_GT(sum.position.settled, 0) << setting << ": settling is measured for every type";
     const nlohmann::json j = ReportToJson(p, out, sum, nullptr, nullptr);

@@ -9,6 +9,12 @@
 namespace ftq::verify {
 namespace {
 
+/// `v` where it applies, else null.
+template <class T>
+nlohmann::json NullUnless(bool applies, const T& v) {
+  return applies ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 /// {"printed": "holds", "corrected": ..., "tight": ...}.
 nlohmann::json VerdictsToJson(const BoundVerdicts& v) {
   nlohmann::json j = nlohmann::json::object();
@@ -16,15 +22,14 @@ nlohmann::json VerdictsToJson(const BoundVerdicts& v) {
   return j;
 }
 
-nlohmann::json SubsystemOutcomeToJson(const SubsystemOutcome& s) {
+nlohmann::json SubsystemOutcomeToJson(const VerifyProblem& p, const SubsystemOutcome& s) {
   return {{"settled", s.settled},
-          {"settling_time", s.settled ? nlohmann::json(s.settling_time) : nlohmann::json(nullptr)},
-          {"verdict", VerdictName(s.verdict)},
+          {"settling_time", NullUnless(s.settled, s.settling_time)},
+          {"verdict", VerdictName(p.verdict(s.verdicts))},
           {"verdicts", VerdictsToJson(s.verdicts)}};
 }
 
 nlohmann::json BoundSummaryToJson(const BoundSummary& b, const OutcomeStore& outcomes) {
-  const auto opt = [](bool has, auto v) { return has ? nlohmann::json(v) : nlohmann::json(nullptr); };
   const bool any = b.first_violation_initial_error.has_value();
   return {{"position_s", b.position_s},
           {"attitude_s", b.attitude_s},
@@ -37,13 +42,15 @@ nlohmann::json BoundSummaryToJson(const BoundSummary& b, const OutcomeStore& out
           {"violation_upper_bound_conservative", b.violation_upper_bound_conservative},
           {"violation_lower_bound", b.violation_lower_bound},
           {"first_violation_initial_error", OrNull(b.first_violation_initial_error)},
-          {"first_violation_sample", opt(any, any ? outcomes.At(b.first_violation).index : 0)},
-          {"first_violation_shell", opt(b.first_violation_shell >= 0, b.first_violation_shell)},
-          {"samples_from_first_violation", opt(any, b.samples_from_first_violation)}};
+          {"first_violation_sample", NullUnless(any, any ? outcomes.At(b.first_violation).index : 0)},
+          {"first_violation_shell", NullUnless(b.first_violation_shell >= 0, b.first_violation_shell)},
+          {"samples_from_first_violation", NullUnless(any, b.samples_from_first_violation)}};
 }
 
-nlohmann::json SubsystemSummaryToJson(const VerifyProblem& p, const SubsystemSummary& s) {
-  return {{"T_max", p.has_bound() ? nlohmann::json(s.T_max) : nlohmann::json(nullptr)},           {"settled", s.settled},
+/// `b`: the subsystem's bound, whose printed T_max (SPEC §5) is echoed.
+nlohmann::json SubsystemSummaryToJson(const VerifyProblem& p, const SubsystemSummary& s,
+                                      const SubsystemBound& b) {
+  return {{"T_max", NullUnless(p.has_bound(), b.T_max)}, {"settled", s.settled},
           {"not_settled", s.not_settled}, {"violations", s.violations},
           {"inconclusive", s.inconclusive}, {"settling_time", StatsToJson(s.settling)}};
 }
@@ -71,7 +78,7 @@ nlohmann::json FalsificationToJson(const VerifyProblem& p, const FalsificationRe
           {"dimensions", dims},
           {"simulations", f.simulations},
           {"failed", f.failed},
-          {"best_run", f.best_run >= 0 ? nlohmann::json(f.best_run) : nlohmann::json(nullptr)},
+          {"best_run", NullUnless(f.best_run >= 0, f.best_run)},
           {"worst", best},
           {"runs", runs}};
 }
@@ -114,8 +121,8 @@ nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
   }
   nlohmann::json j = ResultRecordJson(run, p.scenario.simulation, replay);
   const nlohmann::json own = {
-      {"index", o.index >= 0 ? nlohmann::json(o.index) : nlohmann::json(nullptr)},
-      {"shell", o.shell >= 0 ? nlohmann::json(o.shell) : nlohmann::json(nullptr)},
+      {"index", NullUnless(o.index >= 0, o.index)},
+      {"shell", NullUnless(o.shell >= 0, o.shell)},
       {"offsets", offsets},
       {"initial",
        {{"position", Vec(s.position)},
@@ -124,12 +131,12 @@ nlohmann::json OutcomeToJson(const VerifyProblem& p, const SampleOutcome& o) {
         {"body_rates", Vec(s.body_rates)}}},
       {"initial_position_error", o.initial_position_error},
       {"settling_status", StatusName(o.status)},
-      {"position", SubsystemOutcomeToJson(o.position)},
-      {"attitude", SubsystemOutcomeToJson(o.attitude)},
-      {"verdict", VerdictName(o.verdict)},
+      {"position", SubsystemOutcomeToJson(p, o.position)},
+      {"attitude", SubsystemOutcomeToJson(p, o.attitude)},
+      {"verdict", VerdictName(p.verdict(o.verdicts))},
       {"verdicts", VerdictsToJson(o.verdicts)},
       {"score", o.score},
-      {"cause_value", o.status == SampleStatus::kDiverged ? nlohmann::json(o.cause_value) : nlohmann::json(nullptr)},
+      {"cause_value", NullUnless(o.status == SampleStatus::kDiverged, o.cause_value)},
       {"replay_set", ReplayOverrides(p, o.offsets)},
       {"noise_stream", o.stream},
   };
@@ -170,13 +177,12 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const OutcomeStore& outcomes
   const bool bound = p.has_bound();  // verdicts and violation statistics only against a T_max
   nlohmann::json j = {
       {"format", "ftquad-verify-report/2"},
-      {"T_max", bound ? nlohmann::json(std::max(p.bounds.position.T_max, p.bounds.attitude.T_max))
-                      : nlohmann::json(nullptr)},
-      {"bounds", bound ? FixedTimeBoundsToJson(p.bounds) : nlohmann::json(nullptr)},
-      {"no_bound", bound ? nlohmann::json(nullptr) : nlohmann::json(p.no_bound)},
+      {"T_max", NullUnless(bound, std::max(p.bounds.position.T_max, p.bounds.attitude.T_max))},
+      {"bounds", NullUnless(bound, FixedTimeBoundsToJson(p.bounds))},
+      {"no_bound", NullUnless(!bound, p.no_bound)},
       {"controller_type", kControllerTypeNames[static_cast<int>(p.scenario.controller.type)]},
-      {"bound", bound ? nlohmann::json(BoundKindName(s.bound)) : nlohmann::json(nullptr)},
-      {"by_bound", bound ? by_bound : nlohmann::json(nullptr)},
+      {"bound", NullUnless(bound, BoundKindName(s.bound))},
+      {"by_bound", NullUnless(bound, by_bound)},
       {"horizon", p.horizon},
       {"resolution", p.scenario.simulation.dt},
       {"tolerances", {{"position", p.options.settling.position}, {"attitude", p.options.settling.attitude}}},
@@ -184,18 +190,11 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const OutcomeStore& outcomes
       {"settled", s.settled},
       {"not_settled", s.not_settled},
       {"diverged", s.diverged},
-      {"holds", s.holds},
-      {"violations", s.violations},
-      {"inconclusive", s.inconclusive},
       {"settling_time", StatsToJson(s.settling)},
-      {"position", SubsystemSummaryToJson(p, s.position)},
-      {"attitude", SubsystemSummaryToJson(p, s.attitude)},
-      {"confidence", s.confidence},
-      {"violation_upper_bound", bound ? nlohmann::json(s.violation_upper_bound) : nlohmann::json(nullptr)},
-      {"violation_upper_bound_conservative",
-       bound ? nlohmann::json(s.violation_upper_bound_conservative) : nlohmann::json(nullptr)},
-      {"violation_lower_bound", bound ? nlohmann::json(s.violation_lower_bound) : nlohmann::json(nullptr)},
-      {"epsilon", s.epsilon},
+      {"position", SubsystemSummaryToJson(p, s.position, p.bounds.position)},
+      {"attitude", SubsystemSummaryToJson(p, s.attitude, p.bounds.attitude)},
+      {"confidence", p.options.statistics.confidence},
+      {"epsilon", p.options.statistics.epsilon},
       {"samples_needed", s.samples_needed},
       {"divergence_causes", causes},
       {"worst", s.worst >= 0 ? OutcomeToJson(p, outcomes.At(s.worst)) : nlohmann::json(nullptr)},
@@ -204,6 +203,13 @@ nlohmann::json ReportToJson(const VerifyProblem& p, const OutcomeStore& outcomes
       {"options", options},
       {"scenario", ScenarioToJson(p.scenario)},
   };
+  // the summary line: the counts and Clopper–Pearson limits of options.bound, as in by_bound
+  const nlohmann::json& selected = by_bound.at(BoundKindName(s.bound));
+  for (const char* key : {"holds", "violations", "inconclusive"}) j[key] = selected.at(key);
+  for (const char* key :
+       {"violation_upper_bound", "violation_upper_bound_conservative", "violation_lower_bound"}) {
+    j[key] = NullUnless(bound, selected.at(key));
+  }
   return j;
 }
 

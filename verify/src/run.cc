@@ -134,7 +134,7 @@ std::string SamplesCsvHeader() {
          }();
 }
 
-std::vector<CsvCell> SamplesCsvRow(const SampleOutcome& o) {
+std::vector<CsvCell> SamplesCsvRow(const VerifyProblem& p, const SampleOutcome& o) {
   std::vector<CsvCell> c{CsvCell::Whole(o.index), o.shell >= 0 ? CsvCell::Whole(o.shell) : CsvCell{}};
   for (double d : o.offsets) c.push_back(CsvCell::Number(d));
   c.push_back(CsvCell::Number(o.initial_position_error));
@@ -143,7 +143,7 @@ std::vector<CsvCell> SamplesCsvRow(const SampleOutcome& o) {
   c.push_back(o.position.settled ? CsvCell::Number(o.position.settling_time) : CsvCell{});
   c.push_back(CsvCell::Whole(o.attitude.settled ? 1 : 0));
   c.push_back(o.attitude.settled ? CsvCell::Number(o.attitude.settling_time) : CsvCell{});
-  c.push_back(CsvCell::Text(VerdictName(o.verdict)));
+  c.push_back(CsvCell::Text(VerdictName(p.verdict(o.verdicts))));
   c.push_back(CsvCell::Number(o.score));
   const bool div = o.status == SampleStatus::kDiverged;
   c.push_back(div ? CsvCell::Number(o.diverged_at) : CsvCell{});
@@ -152,6 +152,8 @@ std::vector<CsvCell> SamplesCsvRow(const SampleOutcome& o) {
   return c;
 }
 
-std::vector<std::string> SamplesCsvCells(const SampleOutcome& o) { return CellTexts(SamplesCsvRow(o)); }
+std::vector<std::string> SamplesCsvCells(const VerifyProblem& p, const SampleOutcome& o) {
+  return CellTexts(SamplesCsvRow(p, o));
+}
 
 }  // namespace ftq::verify

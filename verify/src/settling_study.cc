@@ -128,10 +128,6 @@ SampleOutcome Classify(const VerifyProblem& p, const InstanceResult& r, const Of
     o.attitude.verdicts.fill(Verdict::kNoBound);
     o.verdicts.fill(Verdict::kNoBound);
   }
-  const auto selected = static_cast<size_t>(p.options.bound);
-  o.position.verdict = o.position.verdicts[selected];
-  o.attitude.verdict = o.attitude.verdicts[selected];
-  o.verdict = o.verdicts[selected];
   if (r.diverged()) {
     o.status = SampleStatus::kDiverged;
     o.diverged_at = r.diverged_at;
@@ -240,8 +236,9 @@ void CountSample(long long i, const SampleOutcome& o, VerifySummary& s) {
   for (const auto& [so, ss] : subs) {
     if (so->settled) ++ss->settled;
     if (!so->settled && o.status != SampleStatus::kDiverged) ++ss->not_settled;
-    if (so->verdict == Verdict::kViolation) ++ss->violations;
-    if (so->verdict == Verdict::kInconclusive) ++ss->inconclusive;
+    const Verdict v = so->verdicts[static_cast<size_t>(s.bound)];
+    if (v == Verdict::kViolation) ++ss->violations;
+    if (v == Verdict::kInconclusive) ++ss->inconclusive;
   }
 }
 
@@ -250,12 +247,12 @@ void CountSample(long long i, const SampleOutcome& o, VerifySummary& s) {
 /// beyond the initial error of its first violation (a second pass over the stream).
 void FinishBound(const VerifyProblem& p, const OutcomeStore& outcomes, BoundKind kind,
                  const VerifySummary& s, BoundSummary& b) {
+  const double c = p.options.statistics.confidence;
   b.position_s = p.bounds.position.Time(kind);
   b.attitude_s = p.bounds.attitude.Time(kind);
-  b.violation_upper_bound = ClopperPearsonUpper(b.violations, s.samples - b.inconclusive, s.confidence);
-  b.violation_lower_bound = ClopperPearsonLower(b.violations, s.samples - b.inconclusive, s.confidence);
-  b.violation_upper_bound_conservative =
-      ClopperPearsonUpper(b.violations + b.inconclusive, s.samples, s.confidence);
+  b.violation_upper_bound = ClopperPearsonUpper(b.violations, s.samples - b.inconclusive, c);
+  b.violation_lower_bound = ClopperPearsonLower(b.violations, s.samples - b.inconclusive, c);
+  b.violation_upper_bound_conservative = ClopperPearsonUpper(b.violations + b.inconclusive, s.samples, c);
   if (b.first_violation_initial_error) {
     outcomes.ForEach([&](long long, const SampleOutcome& o) {
       if (o.initial_position_error >= *b.first_violation_initial_error) ++b.samples_from_first_violation;
@@ -269,10 +266,6 @@ VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes) {
   VerifySummary s;
   s.bound = p.options.bound;
   s.samples = outcomes.size();
-  s.confidence = p.options.statistics.confidence;
-  s.epsilon = p.options.statistics.epsilon;
-  s.position.T_max = p.bounds.position.T_max;
-  s.attitude.T_max = p.bounds.attitude.T_max;
   std::vector<double> both, pos, att;
   double worst_score = -1.0;
   outcomes.ForEach([&](long long i, const SampleOutcome& o) {
@@ -289,15 +282,7 @@ VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes) {
   s.position.settling = Describe(std::move(pos));
   s.attitude.settling = Describe(std::move(att));
   for (BoundKind kind : kBoundKinds) FinishBound(p, outcomes, kind, s, s.by_bound[static_cast<size_t>(kind)]);
-  // The summary counts are those of the selected bound.
-  const BoundSummary& sel = s.by_bound[static_cast<size_t>(s.bound)];
-  s.holds = sel.holds;
-  s.violations = sel.violations;
-  s.inconclusive = sel.inconclusive;
-  s.violation_upper_bound = sel.violation_upper_bound;
-  s.violation_lower_bound = sel.violation_lower_bound;
-  s.violation_upper_bound_conservative = sel.violation_upper_bound_conservative;
-  s.samples_needed = SamplesForZeroViolations(s.epsilon, s.confidence);
+  s.samples_needed = SamplesForZeroViolations(p.options.statistics.epsilon, p.options.statistics.confidence);
   return s;
 }
 

@@ -66,7 +66,7 @@ Verification CompleteVerification(const VerifyProblem& p, const OutcomeStore& ou
 /// samples.csv: its header, one row's cells (empty where not applicable) and the row as written
 /// (CellTexts: round-trip numbers).
 std::string SamplesCsvHeader();
-std::vector<CsvCell> SamplesCsvRow(const SampleOutcome& o);
-std::vector<std::string> SamplesCsvCells(const SampleOutcome& o);
+std::vector<CsvCell> SamplesCsvRow(const VerifyProblem& p, const SampleOutcome& o);
+std::vector<std::string> SamplesCsvCells(const VerifyProblem& p, const SampleOutcome& o);
 
 }  // namespace ftq::verify

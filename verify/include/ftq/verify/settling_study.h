@@ -13,8 +13,8 @@
 //   not settled, h < T_s               → inconclusive (the horizon cannot decide)
 //   diverged                           → violation (or inconclusive with diverged_is_violation off)
 // and the sample's verdict is a violation if either subsystem's is, else inconclusive if either
-// subsystem's is, else holds. `verdict` is the verdict against options.bound (default printed), the
-// one that drives the summary line and the falsifier; `verdicts` holds all three. Settling times are
+// subsystem's is, else holds. `verdicts` holds all three; the one against options.bound (default
+// printed, VerifyProblem::verdict) drives the summary line and the falsifier. Settling times are
 // relative to t_start. With settling.min_dwell > 0 a subsystem whose t_s lies less than min_dwell
 // before t_end counts as not settled.
 #pragma once
@@ -50,8 +50,7 @@ using BoundVerdicts = std::array<Verdict, kBoundKinds.size()>;
 struct SubsystemOutcome {
   bool settled = false;
   double settling_time = 0.0;  ///< t_s − t_start [s], meaningful when settled
-  Verdict verdict = Verdict::kHolds;  ///< against options.bound
-  BoundVerdicts verdicts{};           ///< against each bound
+  BoundVerdicts verdicts{};    ///< against each bound
 };
 
 struct SampleOutcome {
@@ -65,7 +64,6 @@ struct SampleOutcome {
   DivergenceCause cause = DivergenceCause::kNone;
   double cause_value = 0.0;
   SubsystemOutcome position, attitude;
-  Verdict verdict = Verdict::kHolds;  ///< against options.bound
   BoundVerdicts verdicts{};           ///< against each bound
   Metrics metrics;                    ///< of the run (for the result record)
   /// Badness, larger is worse, finite: settled → max_s t_s,s · T_min / T_s ∈ [0, h], T_s the
@@ -86,6 +84,8 @@ struct VerifyProblem {
   FixedTimeBounds bounds;  ///< zero when the controller has no bound (no_bound)
   std::string no_bound;    ///< why the controller has no T_max (NoBoundReason); "" = it has one
   bool has_bound() const { return no_bound.empty(); }
+  /// The verdict against options.bound, of a sample or of one of its subsystems.
+  Verdict verdict(const BoundVerdicts& v) const { return v[static_cast<size_t>(options.bound)]; }
   double horizon = 0.0;  ///< t_end − t_start [s]
   /// The engine's model: the scenario, the initial-state sampling, seed, settling tolerances, chunk.
   MonteCarloModel model;
@@ -134,9 +134,11 @@ struct BoundSummary {
   double position_s = 0.0, attitude_s = 0.0;  ///< the bound of each subsystem [s]
   long long holds = 0, violations = 0, inconclusive = 0;
   long long position_violations = 0, attitude_violations = 0;
-  /// Clopper–Pearson bounds on P(violation) as in VerifySummary.
+  /// Clopper–Pearson upper bound on P(violation) over the conclusive samples (n = samples −
+  /// inconclusive, k = violations); and conservatively with every inconclusive sample counted as a
+  /// violation (n = samples, k = violations + inconclusive).
   double violation_upper_bound = 1.0, violation_upper_bound_conservative = 1.0;
-  double violation_lower_bound = 0.0;
+  double violation_lower_bound = 0.0;  ///< one-sided lower bound over the conclusive samples
   /// From which initial error on the bound is violated: the smallest ‖ξ1(t_start)‖ of a violating
   /// sample (and that sample's position in the outcome list); empty when none violates.
   std::optional<double> first_violation_initial_error;
@@ -149,30 +151,23 @@ struct BoundSummary {
 };
 
 struct SubsystemSummary {
-  double T_max = 0.0;  ///< the printed T_max (SPEC §5)
   long long settled = 0, not_settled = 0;
   long long violations = 0, inconclusive = 0;  ///< against options.bound
   Stats settling;  ///< over the samples whose subsystem settled
 };
 
 struct VerifySummary {
-  BoundKind bound = BoundKind::kPrinted;  ///< the bound of holds, violations, ... below
+  BoundKind bound = BoundKind::kPrinted;  ///< options.bound: the summary line's
   std::array<BoundSummary, kBoundKinds.size()> by_bound;  ///< indexed by BoundKind
+  const BoundSummary& selected() const { return by_bound[static_cast<size_t>(bound)]; }
   long long samples = 0;
   long long settled = 0;      ///< both subsystems settled
   long long not_settled = 0;  ///< ran to t_end, some subsystem not settled
   long long diverged = 0;
-  long long holds = 0, violations = 0, inconclusive = 0;  ///< against `bound`
   Stats settling;  ///< max(t_s,pos, t_s,att) over the settled samples
   SubsystemSummary position, attitude;
-  double confidence = 0.95;
-  /// Clopper–Pearson upper bound on P(violation) over the conclusive samples (n = samples −
-  /// inconclusive, k = violations); and conservatively with every inconclusive sample counted as a
-  /// violation (n = samples, k = violations + inconclusive).
-  double violation_upper_bound = 1.0, violation_upper_bound_conservative = 1.0;
-  double violation_lower_bound = 0.0;  ///< one-sided lower bound over the conclusive samples
-  double epsilon = 0.01;
-  long long samples_needed = 0;  ///< zero-violation samples that certify P ≤ ε at the confidence
+  /// Zero-violation samples that certify P ≤ ε at the confidence (options.statistics).
+  long long samples_needed = 0;
   long long worst = -1;          ///< position in the outcome list of the largest score
   std::map<std::string, long long> divergence_causes;  ///< CauseName → count
 };
