@@ -24,21 +24,9 @@
 #include "ftq/simulate.h"
 #include "ftq/yaml_fields.h"
 
+// The perturbation model's types (UncertainParameter, Distribution, ...) live with the engine
+// (ftq/monte_carlo.h).
 namespace ftq::robustness {
-
-// The perturbation model's types live with the engine (ftq/monte_carlo.h).
-using ftq::ControllerModel;
-using ftq::Distribution;
-using ftq::FieldInfo;
-using ftq::FieldValues;
-using ftq::InfoOf;
-using ftq::kControllerModelNames;
-using ftq::kDistributionNames;
-using ftq::kUncertainFieldCount;
-using ftq::NoiseSeed;
-using ftq::UncertainField;
-using ftq::UncertainFields;
-using ftq::UncertainParameter;
 
 /// A sample succeeds when it did not diverge, every bound holds (metric ≤ bound) and the
 /// required settling happened.
