@@ -227,7 +227,7 @@ TEST(MonteCarlo, SummaryCountsAndBounds) {
   add(SampleStatus::kNotSettled, Verdict::kInconclusive, 3.0);
   add(SampleStatus::kDiverged, Verdict::kViolation, 6.0);
   outs[3].cause = DivergenceCause::kAttitudeLimit;
-  const VerifySummary s = Summarize(p, outs);
+  const VerifySummary s = Summarize(p, VectorRecords<SampleOutcome>(outs));
   EXPECT_EQ(s.samples, 4);
   EXPECT_EQ(s.settled, 2);
   EXPECT_EQ(s.not_settled, 1);
@@ -263,7 +263,7 @@ TEST(MonteCarlo, SummaryPerBound) {
     o.position.verdicts = o.verdicts;
     outs.push_back(o);
   }
-  const VerifySummary s = Summarize(p, outs);
+  const VerifySummary s = Summarize(p, VectorRecords<SampleOutcome>(outs));
   const BoundSummary& printed = s.by_bound[static_cast<size_t>(BoundKind::kPrinted)];
   const BoundSummary& corrected = s.by_bound[static_cast<size_t>(BoundKind::kCorrected)];
   const BoundSummary& tight = s.by_bound[static_cast<size_t>(BoundKind::kTight)];
@@ -283,7 +283,7 @@ TEST(MonteCarlo, SummaryPerBound) {
   // The summary line follows options.bound.
   EXPECT_EQ(s.bound, BoundKind::kTight);
   EXPECT_EQ(&s.selected(), &tight);
-  const nlohmann::json j = ReportToJson(p, outs, s, nullptr, nullptr);
+  const nlohmann::json j = ReportToJson(p, VectorRecords<SampleOutcome>(outs), s, nullptr, nullptr);
   EXPECT_EQ(j["bound"], "tight");
   EXPECT_EQ(j["by_bound"]["tight"]["first_violation_initial_error"], 0.4);
   EXPECT_EQ(j["by_bound"]["tight"]["first_violation_sample"], 2);
@@ -338,7 +338,7 @@ TEST(Classify, ControllersWithoutABoundGetSettlingStatisticsAndNoVerdict) {
     EXPECT_FALSE(p.has_bound()) << setting;
     EXPECT_NE(p.no_bound.find("no fixed-time bound"), std::string::npos) << p.no_bound;
     const std::vector<SampleOutcome> out = RunSettlingStudy(p);
-    const VerifySummary sum = Summarize(p, out);
+    const VerifySummary sum = Summarize(p, VectorRecords<SampleOutcome>(out));
     long long settled = 0;
     for (const SampleOutcome& o : out) {
       EXPECT_EQ(p.verdict(o.verdicts), Verdict::kNoBound) << setting;
@@ -347,7 +347,7 @@ TEST(Classify, ControllersWithoutABoundGetSettlingStatisticsAndNoVerdict) {
     EXPECT_EQ(sum.selected().holds + sum.selected().violations + sum.selected().inconclusive, 0) << setting;
     EXPECT_EQ(sum.settled, settled);
     EXPECT_GT(sum.position.settled, 0) << setting << ": settling is measured for every type";
-    const nlohmann::json j = ReportToJson(p, out, sum, nullptr, nullptr);
+    const nlohmann::json j = ReportToJson(p, VectorRecords<SampleOutcome>(out), sum, nullptr, nullptr);
     EXPECT_TRUE(j["T_max"].is_null());
     EXPECT_TRUE(j["bounds"].is_null());
     EXPECT_TRUE(j["violation_upper_bound"].is_null());

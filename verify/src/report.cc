@@ -157,12 +157,6 @@ nlohmann::json TimingToJson(const Timing& t) {
           {"ranks", t.ranks}};
 }
 
-nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
-                            const VerifySummary& s, const FalsificationResult* falsification,
-                            const LyapunovReport* lyapunov) {
-  return ReportToJson(p, VectorRecords<SampleOutcome>(outcomes), s, falsification, lyapunov);
-}
-
 nlohmann::json ReportToJson(const VerifyProblem& p, const OutcomeStore& outcomes, const VerifySummary& s,
                             const FalsificationResult* falsification, const LyapunovReport* lyapunov) {
   nlohmann::json causes = nlohmann::json::object();

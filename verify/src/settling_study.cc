@@ -192,10 +192,6 @@ void StreamSettlingStudy(const VerifyProblem& p, long long begin, long long end,
   });
 }
 
-VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes) {
-  return Summarize(p, VectorRecords<SampleOutcome>(outcomes));
-}
-
 namespace {
 
 /// Counts one sample into `s`: its status, and for each bound its verdicts, with the first

@@ -32,9 +32,6 @@ struct Timing {
 /// so it is byte-identical for any thread or MPI rank count (timings: TimingToJson, run.json).
 nlohmann::json ReportToJson(const VerifyProblem& p, const OutcomeStore& outcomes, const VerifySummary& s,
                             const FalsificationResult* falsification, const LyapunovReport* lyapunov);
-nlohmann::json ReportToJson(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes,
-                            const VerifySummary& s, const FalsificationResult* falsification,
-                            const LyapunovReport* lyapunov);
 nlohmann::json TimingToJson(const Timing& timing);
 
 }  // namespace ftq::verify

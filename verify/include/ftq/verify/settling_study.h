@@ -172,6 +172,5 @@ struct VerifySummary {
   std::map<std::string, long long> divergence_causes;  ///< CauseName → count
 };
 VerifySummary Summarize(const VerifyProblem& p, const OutcomeStore& outcomes);
-VerifySummary Summarize(const VerifyProblem& p, const std::vector<SampleOutcome>& outcomes);
 
 }  // namespace ftq::verify
