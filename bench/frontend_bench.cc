@@ -86,7 +86,8 @@ void BM_MonteCarloBatch(benchmark::State& state) {
   robustness::RunOptions options;
   options.threads = static_cast<int>(state.range(0));
   Measure(state, [&] {
-    const std::vector<InstanceResult> r = robustness::RunSamples(sampler, 0, kSamples, options);
+    const std::vector<InstanceResult> results = robustness::RunSamples(sampler, 0, kSamples, options);
+    const VectorRecords<InstanceResult> r(results);
     const robustness::Summary summary = robustness::Summarize(sampler, r);
     benchmark::DoNotOptimize(robustness::ReportJson(sampler, r, summary, "").size());
     return static_cast<double>(kSamples) * static_cast<double>(nominal.simulation.steps());
@@ -107,7 +108,7 @@ void BM_VerifyBatch(benchmark::State& state) {
   const verify::VerifyProblem p = verify::VerifyProblem::Make(s, o);
   Measure(state, [&] {
     const std::vector<verify::SampleOutcome> out = verify::RunSettlingStudy(p);
-    benchmark::DoNotOptimize(verify::Summarize(p, out).samples);
+    benchmark::DoNotOptimize(verify::Summarize(p, VectorRecords<verify::SampleOutcome>(out)).samples);
     return static_cast<double>(o.samples) * static_cast<double>(s.simulation.steps());
   });
   state.counters["instances"] = static_cast<double>(o.samples);

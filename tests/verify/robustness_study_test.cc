@@ -174,7 +174,7 @@ TEST(StudyReport, CountsOrdersAndRanks) {
   results[9] = Diverged(1.0, DivergenceCause::kPositionError);
   results[20] = Diverged(2.5, DivergenceCause::kAttitudeLimit);
 
-  const Summary sum = Summarize(s, results);
+  const Summary sum = Summarize(s, VectorRecords<InstanceResult>(results));
   EXPECT_EQ(sum.samples, n);
   EXPECT_EQ(sum.diverged, 3);
   EXPECT_EQ(sum.completed, n - 3);
@@ -207,7 +207,7 @@ TEST(StudyReport, CountsOrdersAndRanks) {
   }
   EXPECT_EQ(sum.worst[3], heaviest);
 
-  const nlohmann::json j = ReportJson(s, results, sum, "ftquad montecarlo --study t.yaml --seed 3");
+  const nlohmann::json j = ReportJson(s, VectorRecords<InstanceResult>(results), sum, "ftquad montecarlo --study t.yaml --seed 3");
   EXPECT_EQ(j["counts"]["diverged"], 3);
   EXPECT_EQ(j["divergence_causes"]["attitude_limit"], 2);
   EXPECT_TRUE(j["sensitivity"]["rho"]["max_position_error"]["drag_coefficient"].is_null());
@@ -256,7 +256,7 @@ TEST(StudyReport, UnsettledSamplesHaveNoSettlingTime) {
     results.push_back(r);
   }
   const int k = MetricIndex("settling_time_position");
-  const Summary sum = Summarize(s, results);
+  const Summary sum = Summarize(s, VectorRecords<InstanceResult>(results));
   EXPECT_EQ(sum.metrics[k].count, 5);
   EXPECT_LT(sum.metrics[k].max, 1.1);  // never the 3.001 of an unsettled run
   EXPECT_NEAR(*sum.sensitivity[k][0], 1.0, 1e-12);  // over the five that settled

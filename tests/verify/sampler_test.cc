@@ -126,12 +126,6 @@ TEST(StudySampler, SampleIsAPureFunctionOfSeedAndIndex) {
   for (std::uint64_t i : {17u, 3u, 999u, 0u}) EXPECT_EQ(a.Draw(i), b.Draw(i));
   EXPECT_NE(a.Draw(5), a.Draw(6));
   EXPECT_NE(a.Draw(5), other.Draw(5));
-  // the reduction's allocation-free draw is the engine's DrawSample
-  std::vector<double> d(a.columns().size());
-  for (std::uint64_t i : {0u, 5u, 999u}) {
-    a.Draw(i, d.data());
-    EXPECT_EQ(d, DrawSample(a.model(), i).deltas);
-  }
 }
 
 TEST(StudySampler, InstanceCarriesTheNominalControllerModelAndItsNoiseStream) {

@@ -15,14 +15,6 @@ nlohmann::json PlantJson(const PlantParams& p) {
   return ToJson(p, [](JsonWriter& w, const PlantParams& x) { VisitPlant(w, x); });
 }
 
-nlohmann::json DisturbancesJson(const DisturbanceParams& d) {
-  return ToJson(d, [](JsonWriter& w, const DisturbanceParams& x) { VisitDisturbances(w, x); });
-}
-
-nlohmann::json SettlingJson(const SettlingTolerances& t) {
-  return ToJson(t, [](JsonWriter& w, const SettlingTolerances& x) { VisitSettling(w, x); });
-}
-
 /// Up to `k` (column, ρ) of one sensitivity row, largest |ρ| first, ties by column.
 nlohmann::json TopOfRow(const std::vector<std::optional<double>>& row,
                         const std::vector<ParameterColumn>& cols, int k) {
@@ -98,19 +90,18 @@ std::vector<long long> Worst(const Sampler& sampler, const ResultStore& results,
   return out;
 }
 
-Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& results) {
-  return Summarize(sampler, VectorStore(results));
-}
-
 Summary Summarize(const Sampler& sampler, const ResultStore& results) {
   const Study& st = sampler.study();
   const auto& cols = sampler.columns();
   Summary s;
   s.samples = results.size();
-  // pass 1: counts, divergence times, the failure indicator
+  // pass 1: counts, divergence times, the failure indicator, and every sample's draws, one vector per
+  // column: drawn once from (seed, index), a pure function, so one pass serves every row below
   std::vector<double> div_times, failure;
-  failure.reserve(static_cast<size_t>(s.samples));
-  results.ForEach([&](long long, const InstanceResult& r) {
+  std::vector<std::vector<double>> draws(cols.size());
+  results.ForEach([&](long long i, const InstanceResult& r) {
+    const std::vector<double> d = sampler.Draw(static_cast<std::uint64_t>(i));
+    for (size_t c = 0; c < cols.size(); ++c) draws[c].push_back(d[c]);
     const bool ok = Succeeded(r, st.success);
     s.succeeded += ok;
     failure.push_back(ok ? 0.0 : 1.0);
@@ -125,34 +116,26 @@ Summary Summarize(const Sampler& sampler, const ResultStore& results) {
     s.attitude_settled += r.metrics.attitude_settled;
   });
   s.divergence_time = Describe(std::move(div_times));
-  // one draw column at a time, recomputed from (seed, index): a pure function, cheap
-  std::vector<double> draws(cols.size());
-  auto draw_column = [&](size_t c, bool completed_only, const std::vector<char>* completed) {
-    std::vector<double> col;
-    for (long long i = 0; i < s.samples; ++i) {
-      if (completed_only && !(*completed)[static_cast<size_t>(i)]) continue;
-      sampler.Draw(static_cast<std::uint64_t>(i), draws.data());
-      col.push_back(draws[c]);
-    }
-    return col;
-  };
   s.sensitivity.assign(kMetricCount + 1, std::vector<std::optional<double>>(cols.size()));
   for (size_t c = 0; c < cols.size(); ++c) {
-    s.sensitivity[kMetricCount][c] = SpearmanCorrelation(draw_column(c, false, nullptr), failure);
+    s.sensitivity[kMetricCount][c] = SpearmanCorrelation(draws[c], failure);
   }
   failure = {};
   // one metric column at a time, over the completed samples that have a value of it (SPEC §6: a
   // settling time only where that error settled)
-  std::vector<char> has_value(static_cast<size_t>(s.samples));
   for (int m = 0; m < kMetricCount; ++m) {
     std::vector<double> values;
+    std::vector<size_t> kept;  // the samples that have a value
     results.ForEach([&](long long i, const InstanceResult& r) {
       const auto v = r.diverged() ? std::nullopt : MetricValue(r.metrics, m);
-      has_value[static_cast<size_t>(i)] = v.has_value();
-      if (v) values.push_back(*v);
+      if (!v) return;
+      values.push_back(*v);
+      kept.push_back(static_cast<size_t>(i));
     });
     for (size_t c = 0; c < cols.size(); ++c) {
-      s.sensitivity[m][c] = SpearmanCorrelation(draw_column(c, true, &has_value), values);
+      std::vector<double> x;
+      for (size_t i : kept) x.push_back(draws[c][i]);
+      s.sensitivity[m][c] = SpearmanCorrelation(x, values);
     }
     s.metrics[m] = Describe(std::move(values));
   }
@@ -177,11 +160,6 @@ nlohmann::json SampleJson(const Sampler& sampler, long long index, const Instanc
   return j;
 }
 
-nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
-                          const Summary& s, const std::string& replay_prefix) {
-  return ReportJson(sampler, VectorStore(results), s, replay_prefix);
-}
-
 namespace {
 
 /// The "study" object: the study as run (parameter columns with their distributions, truth
@@ -203,12 +181,13 @@ nlohmann::json StudyJson(const Sampler& sampler, long long samples) {
     if (u.distribution == Distribution::kNormal) p["truncate"] = u.truncate;
     params.push_back(p);
   }
-  // the file's flat success mapping, with the bounds that are given grouped under "bounds"
-  nlohmann::json success = {{"position_settled", st.success.position_settled},
-                            {"attitude_settled", st.success.attitude_settled}};
+  // the file's flat success mapping (its field list), with the bounds that are given grouped under
+  // "bounds"
+  nlohmann::json success = ToJson(st.success, [](JsonWriter& w, const auto& x) { VisitSuccess(w, x); });
   nlohmann::json bounds = nlohmann::json::object();
-  for (int k = 0; k < kMetricCount; ++k) {
-    if (st.success.bounds[k]) bounds[MetricTable()[k].name] = *st.success.bounds[k];
+  for (const MetricDef& m : MetricTable()) {
+    if (!success[m.name].is_null()) bounds[m.name] = success[m.name];
+    success.erase(m.name);
   }
   success["bounds"] = bounds;
   DisturbanceParams dist = st.disturbances;
@@ -221,9 +200,9 @@ nlohmann::json StudyJson(const Sampler& sampler, long long samples) {
           {"controller_model", kControllerModelNames[static_cast<int>(st.controller_model)]},
           {"parameters", params},
           {"truth_plant", PlantJson(st.plant)},
-          {"disturbances", DisturbancesJson(dist)},
+          {"disturbances", ToJson(dist, [](JsonWriter& w, const auto& x) { VisitDisturbances(w, x); })},
           {"success", success},
-          {"settling", SettlingJson(st.settling)},
+          {"settling", ToJson(st.settling, [](JsonWriter& w, const auto& x) { VisitSettling(w, x); })},
           {"worst_metric", MetricTable()[st.worst_metric].name}};
 }
 

@@ -1,8 +1,5 @@
 #include "ftq/verify/sampler.h"
 
-
-#include "ftq/random.h"
-
 namespace ftq::robustness {
 namespace {
 
@@ -39,13 +36,6 @@ Sampler::Sampler(Scenario nominal, Study study)
       columns_.push_back(std::move(c));
     }
   }
-}
-
-void Sampler::Draw(std::uint64_t index, double* deltas) const {
-  // a study has no initial-state model: the parameter draws are all of DrawSample's, without its
-  // allocations (the reduction calls this once per sample and column)
-  Rng rng(model_.seed, index);
-  DrawParameters(model_.parameters, rng, deltas);
 }
 
 std::vector<double> Sampler::Draw(std::uint64_t index) const { return DrawSample(model_, index).deltas; }

@@ -42,7 +42,6 @@ std::vector<InstanceResult> RunSamples(const Sampler& sampler, long long begin, 
 
 /// The per-sample results of a run (ftq/record_store.h): a vector, or the checkpoint on disk.
 using ResultStore = RecordStore<InstanceResult>;
-using VectorStore = VectorRecords<InstanceResult>;
 
 /// Did sample r meet Study::success (not diverged, every bound, the required settling)?
 bool Succeeded(const InstanceResult& r, const SuccessCriteria& c);
@@ -66,7 +65,6 @@ struct Summary {
 
 /// The reduction of every sample's result. `results[i]` is sample i.
 Summary Summarize(const Sampler& sampler, const ResultStore& results);
-Summary Summarize(const Sampler& sampler, const std::vector<InstanceResult>& results);
 
 /// Sample indices ordered worst first: diverged (earliest divergence first), then completed but
 /// failing the success criteria, then the rest, each of the last two by Study::worst_metric
@@ -77,8 +75,6 @@ std::vector<long long> Worst(const Sampler& sampler, const ResultStore& results,
 /// " --replay I --out DIR" appended, replays sample I; it must not contain anything that differs
 /// between equivalent runs (output directory, rank count), so that reports compare byte for byte.
 nlohmann::json ReportJson(const Sampler& sampler, const ResultStore& results,
-                          const Summary& summary, const std::string& replay_prefix);
-nlohmann::json ReportJson(const Sampler& sampler, const std::vector<InstanceResult>& results,
                           const Summary& summary, const std::string& replay_prefix);
 
 /// The replay prefix of ReportJson for a run of `ftquad montecarlo` on these inputs (an empty

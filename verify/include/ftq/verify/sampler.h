@@ -39,8 +39,7 @@ class Sampler {
   const MonteCarloModel& model() const { return model_; }
   const std::vector<ParameterColumn>& columns() const { return columns_; }
 
-  /// δ of every column for sample `index`; `deltas` has columns().size() entries.
-  void Draw(std::uint64_t index, double* deltas) const;
+  /// δ of every column for sample `index`.
   std::vector<double> Draw(std::uint64_t index) const;
 
   /// Sample `index` ready for SimulateBatch: perturbed truth model, the controller's model
