@@ -123,21 +123,19 @@ std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<Cand
                                                           const RefineSpec* residuals) {
   std::vector<CandidateResult> out(candidates.size());
   std::vector<int> to_simulate;
-  std::vector<double> t_max(candidates.size(), 0.0);
   std::vector<bool> infeasible(candidates.size(), false);
   for (size_t c = 0; c < candidates.size(); ++c) {
     try {
       candidates[c].Validate();
-      t_max[c] = Tmax(candidates[c]);
+      out[c].t_max_s = Tmax(candidates[c]);
     } catch (const std::exception& e) {
       MarkError(out[c], cost_.divergence_penalty, e.what());
       continue;
     }
-    out[c].t_max_s = t_max[c];
-    infeasible[c] = constraint_.bound_s && t_max[c] > *constraint_.bound_s;
+    infeasible[c] = constraint_.bound_s && out[c].t_max_s > *constraint_.bound_s;
     if (infeasible[c] && constraint_.method == ConstraintMethod::kBarrier && residuals == nullptr) {
       out[c].status = CandidateStatus::kInfeasible;
-      out[c].cost = InfeasibleCost(cost_.divergence_penalty, t_max[c], *constraint_.bound_s);
+      out[c].cost = InfeasibleCost(cost_.divergence_penalty, out[c].t_max_s, *constraint_.bound_s);
       continue;
     }
     to_simulate.push_back(static_cast<int>(c));
@@ -180,11 +178,11 @@ std::vector<CandidateResult> CandidateEvaluator::Evaluate(const std::vector<Cand
                              ? std::llround((r[i].diverged_at - pb.simulation.t_start) / pb.simulation.dt)
                              : steps;
     }
-    out[c] = Score(r, residuals ? res.recordings.data() + s * n : nullptr, residuals, t_max[c]);
+    out[c] = Score(r, residuals ? res.recordings.data() + s * n : nullptr, residuals, out[c].t_max_s);
     if (infeasible[c]) {
       out[c].status = CandidateStatus::kInfeasible;
       if (constraint_.method == ConstraintMethod::kBarrier) {
-        out[c].cost = InfeasibleCost(cost_.divergence_penalty, t_max[c], *constraint_.bound_s);
+        out[c].cost = InfeasibleCost(cost_.divergence_penalty, out[c].t_max_s, *constraint_.bound_s);
       }
     }
   }

@@ -34,8 +34,7 @@ bool Speculates(const std::string& algorithm) {
 
 /// Ranking of candidates for "best": feasible ones first, then infeasible, then failed ones.
 int Rank(const CandidateResult& r) {
-  if (r.feasible()) return 0;
-  return r.status == CandidateStatus::kInfeasible ? 1 : 2;
+  return r.feasible() ? 0 : r.status == CandidateStatus::kInfeasible ? 1 : 2;
 }
 
 /// The configuration a resume must match; budgets may be raised between runs.

@@ -1,7 +1,6 @@
-// The cost of a candidate gain set over a scenario set (the formula: tuning_spec.h, CostSpec), and
-// the batched evaluation of many candidates in one ftq::SimulateBatch call. The divergence term
-// lies in (P, 2P]: finite, so the optimiser keeps moving. Under the barrier method an infeasible
-// candidate (T_max > bound) is not simulated and costs 2P (1 + ln(T_max/bound)).
+// The cost of a candidate gain set over a scenario set (the formula: tuning_spec.h, CostSpec; the
+// barrier for T_max > bound: TmaxConstraint), and the batched evaluation of many candidates in one
+// ftq::SimulateBatch call.
 #pragma once
 
 #include <array>
@@ -51,7 +50,7 @@ struct CandidateResult {
 /// and position, or one of them.
 double SubsystemTmax(const FixedTimeBounds& b, TmaxSubsystem s, BoundKind kind = BoundKind::kPrinted);
 
-/// Divergence term of one instance (see the header comment).
+/// Divergence term of one instance, in (P, 2P] (CostSpec): finite, so the optimiser keeps moving.
 double DivergenceCost(double penalty, double t_div, double t_start, double t_end);
 /// Barrier cost of an infeasible candidate.
 double InfeasibleCost(double penalty, double t_max, double bound);
