@@ -40,7 +40,8 @@ class BatchedDifferenceCost : public ceres::CostFunction {
     ++summary_.oracle_calls;
     if (want_jacobian) ++summary_.jacobians;
     const auto wrong_size = [&](const RefinePoint& r) { return static_cast<int>(r.residuals.size()) != m_; };
-    if (res.size() != points.size() || std::any_of(res.begin(), res.end(), wrong_size) || !res[0].ok) return false;
+    if (res.size() != points.size() || std::any_of(res.begin(), res.end(), wrong_size)) return false;
+    if (!res[0].ok) return false;
     std::copy(res[0].residuals.begin(), res[0].residuals.end(), residuals);
     if (want_jacobian) {
       double* J = jacobians[0];  // row-major m × p

@@ -76,15 +76,20 @@ struct Point {
 
 using NloptHandle = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, void (*)(nlopt_opt)>;
 
+/// A rule across the scenario and the tuning file, at the tuning file's line of `key`.
+[[noreturn]] void FailAcross(const TuningSpec& spec, const std::string& key, double value,
+                             const std::string& rule) {
+  const std::string where = spec.file.empty() ? key : WhereInFile(spec.file, key);
+  throw ConfigError(where, key, Violation(key, RoundTrip(value), rule));
+}
+
 /// The candidate base: every gain block of the scenario. A T_max constraint needs a bound, which
 /// only ftbnn with μ > 1 > ν has (SPEC §7).
 CandidateGains BaseGains(const Scenario& base, const TuningSpec& spec) {
   const std::string no_bound = NoBoundReason(base.controller.type, base.gains);
   if (spec.constraint.bound_s && !no_bound.empty()) {
-    const std::string key = "constraint.t_max";
-    throw ConfigError(spec.file.empty() ? key : WhereInFile(spec.file, key), key,
-                      Violation(key, RoundTrip(*spec.constraint.bound_s),
-                                "no constraint (t_max: none) when the controller has no bound: " + no_bound));
+    FailAcross(spec, "constraint.t_max", *spec.constraint.bound_s,
+               "no constraint (t_max: none) when the controller has no bound: " + no_bound);
   }
   return CandidateGains::Of(base);
 }
@@ -495,13 +500,10 @@ void CheckTuningAgainstScenario(const Scenario& base, const TuningSpec& spec) {
   sim.record_interval = spec.refine.sample_interval_s;
   try {
     sim.Validate("simulation");
-  } catch (const FieldError& e) {
-    const std::string key = "refine.sample_interval_s";
-    throw ConfigError(spec.file.empty() ? key : WhereInFile(spec.file, key), key,
-                      key + " = " + RoundTrip(spec.refine.sample_interval_s) +
-                          " violates sample_interval_s is a whole multiple of the scenario's "
-                          "simulation.dt = " + RoundTrip(base.simulation.dt) +
-                          " and at most its duration");
+  } catch (const FieldError&) {
+    FailAcross(spec, "refine.sample_interval_s", spec.refine.sample_interval_s,
+               "sample_interval_s is a whole multiple of the scenario's simulation.dt = " +
+                   RoundTrip(base.simulation.dt) + " and at most its duration");
   }
 }
 

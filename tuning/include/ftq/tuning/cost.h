@@ -32,7 +32,8 @@ struct CandidateResult {
   double t_max_s = 0;          ///< T_max of the constraint's subsystem (0 when not computable)
   int diverged = 0;            ///< instances that diverged
   double first_divergence_s = 0;  ///< earliest t_div (0 when none diverged)
-  std::array<double, kMetricCount> mean_metrics{};  ///< mean over instances (a diverged one contributes [t_0, t_div))
+  /// mean over instances (a diverged one contributes [t_0, t_div))
+  std::array<double, kMetricCount> mean_metrics{};
   /// mean_missing[k]: some instance has no value of metric k (a settling time it did not reach,
   /// SPEC §6), so the mean is not a number: reports write null, the journal an empty cell.
   /// mean_metrics[k] then still holds the mean of the raw values (what a weight on it charges).
