@@ -70,8 +70,7 @@ VerifyProblem VerifyProblem::Make(const Scenario& scenario, const VerifyOptions&
   p.model.nominal = scenario;
   p.model.seed = static_cast<std::uint64_t>(options.seed);
   p.model.initial = options.sampling;
-  p.model.settling.position = options.settling.position;
-  p.model.settling.attitude = options.settling.attitude;
+  p.model.settling = options.settling;
   p.model.chunk = options.chunk;
   return p;
 }

@@ -18,7 +18,7 @@ void VerifyOptions::Validate() const {
   RequireField(chunk >= 1, "chunk", chunk, "chunk >= 1");
   RequireField(threads >= 0, "threads", threads, "threads >= 0 (0 = all cores)");
   sampling.Validate("sampling");
-  SettlingTolerances{settling.position, settling.attitude}.Validate("settling");
+  settling.Validate("settling");
   RequireField(settling.min_dwell >= 0.0 && std::isfinite(settling.min_dwell), "settling.min_dwell",
                settling.min_dwell, "settling.min_dwell >= 0");
   RequireField(statistics.confidence > 0.0 && statistics.confidence < 1.0, "statistics.confidence",

@@ -19,10 +19,9 @@ namespace ftq::verify {
 /// the draws).
 using SamplingOptions = InitialStateSampling;
 
-/// Tolerances δ of SPEC §6.
-struct SettlingOptions {
-  double position = 0.05;  ///< δ_pos on ‖ξ1‖ [m], > 0
-  double attitude = 0.02;  ///< δ_att on ‖Z1‖ [rad], > 0
+/// Tolerances δ of SPEC §6: δ_pos on ‖ξ1‖ [m] and δ_att on ‖Z1‖ [rad] (ftq::SettlingTolerances), and
+/// a dwell.
+struct SettlingOptions : SettlingTolerances {
   /// A subsystem counts as settled only if it stayed inside for at least this long before t_end:
   /// t_end − t_s ≥ min_dwell [s], ≥ 0. 0 is SPEC §6 exactly; a positive dwell keeps an oscillating
   /// error that happens to be inside during the last few steps from counting as settled.
