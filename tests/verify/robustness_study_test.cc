@@ -265,24 +265,22 @@ TEST(StudyReport, UnsettledSamplesHaveNoSettlingTime) {
   EXPECT_FALSE(Succeeded(results[1], c));
   EXPECT_TRUE(Succeeded(results[0], c));
   const std::vector<std::string> h = SamplesCsvHeader(s);
-  const auto at = std::find(h.begin(), h.end(), "settling_time_position") - h.begin() - 4;
-  EXPECT_FALSE(SamplesCsvNumbers(s, 1, results[1])[at].has_value());
-  EXPECT_TRUE(SamplesCsvNumbers(s, 0, results[0])[at].has_value());
+  const auto at = std::find(h.begin(), h.end(), "settling_time_position") - h.begin();
+  EXPECT_EQ(SamplesCsvRow(s, 1, results[1])[at].kind, CsvCell::Kind::kEmpty);
+  EXPECT_EQ(SamplesCsvRow(s, 0, results[0])[at].kind, CsvCell::Kind::kNumber);
 }
 
 TEST(StudyReport, CsvRowsFollowTheHeader) {
   const Sampler s = SamplerFor("uncertain:\n  inertia: {relative: 0.1}\n", ShortPaperFlight());
   const std::vector<std::string> h = SamplesCsvHeader(s);
-  const std::vector<std::optional<double>> row = SamplesCsvNumbers(s, 3, Completed(0.7, 0.2));
-  ASSERT_EQ(h.size(), 4 + row.size());  // index, status, success, cause are text
+  const std::vector<CsvCell> row = SamplesCsvRow(s, 3, Completed(0.7, 0.2));
+  ASSERT_EQ(h.size(), row.size());
   EXPECT_EQ(h[4], "diverged_at");
   EXPECT_EQ(h[5], "inertia_x");
-  EXPECT_EQ(row[1], s.Draw(3)[0]);
-  const auto col = [&](const std::string& name) {
-    return std::find(h.begin(), h.end(), name) - h.begin() - 4;
-  };
-  EXPECT_EQ(row[col("max_position_error")], 0.7);
-  EXPECT_EQ(row[col("position_settled")], 1.0);
+  EXPECT_EQ(row[5].number, s.Draw(3)[0]);
+  const auto col = [&](const std::string& name) { return std::find(h.begin(), h.end(), name) - h.begin(); };
+  EXPECT_EQ(row[col("max_position_error")].number, 0.7);
+  EXPECT_EQ(row[col("position_settled")].number, 1.0);
 }
 
 }  // namespace

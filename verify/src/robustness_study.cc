@@ -35,10 +35,7 @@ nlohmann::json TopOfRow(const std::vector<std::optional<double>>& row,
 
 void StreamSamples(const Sampler& sampler, long long begin, long long end, const RunOptions& options,
                    const ResultSink& sink) {
-  EngineOptions engine;
-  engine.threads = options.threads;
-  engine.progress = options.progress;
-  RunMonteCarlo(sampler.model(), begin, end, engine, [&](const SampleDraw& d, const InstanceResult& r) {
+  RunMonteCarlo(sampler.model(), begin, end, options, [&](const SampleDraw& d, const InstanceResult& r) {
     sink(static_cast<long long>(d.index), r);
   });
 }
@@ -67,26 +64,17 @@ std::vector<long long> Worst(const Sampler& sampler, const ResultStore& results,
   const Study& st = sampler.study();
   const auto metric = MetricTable()[st.worst_metric].value;
   // (class, key, index): class 0 diverged (key = divergence time, ascending), 1 failed, 2 succeeded
-  // (key = −metric, so that ascending order puts the largest first); the `count` smallest kept in
-  // a max-heap, so memory does not grow with the number of samples
+  // (key = −metric, so that ascending order puts the largest first); one small key per sample
   using Key = std::tuple<int, double, long long>;
-  const size_t k = static_cast<size_t>(std::max(count, 0));
-  std::vector<Key> heap;
+  std::vector<Key> keys;
   results.ForEach([&](long long i, const InstanceResult& r) {
-    const Key key = r.diverged() ? Key{0, r.diverged_at, i}
-                                 : Key{Succeeded(r, st.success) ? 2 : 1, -(r.metrics.*metric), i};
-    if (heap.size() < k) {
-      heap.push_back(key);
-      std::push_heap(heap.begin(), heap.end());
-    } else if (k > 0 && key < heap.front()) {
-      std::pop_heap(heap.begin(), heap.end());
-      heap.back() = key;
-      std::push_heap(heap.begin(), heap.end());
-    }
+    keys.push_back(r.diverged() ? Key{0, r.diverged_at, i}
+                                : Key{Succeeded(r, st.success) ? 2 : 1, -(r.metrics.*metric), i});
   });
-  std::sort_heap(heap.begin(), heap.end());
+  const size_t k = std::min(keys.size(), static_cast<size_t>(std::max(count, 0)));
+  std::partial_sort(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(k), keys.end());
   std::vector<long long> out;
-  for (const Key& key : heap) out.push_back(std::get<2>(key));
+  for (size_t j = 0; j < k; ++j) out.push_back(std::get<2>(keys[j]));
   return out;
 }
 
@@ -282,22 +270,15 @@ std::vector<std::string> SamplesCsvHeader(const Sampler& sampler) {
   return h;
 }
 
-std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, long long index,
-                                                     const InstanceResult& r) {
-  std::vector<std::optional<double>> v{r.diverged() ? r.diverged_at : 0.0};
-  const std::vector<double> d = sampler.Draw(static_cast<std::uint64_t>(index));
-  v.insert(v.end(), d.begin(), d.end());
-  for (int m = 0; m < kMetricCount; ++m) v.push_back(MetricValue(r.metrics, m));
-  v.push_back(r.metrics.position_settled ? 1.0 : 0.0);
-  v.push_back(r.metrics.attitude_settled ? 1.0 : 0.0);
-  return v;
-}
-
 std::vector<CsvCell> SamplesCsvRow(const Sampler& sampler, long long index, const InstanceResult& r) {
   std::vector<CsvCell> cells{CsvCell::Whole(index), CsvCell::Text(r.diverged() ? "diverged" : "ok"),
                              CsvCell::Whole(Succeeded(r, sampler.study().success) ? 1 : 0),
-                             CsvCell::Text(CauseName(r.cause))};
-  for (const auto& x : SamplesCsvNumbers(sampler, index, r)) cells.push_back(CsvCell::Maybe(x));
+                             CsvCell::Text(CauseName(r.cause)),
+                             CsvCell::Number(r.diverged() ? r.diverged_at : 0.0)};
+  for (double d : sampler.Draw(static_cast<std::uint64_t>(index))) cells.push_back(CsvCell::Number(d));
+  for (int m = 0; m < kMetricCount; ++m) cells.push_back(CsvCell::Maybe(MetricValue(r.metrics, m)));
+  cells.push_back(CsvCell::Number(r.metrics.position_settled ? 1.0 : 0.0));
+  cells.push_back(CsvCell::Number(r.metrics.attitude_settled ? 1.0 : 0.0));
   return cells;
 }
 

@@ -25,11 +25,8 @@
 
 namespace ftq::robustness {
 
-struct RunOptions {
-  int threads = 0;  ///< TBB worker threads per SimulateBatch call; 0 = all cores
-  /// Called after every chunk with the number of samples of this call finished so far.
-  std::function<void(long long done)> progress;
-};
+/// Threads per SimulateBatch call, cancel flag and per-chunk progress of the engine.
+using RunOptions = EngineOptions;
 
 /// Receives sample `index`'s result, in index order, as its chunk completes.
 using ResultSink = std::function<void(long long index, const InstanceResult& r)>;
@@ -88,14 +85,10 @@ std::string ReplayPrefix(const std::string& scenario_file, const std::string& st
 nlohmann::json SampleJson(const Sampler& sampler, long long index, const InstanceResult& r,
                           const std::string& replay_prefix);
 
-/// samples.csv: the header, and the numeric cells of one row in header order after the four text
-/// columns (index, status, success, cause): diverged_at, δ of every column, every metric, the two
-/// settled flags (0/1). A settling time of an error that did not settle is empty (SPEC §6).
+/// samples.csv: the header, and the cells of one row in header order: index, status, success (0/1),
+/// cause, diverged_at, δ of every column, every metric, the two settled flags (0/1). A settling time
+/// of an error that did not settle is empty (SPEC §6).
 std::vector<std::string> SamplesCsvHeader(const Sampler& sampler);
-std::vector<std::optional<double>> SamplesCsvNumbers(const Sampler& sampler, long long index,
-                                      const InstanceResult& r);
-/// Every cell of one samples.csv row: index, status, success (0/1), cause, then SamplesCsvNumbers
-/// (empty where absent).
 std::vector<CsvCell> SamplesCsvRow(const Sampler& sampler, long long index, const InstanceResult& r);
 /// The row as written: CellTexts(SamplesCsvRow(...)), numbers in their shortest round-trip form.
 std::vector<std::string> SamplesCsvCells(const Sampler& sampler, long long index,
