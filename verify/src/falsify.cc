@@ -124,17 +124,15 @@ FalsificationResult FalsifySettling(const VerifyProblem& p, const OutcomeStore& 
   // condition, not the noise realisation.
   std::vector<std::vector<double>> starts;
   std::vector<std::uint64_t> streams;
+  std::vector<BoxObjective> objectives;
   for (const SampleOutcome& o : worst) {
     std::vector<double> u;
     for (int dim : result.dims) u.push_back(o.offsets[dim] / h[dim]);
     starts.push_back(std::move(u));
     streams.push_back(o.stream);
-  }
-  std::vector<BoxObjective> objectives;
-  for (std::uint64_t stream : streams) {
-    objectives.push_back([&, stream](const std::vector<double>& u) {
+    objectives.push_back([&, stream = o.stream](const std::vector<double>& x) {
       // One instance, one thread: the parallelism is across starts.
-      return EvaluateOffsets(p, {to_offsets(u)}, {stream}, /*threads=*/1)[0].score;
+      return EvaluateOffsets(p, {to_offsets(x)}, {stream}, /*threads=*/1)[0].score;
     });
   }
   const std::vector<BoxSearchRun> runs = MaximizeFromStarts(objectives, starts, fo, p.options.threads);

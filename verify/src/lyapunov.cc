@@ -9,7 +9,6 @@
 
 #include "ftq/rk4.h"
 #include "ftq/trajectory.h"
-#include "ftq/verify/settling.h"
 
 namespace ftq::verify {
 namespace {
@@ -102,11 +101,11 @@ double LyapunovValue(const SubsystemSeries& s, size_t k, bool full, const Vec3& 
 
 nlohmann::json DecayToJson(const DecayCheck& c) {
   nlohmann::json runs = nlohmann::json::array();
-  for (size_t i = 0; i < c.run_samples.size(); ++i) {
-    runs.push_back({{"sample", c.run_samples[i]},
-                    {"reached_residual_set", static_cast<bool>(c.run_reached[i])},
+  for (const DecayCheck::RunInSet& r : c.runs) {
+    runs.push_back({{"sample", r.sample},
+                    {"reached_residual_set", r.in_set.settled},
                     {"time_in_residual_set",
-                     c.run_reached[i] ? nlohmann::json(c.run_time_in_set[i]) : nlohmann::json(nullptr)}});
+                     r.in_set.settled ? nlohmann::json(r.in_set.time) : nlohmann::json(nullptr)}});
   }
   nlohmann::json worst = nullptr;
   if (c.outside_residual > 0) {
@@ -185,10 +184,9 @@ DecayCheck CheckDecay(const std::vector<const SubsystemSeries*>& series,
         c.worst_bound = bound;
       }
     }
-    const SettlingResult in_set = SettlingFromSamples(s.t, v, radius);
-    c.run_samples.push_back(samples[r]);
-    c.run_reached.push_back(in_set.settled);
-    c.run_time_in_set.push_back(in_set.settled ? in_set.time - spec.t_start : 0.0);
+    SettlingResult in_set = SettlingFromSamples(s.t, v, radius);
+    in_set.time = in_set.settled ? in_set.time - spec.t_start : 0.0;
+    c.runs.push_back({samples[r], in_set});
   }
   return c;
 }

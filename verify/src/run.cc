@@ -125,13 +125,10 @@ Verification CompleteVerification(const VerifyProblem& p, const OutcomeStore& st
 std::string SamplesCsvHeader() {
   std::string header = "index,shell";
   for (const char* n : kOffsetNames) header += std::string(",") + n;
-  return header +
-         ",initial_position_error,status,position_settled,position_settling_time,attitude_settled,"
-         "attitude_settling_time,verdict,score,diverged_at,cause" + [] {
-           std::string verdicts;
-           for (BoundKind b : kBoundKinds) verdicts += std::string(",verdict_") + BoundKindName(b);
-           return verdicts;
-         }();
+  header += ",initial_position_error,status,position_settled,position_settling_time,attitude_settled,"
+            "attitude_settling_time,verdict,score,diverged_at,cause";
+  for (BoundKind b : kBoundKinds) header += std::string(",verdict_") + BoundKindName(b);
+  return header;
 }
 
 std::vector<CsvCell> SamplesCsvRow(const VerifyProblem& p, const SampleOutcome& o) {

@@ -41,6 +41,7 @@
 #include "ftq/closed_loop.h"
 #include "ftq/fixed_time_bound.h"
 #include "ftq/simulate.h"
+#include "ftq/verify/settling.h"
 #include "ftq/verify/settling_study.h"
 
 namespace ftq::verify {
@@ -94,9 +95,11 @@ struct DecayCheck {
   long long worst_sample = -1;
   double worst_t = 0.0, worst_v = 0.0, worst_vdot = 0.0, worst_bound = 0.0;
   /// Per run: first time from which V stays ≤ the residual radius (SPEC §6 on V), or not reached.
-  std::vector<long long> run_samples;
-  std::vector<bool> run_reached;
-  std::vector<double> run_time_in_set;  ///< [s] relative to t_start
+  struct RunInSet {
+    long long sample = -1;
+    SettlingResult in_set;  ///< time [s] relative to t_start
+  };
+  std::vector<RunInSet> runs;
 };
 
 /// What CheckDecay needs besides the series: the bound's constants and the form of V.
