@@ -1,8 +1,7 @@
 # ftq::verify — T_max of Lemma 4 as a report, Monte-Carlo settling times, statistics with a
 # Clopper–Pearson bound, NLopt falsification and the Lyapunov check with a Ceres RBF fit; and the
-# Monte-Carlo robustness studies (study files, sampler, report) behind `ftquad montecarlo`, one more
-# verification front end (they were the robustness/ library; the MPI engine lives with the command,
-# experiments/ftquad/mpi_shard.h).
+# Monte-Carlo robustness studies (study files, sampler, report) behind `ftquad montecarlo` (the MPI
+# engine lives with the command, experiments/ftquad/mpi_shard.h).
 # Depends on ftq::core only (plus NLopt, Ceres and Boost headers); knows nothing of the command line.
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)

@@ -396,24 +396,14 @@ void CheckSubsystem(const VerifyProblem& p, const std::vector<const SubsystemSer
     }
   }
   out.residual_radius = ResidualRadius(bound, out.C, g.mu, g.nu, p.options.bound);
-  DecaySpec spec;
-  spec.bound = bound;
-  spec.kind = p.options.bound;
-  spec.mu = g.mu;
-  spec.nu = g.nu;
-  spec.theta = out.fit.theta;
-  spec.beta = beta;
-  spec.fit_radius = lo.fit_radius;
-  spec.t_start = p.scenario.simulation.t_start;
-  spec.C = out.C;
-  spec.residual_radius = out.residual_radius;
-  for (bool full : {false, true}) {
-    spec.full = full;
-    (full ? out.full : out.tracking) = CheckDecay(series, samples, spec);
-  }
-  spec.full = false;
-  spec.C = 0.0;
-  spec.residual_radius = 0.0;
+  DecaySpec spec{.bound = bound, .kind = p.options.bound, .C = out.C, .residual_radius = out.residual_radius,
+                 .mu = g.mu, .nu = g.nu, .theta = out.fit.theta, .beta = beta, .full = false,
+                 .fit_radius = lo.fit_radius, .t_start = p.scenario.simulation.t_start};
+  out.tracking = CheckDecay(series, samples, spec);
+  spec.full = true;
+  out.full = CheckDecay(series, samples, spec);
+  spec.full = false;  // ideal: the decay alone (C = 0, residual radius 0)
+  spec.C = spec.residual_radius = 0.0;
   out.ideal = CheckDecay(series, samples, spec);
 }
 
@@ -450,20 +440,14 @@ LyapunovReport RunLyapunovCheck(const VerifyProblem& p, const OutcomeStore& mc) 
     rep.runs.push_back(std::move(r));
   }
   const Gains& g = p.scenario.gains;
-  struct Sub {
-    SubsystemLyapunov* out;
-    const SubsystemBound* bound;
-    double a;
-    Vec3 beta;
-    SubsystemSeries RunReconstruction::*series;
-  };
-  const Sub subs[] = {{&rep.position, &p.bounds.position, g.a_tilde, g.beta_pos, &RunReconstruction::position},
-                      {&rep.attitude, &p.bounds.attitude, g.a, g.beta_att, &RunReconstruction::attitude}};
-  for (const Sub& s : subs) {
+  const auto check = [&](SubsystemSeries RunReconstruction::*part, const SubsystemBound& bound, double a,
+                         const Vec3& beta, SubsystemLyapunov& out) {
     std::vector<const SubsystemSeries*> series;
-    for (const RunReconstruction& r : rep.runs) series.push_back(&(r.*s.series));
-    CheckSubsystem(p, series, samples, *s.bound, s.a, s.beta, *s.out);
-  }
+    for (const RunReconstruction& r : rep.runs) series.push_back(&(r.*part));
+    CheckSubsystem(p, series, samples, bound, a, beta, out);
+  };
+  check(&RunReconstruction::position, p.bounds.position, g.a_tilde, g.beta_pos, rep.position);
+  check(&RunReconstruction::attitude, p.bounds.attitude, g.a, g.beta_att, rep.attitude);
   for (RunReconstruction& r : rep.runs) r.position = r.attitude = SubsystemSeries{};
   rep.ran = true;
   rep.bound = p.options.bound;

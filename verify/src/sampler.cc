@@ -1,17 +1,11 @@
 #include "ftq/verify/sampler.h"
 
 namespace ftq::robustness {
-namespace {
-
-constexpr const char* kAxisSuffix[3] = {"_x", "_y", "_z"};
-
-}  // namespace
 
 std::string ParameterColumn::unit() const { return relative ? "1" : InfoOf(field).unit; }
 
-Sampler::Sampler(Scenario nominal, Study study)
-    : nominal_(std::move(nominal)), study_(std::move(study)) {
-  model_.nominal = nominal_;
+Sampler::Sampler(Scenario nominal, Study study) : study_(std::move(study)) {
+  model_.nominal = std::move(nominal);
   model_.seed = study_.seed;
   model_.parameters = study_.uncertain;
   model_.truth_plant = study_.plant;
@@ -20,6 +14,7 @@ Sampler::Sampler(Scenario nominal, Study study)
   model_.disturbances->seed = static_cast<double>(NoiseSeed(study_.seed));
   model_.settling = study_.settling;
   model_.chunk = study_.chunk_size;
+  constexpr const char* kAxisSuffix[3] = {"_x", "_y", "_z"};
   for (int p = 0; p < static_cast<int>(study_.uncertain.size()); ++p) {
     const UncertainParameter& u = study_.uncertain[p];
     const FieldInfo& info = InfoOf(u.field);

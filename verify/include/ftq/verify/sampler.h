@@ -33,7 +33,7 @@ class Sampler {
   /// perturbations (ParseStudy has checked them against this nominal plant).
   Sampler(Scenario nominal, Study study);
 
-  const Scenario& nominal() const { return nominal_; }
+  const Scenario& nominal() const { return model_.nominal; }
   const Study& study() const { return study_; }
   /// The engine's model of the study.
   const MonteCarloModel& model() const { return model_; }
@@ -51,7 +51,6 @@ class Sampler {
   BatchProblem MakeProblem(long long begin, long long end) const;
 
  private:
-  Scenario nominal_;
   Study study_;
   MonteCarloModel model_;
   std::vector<ParameterColumn> columns_;
