@@ -39,7 +39,7 @@ struct VerifyArgs {
   std::string scenario, config, out;
   std::vector<std::string> overrides, options;
   std::optional<long long> replay;
-  verify::VerifyFlags flags;  ///< the flags that set option keys (verify/run.h: FlagOverrides)
+  verify::VerifyFlags flags;  ///< the flags that set option keys (verify/run.h: MakeVerifyProblem)
   bool no_plots = false;
   bool force = false;
   bool resume = false;
@@ -97,8 +97,9 @@ int RunReplay(const VerifyProblem& p, long long index, OutputDir& out) {
   out.Write("scenario.yaml", ScenarioToYaml(verify::ReplayScenario(p, d)));
   out.Finish();
   std::cout << "sample " << index << ": " << verify::StatusName(o.status) << ", verdict "
-            << verify::VerdictName(p.verdict(o.verdicts)) << "\nwrote " << (out / "sample.json").string() << ", "
-            << (out / "trajectory.csv").string() << " and " << (out / "scenario.yaml").string() << "\n";
+            << verify::VerdictName(p.verdict(o.verdicts)) << "\nwrote " << (out / "sample.json").string()
+            << ", " << (out / "trajectory.csv").string() << " and " << (out / "scenario.yaml").string()
+            << "\n";
   return kExitOk;
 }
 

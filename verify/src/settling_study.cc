@@ -216,7 +216,6 @@ void CountSample(long long i, const SampleOutcome& o, VerifySummary& s) {
     if (o.position.verdicts[k] == Verdict::kViolation) ++b.position_violations;
     if (o.attitude.verdicts[k] == Verdict::kViolation) ++b.attitude_violations;
     if (o.verdicts[k] == Verdict::kViolation) {
-      // strict: of equal errors the first (lowest index) names the threshold
       if (!b.first_violation_initial_error || o.initial_position_error < *b.first_violation_initial_error) {
         b.first_violation_initial_error = o.initial_position_error;
         b.first_violation = i;
