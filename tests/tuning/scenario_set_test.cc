@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "ftq/simulate.h"
 #include "ftq/tuning/scenario_set.h"
 #include "ftq/yaml_fields.h"
 #include "test_util.h"
@@ -42,6 +43,33 @@ TEST(ScenarioSet, IsTrajectoriesTimesInitialTimesPlantInNestingOrder) {
   // The same initial sample for every plant sample of it.
   EXPECT_EQ(set.instances[4].initial.position, set.instances[7].initial.position);
   EXPECT_NE(set.instances[4].initial.position, set.instances[0].initial.position);
+}
+
+// The set flies the scenario's random disturbances (gusts, torques, measurement noise), each
+// instance on its own stream (its index): the tuner tunes what `ftquad simulate best.yaml` flies.
+TEST(ScenarioSet, FliesTheScenariosDisturbancesOneStreamPerInstance) {
+  const TuningSpec spec = Parse("parameters: {rho11: {lower: 1, upper: 100}}\n"
+                                "scenario_set: {initial: {count: 2, position: 0.1}, plant: {count: 2, mass: 0.1}}\n");
+  Scenario base = testing::ShortScenario(0.5);
+  base.disturbances.gust_sigma = {0.3, 0.3, 0.1};
+  base.disturbances.noise_attitude = {0.002, 0.002, 0.002};
+  const ScenarioSet set = BuildScenarioSet(base, spec.scenario_set);
+  for (size_t k = 0; k < set.instances.size(); ++k) {
+    EXPECT_EQ(set.instances[k].disturbances.gust_sigma, base.disturbances.gust_sigma);
+    EXPECT_EQ(set.instances[k].noise_stream, k);
+  }
+  // Instance 0 is the scenario itself: the same flight, bit for bit, as the scenario alone.
+  BatchProblem one = ProblemFromScenario(base, false);
+  BatchProblem first;
+  first.simulation = set.simulation;
+  first.trajectories = set.trajectories;
+  first.instances = {set.instances[0]};
+  const BatchResult a = SimulateBatch(one), b = SimulateBatch(first);
+  EXPECT_EQ(a.instances[0].metrics.ise_position, b.instances[0].metrics.ise_position);
+  // ... and the noise is there: without it the flight differs.
+  base.disturbances = {};
+  const BatchResult quiet = SimulateBatch(ProblemFromScenario(base, false));
+  EXPECT_NE(quiet.instances[0].metrics.ise_position, b.instances[0].metrics.ise_position);
 }
 
 TEST(ScenarioSet, SamplesStayInTheirRanges) {

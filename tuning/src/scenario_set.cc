@@ -68,13 +68,14 @@ ScenarioSet BuildScenarioSet(const Scenario& base, const ScenarioSetSpec& spec) 
     for (int i = 0; i < spec.initial.count; ++i) {
       const InitialState initial = SampleInitial(base.initial, spec.initial, spec.seed, i);
       for (int p = 0; p < spec.plant.count; ++p) {
-        Instance in;
+        // The scenario's gains, controller and disturbances; instance k draws its random processes
+        // from stream k, so the first instance of a set with the nominal case is `ftquad simulate`.
+        Instance in = InstanceFromScenario(base);
         in.plant = SamplePlant(base.plant, spec.plant, spec.seed, p);
         if (!Nominal(spec.plant.include_nominal, p)) in.controller_model = base.plant;
-        CandidateGains::Of(base).ApplyTo(in);
-        in.controller = base.controller;
         in.initial = initial;
         in.trajectory = static_cast<int>(t);
+        in.noise_stream = set.instances.size();
         const std::string label = "trajectory " + std::to_string(t) + ", initial " +
                                   std::to_string(i) + ", plant " + std::to_string(p);
         try {
