@@ -25,6 +25,17 @@ struct Smallest {
   int arg = 0, comp = 0;
 };
 
+/// The inputs a constant that is not a number can be traced to: k11..k22 (0..3), then these.
+enum Input : int { kBeta = 4, kEpsilon, kMu, kNu };
+
+/// A constant of `r` that is not a finite positive number: what() names it; `input` (Input, or
+/// 0..3 for k11..k22) is the input that drives it, `component` that input's component or −1.
+struct BoundOverflow : std::invalid_argument {
+  BoundOverflow(const std::string& message, int in, int comp = -1)
+      : std::invalid_argument(message), input(in), component(comp) {}
+  int input, component;
+};
+
 constexpr const char* kGainNames[4] = {"k11", "k12", "k21", "k22"};
 
 /// Checks the scalar inputs of Lemma 4: μ > 1, 0.5 < ν < 1, ε > 0, 0 < η < 1, n ≥ 1.
@@ -36,30 +47,19 @@ void CheckExponents(double mu, double nu, double epsilon, double eta, int n) {
   if (n < 1) Invalid("n", n, "n >= 1 (number of axes)");
 }
 
-/// min k over every component of k11, k12, k21, k22 (SPEC §5: all four gains enter ρ_h and ρ_l),
-/// after checking each is a finite number > 0.
-Smallest SmallestGain(const Vec3* const (&gains)[4]) {
+/// min over every component of `inputs` (k11..k22: SPEC §5, all four gains enter ρ_h and ρ_l; or
+/// β), after checking each is a finite number > 0 ("k12[1] = 0 violates gain > 0").
+template <int N>
+Smallest SmallestOf(const Vec3* const (&inputs)[N], const char* const (&names)[N], const char* rule) {
   Smallest m;
-  for (int g = 0; g < 4; ++g) {
+  for (int g = 0; g < N; ++g) {
     for (int i = 0; i < 3; ++i) {
-      const double v = (*gains[g])[i];
+      const double v = (*inputs[g])[i];
       if (!(v > 0.0) || !std::isfinite(v)) {
-        Invalid(std::string(kGainNames[g]) + "[" + std::to_string(i) + "]", v, "gain > 0");
+        Invalid(std::string(names[g]) + "[" + std::to_string(i) + "]", v, rule);
       }
       if (v < m.value) m.value = v, m.arg = g, m.comp = i;
     }
-  }
-  return m;
-}
-
-/// min β over the components, after checking each is a finite number > 0.
-Smallest SmallestBeta(const Vec3& beta) {
-  Smallest m;
-  for (int i = 0; i < 3; ++i) {
-    if (!(beta[i] > 0.0) || !std::isfinite(beta[i])) {
-      Invalid("beta[" + std::to_string(i) + "]", beta[i], "beta > 0");
-    }
-    if (beta[i] < m.value) m.value = beta[i], m.comp = i;
   }
   return m;
 }
@@ -113,12 +113,12 @@ void CheckFinite(const SubsystemBound& r, const Smallest& k, const Smallest& bet
                             ", min beta = " + FormatNumber(beta.value) + ")";
     const double rate = low_branch ? r.a_nu : r.a_mu;
     const double gain = (low_branch ? std::pow(2.0, nu) : std::pow(2.0, mu)) * k.value;
-    if (low_branch && !Usable(r.c0)) throw BoundOverflow(msg, "nu");
+    if (low_branch && !Usable(r.c0)) throw BoundOverflow(msg, kNu);
     if (!std::isnormal(std::pow(2.0, mu)) || !std::isnormal(std::pow(nn, 1 - mu))) {
-      throw BoundOverflow(msg, "mu");
+      throw BoundOverflow(msg, kMu);
     }
-    if (gain <= rate && Usable(rate)) throw BoundOverflow(msg, kGainNames[k.arg], k.comp);
-    throw BoundOverflow(msg, "beta", beta.comp);
+    if (gain <= rate && Usable(rate)) throw BoundOverflow(msg, k.arg, k.comp);
+    throw BoundOverflow(msg, kBeta, beta.comp);
   };
   const struct {
     const char* name;
@@ -139,8 +139,7 @@ void CheckFinite(const SubsystemBound& r, const Smallest& k, const Smallest& bet
   if (!std::isfinite(r.C_switching)) {
     const std::string msg = "C_switching = " + FormatNumber(r.C_switching) +
                             " is not a finite number (epsilon = " + FormatNumber(epsilon) + ")";
-    if (std::isfinite(std::pow(epsilon, 2 * nu))) throw BoundOverflow(msg, "k12");
-    throw BoundOverflow(msg, "epsilon");
+    throw BoundOverflow(msg, std::isfinite(std::pow(epsilon, 2 * nu)) ? 1 : kEpsilon);
   }
 }
 
@@ -165,9 +164,8 @@ SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec
                                      const Vec3& k22, const Vec3& beta, double mu, double nu,
                                      double epsilon, double eta, int n) {
   CheckExponents(mu, nu, epsilon, eta, n);
-  const Vec3* const gains[4] = {&k11, &k12, &k21, &k22};
-  const Smallest k_min = SmallestGain(gains);
-  const Smallest beta_min = SmallestBeta(beta);
+  const Smallest k_min = SmallestOf({&k11, &k12, &k21, &k22}, kGainNames, "gain > 0");
+  const Smallest beta_min = SmallestOf({&beta}, {"beta"}, "beta > 0");
   const double nn = static_cast<double>(n);
   SubsystemBound r;
   r.eta = eta;
@@ -206,21 +204,14 @@ FixedTimeBounds ComputeFixedTimeBounds(const Gains& g, double eta) {
       return ComputeSubsystemBound(k11, k12, k21, k22, beta, g.mu, g.nu, epsilon, eta);
     } catch (const BoundOverflow& e) {
       // Name the scenario key that drives the overflow, with its value.
-      std::string key;
-      double value = 0.0;
-      const std::string& in = e.input();
-      const Vec3* vectors[4] = {&k11, &k12, &k21, &k22};
-      if (in == "mu") key = "mu", value = g.mu;
-      else if (in == "nu") key = "nu", value = g.nu;
-      else if (in == "epsilon") key = keys.epsilon, value = epsilon;
-      else if (in == "beta") key = keys.beta, value = beta[std::max(e.component(), 0)];
-      else {
-        const int i = in[1] == '1' ? (in[2] == '1' ? 0 : 1) : (in[2] == '1' ? 2 : 3);
-        key = keys.k[i], value = (*vectors[i])[std::max(e.component(), 0)];
-      }
-      const std::string path = "gains." + key;
+      const Vec3* vectors[5] = {&k11, &k12, &k21, &k22, &beta};
+      const char* const key[8] = {keys.k[0], keys.k[1], keys.k[2], keys.k[3], keys.beta, keys.epsilon, "mu", "nu"};
+      const double scalar[3] = {epsilon, g.mu, g.nu};
+      const double value = e.input <= kBeta ? (*vectors[e.input])[std::max(e.component, 0)]
+                                            : scalar[e.input - kEpsilon];
+      const std::string path = std::string("gains.") + key[e.input];
       const std::string comp =
-          e.component() >= 0 ? " (component " + std::to_string(e.component()) + ")" : "";
+          e.component >= 0 ? " (component " + std::to_string(e.component) + ")" : "";
       throw FieldError(path, path + " = " + FormatNumber(value) + comp +
                                  ": the fixed-time bound of the " +
                                  (&keys == &kAttitude ? "attitude" : "position") +

@@ -31,7 +31,6 @@
 #pragma once
 
 #include <array>
-#include <stdexcept>
 #include <string>
 
 #include "ftq/params.h"
@@ -79,27 +78,12 @@ struct FixedTimeBounds {
   SubsystemBound position;  ///< gains λ11..λ22, β_pos
 };
 
-/// A bound that is not a finite positive number for valid inputs (a gain or β so small or large
-/// that a power under- or overflows, e.g. β = 1e-320). what() names the constant and its value.
-/// `input` names the input that drives it ("k12", "beta", "epsilon", "mu" or "nu"; the gain
-/// inputs with their component in `component`), so that ComputeFixedTimeBounds can name the key.
-class BoundOverflow : public std::invalid_argument {
- public:
-  BoundOverflow(const std::string& message, std::string input, int component = -1)
-      : std::invalid_argument(message), input_(std::move(input)), component_(component) {}
-  const std::string& input() const { return input_; }
-  int component() const { return component_; }
-
- private:
-  std::string input_;
-  int component_;
-};
-
 /// ε is the switching radius of the subsystem's virtual control (ε1 or ε2), used by C_switching.
 /// Throws std::invalid_argument ("k12[1] = 0 violates gain > 0") for μ ≤ 1, ν ∉ (0.5, 1), a gain,
-/// β or ε ≤ 0, η ∉ (0, 1) or n < 1, and BoundOverflow when a constant is not a finite positive
-/// number. ComputeFixedTimeBounds validates the Gains first, so its messages name the scenario keys
-/// (gains.rho12), and turns BoundOverflow into a FieldError naming the key that drives it.
+/// β or ε ≤ 0, η ∉ (0, 1) or n < 1, and when a constant is not a finite positive number (a gain or
+/// β so small or large that a power under- or overflows, e.g. β = 1e-320; what() names the constant
+/// and its value). ComputeFixedTimeBounds validates the Gains first, so its messages name the
+/// scenario keys (gains.rho12), and names the key that drives an overflow in a FieldError.
 SubsystemBound ComputeSubsystemBound(const Vec3& k11, const Vec3& k12, const Vec3& k21,
                                      const Vec3& k22, const Vec3& beta, double mu, double nu,
                                      double epsilon, double eta = 0.5, int n = 3);
