@@ -35,12 +35,13 @@ struct BlockNoise {
 
   /// Lane l's parameters (gust and torque hold their stationary σ until Start()).
   void SetLane(int l, const DisturbanceParams& d, std::uint64_t stream, double dt, double mass) {
-    key.Set(l, crng::StreamKey(static_cast<std::uint64_t>(d.seed), stream));
-    const Vec3* sig[4] = {&d.noise_position, &d.noise_velocity, &d.noise_attitude,
-                          &d.noise_body_rates};
-    for (int g = 0; g < 4; ++g) {
-      for (int i = 0; i < 3; ++i) LaneRef(sigma[3 * g + i], l) = (*sig[g])[i];
-    }
+    key.Set(l, StreamKey(static_cast<std::uint64_t>(d.seed), stream));
+    // σ of the step's 18 deviates in draw order: sensor noise of (p, v, Θ, Ω), gust, torque drive
+    const Vec3* sig[6] = {&d.noise_position,   &d.noise_velocity, &d.noise_attitude,
+                          &d.noise_body_rates, &d.gust_sigma,     &d.torque_sigma};
+    double sd[2 * kPairsPerStep];
+    for (int j = 0; j < 2 * kPairsPerStep; ++j) sd[j] = (*sig[j / 3])[j % 3];
+    for (int i = 0; i < 12; ++i) LaneRef(sigma[i], l) = sd[i];
     const double gd = std::exp(-dt / d.gust_time_constant);
     const double td = std::exp(-dt / d.torque_time_constant);
     LaneRef(gust_decay, l) = gd;
@@ -52,12 +53,6 @@ struct BlockNoise {
       LaneRef(gust_drive[i], l) = d.gust_sigma[i] * std::sqrt(1.0 - gd * gd);
       LaneRef(torque_drive[i], l) = d.torque_sigma[i] * std::sqrt(1.0 - td * td);
     }
-    const double sd[18] = {d.noise_position[0],   d.noise_position[1],   d.noise_position[2],
-                           d.noise_velocity[0],   d.noise_velocity[1],   d.noise_velocity[2],
-                           d.noise_attitude[0],   d.noise_attitude[1],   d.noise_attitude[2],
-                           d.noise_body_rates[0], d.noise_body_rates[1], d.noise_body_rates[2],
-                           d.gust_sigma[0],       d.gust_sigma[1],       d.gust_sigma[2],
-                           d.torque_sigma[0],     d.torque_sigma[1],     d.torque_sigma[2]};
     for (int p = 0; p < kPairsPerStep; ++p) {
       pair_used[p] = pair_used[p] || sd[2 * p] > 0.0 || sd[2 * p + 1] > 0.0;
     }

@@ -15,7 +15,6 @@ namespace {
 using crng::LaneKeys;
 using crng::Normal;
 using crng::NormalPair;
-using crng::StreamKey;
 
 std::uint64_t BitsOf(double x) {
   std::uint64_t b;

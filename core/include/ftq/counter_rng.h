@@ -30,9 +30,6 @@
 
 namespace ftq::crng {
 
-using ftq::MixBits;    // SplitMix64's output function (random.h), scalar or per lane
-using ftq::StreamKey;  // the starting state of Rng(seed, stream) (random.h)
-
 /// 64 uniform bits of counter n of the stream with key `key`.
 template <class U>
 inline U UniformBits(U key, std::uint64_t n) {
@@ -95,10 +92,8 @@ inline void NormalPair(const LaneKeys<Pack<L>>& keys, std::uint64_t p, Pack<L>& 
 
 /// Normal deviate j of the stream with key `key` (j even: the cosine of pair j/2, odd: the sine).
 inline double Normal(std::uint64_t key, std::uint64_t j) {
-  LaneKeys<double> k;
-  k.c = key;
   double z0, z1;
-  NormalPair(k, j / 2, z0, z1);
+  NormalPair(LaneKeys<double>{key}, j / 2, z0, z1);
   return j % 2 == 0 ? z0 : z1;
 }
 

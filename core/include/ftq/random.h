@@ -46,7 +46,6 @@ class Rng {
     const double u2 = Uniform();
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
   }
-  double Normal(double mean, double sd) { return mean + sd * Normal(); }
 
  private:
   std::uint64_t state_;
