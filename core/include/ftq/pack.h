@@ -182,25 +182,17 @@ inline Pack<L> Asin(const Pack<L>& a) {
   }
   return r;
 }
-template <int L>
-inline Pack<L> Min(const Pack<L>& a, const Pack<L>& b) {
-  Pack<L> r;
-  for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = simd::MinV<Pack<L>::kW>(a.c[k], b.c[k]);
-  return r;
-}
-template <int L>
-inline Pack<L> Max(const Pack<L>& a, const Pack<L>& b) {
-  Pack<L> r;
-  for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = simd::MaxV<Pack<L>::kW>(a.c[k], b.c[k]);
-  return r;
-}
-/// sign(sgn)·|mag| per lane.
-template <int L>
-inline Pack<L> CopySign(const Pack<L>& mag, const Pack<L>& sgn) {
-  Pack<L> r;
-  for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = simd::CopySignV<Pack<L>::kW>(mag.c[k], sgn.c[k]);
-  return r;
-}
+#define FTQ_PACK_BINARY(name, kernel)                                                        \
+  template <int L>                                                                           \
+  inline Pack<L> name(const Pack<L>& a, const Pack<L>& b) {                                  \
+    Pack<L> r;                                                                               \
+    for (int k = 0; k < Pack<L>::kN; ++k) r.c[k] = simd::kernel<Pack<L>::kW>(a.c[k], b.c[k]); \
+    return r;                                                                                \
+  }
+FTQ_PACK_BINARY(Min, MinV)
+FTQ_PACK_BINARY(Max, MaxV)
+FTQ_PACK_BINARY(CopySign, CopySignV)  // |a| with the sign of b, per lane
+#undef FTQ_PACK_BINARY
 /// Finite per lane (neither NaN nor ±inf).
 template <int L>
 inline Mask<L> IsFinite(const Pack<L>& x) {

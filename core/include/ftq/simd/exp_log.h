@@ -21,6 +21,10 @@
 
 namespace ftq::simd {
 
+/// fdlibm's split of ln 2: n·kLn2Hi is exact for |n| < 2^11.
+inline constexpr double kLn2Hi = 6.93147180369123816490e-01;
+inline constexpr double kLn2Lo = 1.90821492927058770002e-10;
+
 /// e^r − 1 − r = r² q(r) on |r| ≤ ln2/2: Chebyshev fit of degree 11 in total, 1.6e-17 relative.
 template <int W>
 inline D<W> ExpPoly(D<W> r) {
@@ -36,8 +40,6 @@ inline D<W> ExpPoly(D<W> r) {
 template <int W>
 inline void ExpReduce(D<W> x, I<W>& n, D<W>& r) {
   constexpr double kLog2e = 0x1.71547652b82fep0;
-  constexpr double kLn2Hi = 6.93147180369123816490e-01;  // fdlibm: n·kLn2Hi exact for |n| < 2^11
-  constexpr double kLn2Lo = 1.90821492927058770002e-10;
   const D<W> t = x * kLog2e + kRoundShifter;
   const D<W> nd = t - kRoundShifter;
   n = (I<W>)t - kRoundShifterBits;
@@ -174,10 +176,8 @@ inline void SigPowPair(D<W> x, D<W> a, D<W> b, D<W>& sig_a, D<W>& sig_b) {
 /// log(x) for x ≥ 0; ≤ 1 ulp. log(0) = −inf, log(+inf) = +inf, log(x < 0) = NaN, NaN → NaN.
 template <int W>
 inline D<W> Log(D<W> x) {
-  // fdlibm e_log.c: ln 2 split so that k·kLn2Hi is exact, and the minimax polynomial R(z),
-  // z = s², of log(1 + f) = 2s + s·R(z) − ... with |error| < 2^-58.45.
-  constexpr double kLn2Hi = 6.93147180369123816490e-01;
-  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  // fdlibm e_log.c: the minimax polynomial R(z), z = s², of log(1 + f) = 2s + s·R(z) − ... with
+  // |error| < 2^-58.45.
   constexpr double kLg1 = 6.666666666666735130e-01, kLg2 = 3.999999999940941908e-01,
                    kLg3 = 2.857142874366239149e-01, kLg4 = 2.222219843214978396e-01,
                    kLg5 = 1.818357216161805012e-01, kLg6 = 1.531383769920937332e-01,
