@@ -177,14 +177,14 @@ class BlockRunner {
   /// True tracking errors ‖ξ1‖², ‖Z1‖² at t_k (the controller's ξ1, Z1 are of the measured state
   /// when there is noise).
   void TrackingErrors(T& pos_sq, T& att_sq) const {
+    T ea[3];
+    AttitudeError(x_ + kAtt, b_.out.att_d, ea);
     pos_sq = T(0.0);
     att_sq = T(0.0);
     for (int i = 0; i < 3; ++i) {
       const T ep = x_[kPos + i] - b_.d.p[i];
-      const T ea =
-          i < 2 ? x_[kAtt + i] - b_.out.att_d[i] : WrapAngle(x_[kAtt + i] - b_.out.att_d[i]);
       pos_sq = pos_sq + ep * ep;
-      att_sq = att_sq + ea * ea;
+      att_sq = att_sq + ea[i] * ea[i];
     }
   }
 

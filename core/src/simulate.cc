@@ -9,7 +9,6 @@
 
 #include "ftq/baselines.h"
 #include "block_runner.h"
-#include "ftq/trajectory.h"
 
 namespace ftq {
 
@@ -17,14 +16,9 @@ const char* const kRecordHeader =
     "t,x,y,z,vx,vy,vz,phi,theta,psi,p,q,r,xd,yd,zd,phid,thetad,psid,U1,U2,U3,U4";
 
 const char* CauseName(DivergenceCause c) {
-  switch (c) {
-    case DivergenceCause::kNone: return "none";
-    case DivergenceCause::kNonFinite: return "non_finite";
-    case DivergenceCause::kAttitudeLimit: return "attitude_limit";
-    case DivergenceCause::kPositionError: return "position_error";
-    case DivergenceCause::kArcsinDomain: return "arcsin_domain";
-  }
-  return "unknown";
+  static constexpr const char* kNames[] = {"none", "non_finite", "attitude_limit", "position_error",
+                                           "arcsin_domain"};
+  return kNames[static_cast<int>(c)];
 }
 
 std::string DescribeCause(const InstanceResult& r, const SimOptions& sim) {
@@ -71,15 +65,6 @@ void LoadInitialState(const InitialState& s, ControllerType type, double* x) {
   }
 }
 
-/// The law's own gains of one instance.
-template <class Law>
-typename Law::template Params<double> MakeLawParams(const Instance& in) {
-  typename Law::template Params<double> g{};
-  if constexpr (Law::kType == ControllerType::kPid) g = MakePidKernelParams(in.pid);
-  if constexpr (Law::kType == ControllerType::kSe3) g = MakeSe3KernelParams(in.se3);
-  return g;
-}
-
 /// Calls f(Law{}) for the law of `type`: the one dispatch, once per block (or reference run).
 template <class F>
 void WithLaw(ControllerType type, F&& f) {
@@ -88,15 +73,6 @@ void WithLaw(ControllerType type, F&& f) {
     case ControllerType::kPid: f(PidLaw{}); return;
     case ControllerType::kSe3: f(Se3Law{}); return;
   }
-}
-
-/// Lane `lane` of the law's own gains, through the law's field list.
-template <class Law, int L>
-void SetLawLane(typename Law::template Params<Pack<L>>& dst, int lane,
-             typename Law::template Params<double>& src) {
-  Law::ForEachField(dst, src, [lane](Pack<L>* d, const double* s) {
-    for (int i = 0; i < 3; ++i) d[i][lane] = s[i];
-  });
 }
 
 /// Block widths of the batched path: kLanes (two vector registers per operator, the faster per
@@ -124,41 +100,48 @@ static_assert(sizeof(Block<Pack<kLanes>>) <= 2048 * kLanes, "block state exceeds
 static_assert(sizeof(Block<Pack<kLanes>, PidLaw>) <= 2048 * kLanes, "pid block exceeds 2 KB per instance");
 static_assert(sizeof(Block<Pack<kLanes>, Se3Law>) <= 2048 * kLanes, "se3 block exceeds 2 KB per instance");
 
-/// Fills block `b` with the instances order[first, first + active) and flies it.
-template <class Law, int L>
-void FlyBlock(const BatchProblem& pb, BatchResult& res, const std::vector<Recording*>& rec_of,
-              const std::vector<int>& order, int first, int active, const ControlSchedule& control) {
-  Block<Pack<L>, Law> b;
-  BlockNoise<Pack<L>> noise;  // touched only when some lane is noisy
+/// What lane l of a block flies, and where its result and recording go (nullptr: not reported).
+struct LaneSpec {
+  const Instance* instance;
+  const TrajectorySpec* trajectory;
+  InstanceResult* result;
+  Recording* recording;
+};
+
+/// Fills a block of type T (double: the reference path, Pack<L>: the batched) with the lanes
+/// `lane(l)`, l < kLanesOf<T>, of which [0, active) are real instances, and flies it.
+template <class Math, class Law, class T, class LaneFn>
+void FlyBlock(int active, LaneFn&& lane, const SimOptions& sim, const ControlSchedule& control,
+              const SettlingTolerances& settling) {
+  constexpr int L = kLanesOf<T>;
+  Block<T, Law> b;
+  BlockNoise<T> noise;  // touched only when some lane is noisy
   b.active = active;
   for (int l = 0; l < L; ++l) {
-    // padding lanes repeat the block's first instance and are never reported
-    const int idx = order[first + (l < b.active ? l : 0)];
-    const Instance& in = pb.instances[idx];
+    const LaneSpec s = lane(l);
+    const Instance& in = *s.instance;
     SetKernelLane(b.k, l, MakeKernelParams(in.plant, in.gains, in.controller, in.model()));
-    auto g = MakeLawParams<Law>(in);
-    SetLawLane<Law, L>(b.g, l, g);
+    if constexpr (Law::kType == ControllerType::kPid) SetLawLane<Law, T>(b.g, l, in.pid);
+    if constexpr (Law::kType == ControllerType::kSe3) SetLawLane<Law, T>(b.g, l, in.se3);
     double x0[kStateSize];
     LoadInitialState(in.initial, Law::kType, x0);
-    for (int i = 0; i < kStateSize; ++i) b.x[i][l] = x0[i];
-    const TrajectorySpec* spec = &pb.trajectories[in.trajectory];
-    int u = 0;
-    while (u < b.n_traj && b.traj[u] != spec) ++u;
-    if (u == b.n_traj) b.traj[b.n_traj++] = spec;
+    for (int i = 0; i < kStateSize; ++i) LaneRef(b.x[i], l) = x0[i];
+    const int u = static_cast<int>(std::find(b.traj, b.traj + b.n_traj, s.trajectory) - b.traj);
+    if (u == b.n_traj) b.traj[b.n_traj++] = s.trajectory;
     b.lane_traj[l] = u;
-    b.result[l] = l < b.active ? &res.instances[idx] : nullptr;
-    b.recording[l] = l < b.active ? rec_of[idx] : nullptr;
-    b.any_recording = b.any_recording || b.recording[l] != nullptr;
+    b.result[l] = s.result;
+    b.recording[l] = s.recording;
+    b.any_recording = b.any_recording || s.recording != nullptr;
     if (in.disturbances.any()) b.noise = &noise;
   }
   if (b.noise != nullptr) {
     for (int l = 0; l < L; ++l) {
-      const Instance& in = pb.instances[order[first + (l < b.active ? l : 0)]];
-      noise.SetLane(l, in.disturbances, in.noise_stream, pb.simulation.dt, in.plant.mass);
+      const Instance& in = *lane(l).instance;
+      noise.SetLane(l, in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
     }
     noise.Start();
   }
-  BlockRunner<FastMath, Law, Pack<L>>(b, pb.simulation, control, pb.settling).Run();
+  BlockRunner<Math, Law, T>(b, sim, control, settling).Run();
 }
 
 /// One block of the batch: instances order[first, first + active), all of one controller type.
@@ -194,8 +177,15 @@ void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recor
     for (int blk = range.begin(); blk != range.end(); ++blk) {
       if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return;
       const BlockSpan& s = blocks[blk];
+      // padding lanes repeat the block's first instance and are never reported
+      const auto lane = [&](int l) {
+        const int idx = order[s.first + (l < s.active ? l : 0)];
+        const Instance& in = pb.instances[idx];
+        return LaneSpec{&in, &pb.trajectories[in.trajectory], l < s.active ? &res.instances[idx] : nullptr,
+                        l < s.active ? rec_of[idx] : nullptr};
+      };
       WithLaw(s.type, [&](auto law) {
-        FlyBlock<decltype(law), L>(pb, res, rec_of, order, s.first, s.active, control);
+        FlyBlock<FastMath, decltype(law), Pack<L>>(s.active, lane, pb.simulation, control, pb.settling);
       });
     }
   };
@@ -206,9 +196,21 @@ void FlyBlocks(const BatchProblem& pb, BatchResult& res, const std::vector<Recor
   });
 }
 
-}  // namespace
-
-namespace {
+/// Every validated part of an instance, once (BatchProblem::Validate, SimulateReference):
+/// check(field, validate), validate(prefix) the part's Validate under that prefix.
+template <class Check>
+void CheckInstanceParts(const Instance& in, Check&& check) {
+  check("plant", [&](const std::string& p) { in.plant.Validate(p); });
+  if (in.controller_model) {
+    check("controller_model", [&](const std::string& p) { in.controller_model->Validate(p); });
+  }
+  check("gains", [&](const std::string& p) { in.gains.Validate(p); });
+  check("pid", [&](const std::string& p) { in.pid.Validate(p); });
+  check("se3", [&](const std::string& p) { in.se3.Validate(p); });
+  check("controller", [&](const std::string& p) { in.controller.Validate(p); });
+  check("initial", [&](const std::string& p) { in.initial.Validate(p); });
+  check("disturbances", [&](const std::string& p) { in.disturbances.Validate(p); });
+}
 
 /// Runs `validate(prefix)` for a part of instances[i] (or trajectories[i]) under an empty prefix;
 /// only when that fails is the full "instances[i].field" built and the part validated again under
@@ -244,19 +246,9 @@ void BatchProblem::Validate() const {
   const bool hold = !instances.empty() && instances[0].controller.control_rate > 0.0;
   for (size_t i = 0; i < instances.size(); ++i) {
     const Instance& in = instances[i];
-    ValidatePart("instances", i, "plant", [&](const std::string& p) { in.plant.Validate(p); });
-    if (in.controller_model) {
-      ValidatePart("instances", i, "controller_model",
-                   [&](const std::string& p) { in.controller_model->Validate(p); });
-    }
-    ValidatePart("instances", i, "gains", [&](const std::string& p) { in.gains.Validate(p); });
-    ValidatePart("instances", i, "pid", [&](const std::string& p) { in.pid.Validate(p); });
-    ValidatePart("instances", i, "se3", [&](const std::string& p) { in.se3.Validate(p); });
-    ValidatePart("instances", i, "controller",
-                 [&](const std::string& p) { in.controller.Validate(p); });
-    ValidatePart("instances", i, "initial", [&](const std::string& p) { in.initial.Validate(p); });
-    ValidatePart("instances", i, "disturbances",
-                 [&](const std::string& p) { in.disturbances.Validate(p); });
+    CheckInstanceParts(in, [i](const char* field, const auto& validate) {
+      ValidatePart("instances", i, field, validate);
+    });
     if (in.trajectory < 0 || in.trajectory >= static_cast<int>(trajectories.size())) [[unlikely]] {
       const std::string p = "instances[" + std::to_string(i) + "]";
       throw FieldError(p + ".trajectory", p + ".trajectory = " + std::to_string(in.trajectory) +
@@ -303,65 +295,28 @@ BatchResult SimulateBatch(const BatchProblem& pb, const BatchOptions& options) {
 }
 
 std::size_t BatchBytesPerInstance(bool with_noise) {
-  using internal::Block;
-  using internal::BlockNoise;
   return (sizeof(Block<Pack<kLanes>>) + (with_noise ? sizeof(BlockNoise<Pack<kLanes>>) : 0)) /
          kLanes;
 }
-
-namespace {
-
-/// The reference path of one instance under law `Law` (b.k and b.g already set).
-template <class Law>
-void FlyReference(Block<double, Law>& b, const Instance& in, const TrajectorySpec& traj,
-                  const SimOptions& sim, Recording* recording, const SettlingTolerances& settling,
-                  InstanceResult* result) {
-  LoadInitialState(in.initial, Law::kType, b.x);
-  b.active = 1;
-  b.traj[0] = &traj;
-  b.n_traj = 1;
-  b.result[0] = result;
-  if (recording != nullptr) {
-    recording->rows.clear();
-    recording->rows.reserve(sim.steps() / sim.record_every() + 1);
-  }
-  b.recording[0] = recording;
-  b.any_recording = recording != nullptr;
-  BlockNoise<double> noise;
-  if (in.disturbances.any()) {
-    noise.SetLane(0, in.disturbances, in.noise_stream, sim.dt, in.plant.mass);
-    noise.Start();
-    b.noise = &noise;
-  }
-  BlockRunner<ReferenceMath, Law, double>(b, sim, ScheduleOf(in.controller, sim), settling).Run();
-}
-
-}  // namespace
 
 InstanceResult SimulateReference(const Instance& in, const TrajectorySpec& traj,
                                  const SimOptions& sim, Recording* recording,
                                  const SettlingTolerances& settling) {
   sim.Validate();
-  in.plant.Validate();
-  if (in.controller_model) in.controller_model->Validate("controller_model");
-  in.gains.Validate();
-  in.controller.Validate();
-  in.initial.Validate();
-  in.disturbances.Validate();
   traj.Validate();
-  in.pid.Validate();
-  in.se3.Validate();
+  CheckInstanceParts(in, [](const char* field, const auto& validate) { validate(field); });
+  if (recording != nullptr) {
+    recording->rows.clear();
+    recording->rows.reserve(sim.steps() / sim.record_every() + 1);
+  }
   InstanceResult result;
   WithLaw(in.controller.type, [&](auto law) {
-    using Law = decltype(law);
-    Block<double, Law> b;
-    b.k = MakeKernelParams(in.plant, in.gains, in.controller, in.model());
-    b.g = MakeLawParams<Law>(in);
-    FlyReference(b, in, traj, sim, recording, settling, &result);
+    FlyBlock<ReferenceMath, decltype(law), double>(
+        1, [&](int) { return LaneSpec{&in, &traj, &result, recording}; }, sim,
+        ScheduleOf(in.controller, sim), settling);
   });
   return result;
 }
-
 
 Instance InstanceFromScenario(const Scenario& s) {
   Instance in;
@@ -371,7 +326,6 @@ Instance InstanceFromScenario(const Scenario& s) {
   in.se3 = s.se3;
   in.controller = s.controller;
   in.initial = s.initial;
-  in.trajectory = 0;
   in.disturbances = s.disturbances;
   return in;
 }

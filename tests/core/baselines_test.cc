@@ -51,10 +51,17 @@ struct Case {
   KernelParams<double> k;
   test::State x{}, dx{};
   DesiredT<double> d{{0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0}};
-  double acc[3] = {0, 0, 0};
   ControlOutput<double> out{};
   Case() { options.safeguard = false; Remake(); }
   void Remake() { k = MakeKernelParams(plant, Gains{}, options, plant); }
+  void Pid(const PidGains& g) {
+    PidLaw::Evaluate<ReferenceMath>(k, MakeLawParams<PidLaw>(g), x.data(), AttitudeTrig<double>(x.data() + kAtt), d,
+                                    dx.data(), out);
+  }
+  void Se3(const Se3Gains& g) {
+    Se3Law::Evaluate<ReferenceMath>(k, MakeLawParams<Se3Law>(g), x.data(), AttitudeTrig<double>(x.data() + kAtt), d,
+                                    dx.data(), out);
+  }
 };
 
 TEST(Pid, HoverAtTheSetpointCommandsWeightAndNothingElse) {
@@ -62,7 +69,7 @@ TEST(Pid, HoverAtTheSetpointCommandsWeightAndNothingElse) {
   c.options.safeguard = true;
   c.Remake();
   c.dx.fill(1.0);
-  EvaluatePid(c.k, MakePidKernelParams(PidGains{}), c.x.data(), c.d, c.acc, c.dx.data(), c.out);
+  c.Pid(PidGains{});
   EXPECT_DOUBLE_EQ(c.out.u[0], c.plant.mass * c.plant.gravity);
   for (int i = 1; i < 4; ++i) EXPECT_EQ(c.out.u[i], 0.0);
   for (int i = 12; i < 24; ++i) EXPECT_EQ(c.dx[i], 0.0) << i;
@@ -91,13 +98,13 @@ TEST(Pid, MatchesSpecSevenTermByTerm) {
     c.x[kPidAttIntegral + i] = ia[i];
   }
   c.d = {{0.1, 0.2, 1.0}, {0.3, -0.1, 0.2}, -3.0, {}};  // ψ_d = −3: the yaw error wraps
-  c.acc[0] = 0.4;
-  c.acc[1] = -0.5;
-  c.acc[2] = 0.6;
-  EvaluatePid(c.k, MakePidKernelParams(g), c.x.data(), c.d, c.acc, c.dx.data(), c.out);
+  c.d.a[0] = 0.4;
+  c.d.a[1] = -0.5;
+  c.d.a[2] = 0.6;
+  c.Pid(g);
   double ut[3];
   for (int i = 0; i < 3; ++i) {
-    ut[i] = c.acc[i] + g.kp_pos[i] * (c.d.p[i] - p[i]) + g.kd_pos[i] * (c.d.v[i] - v[i]) +
+    ut[i] = c.d.a[i] + g.kp_pos[i] * (c.d.p[i] - p[i]) + g.kd_pos[i] * (c.d.v[i] - v[i]) +
             g.ki_pos[i] * ip[i];
     EXPECT_NEAR(c.dx[kPidPosIntegral + i], c.d.p[i] - p[i], kTol);
     EXPECT_NEAR(c.out.xi1[i], p[i] - c.d.p[i], kTol);
@@ -127,8 +134,7 @@ TEST(Se3, HoverAtTheSetpointCommandsWeightAndNothingElse) {
   c.options.safeguard = true;
   c.Remake();
   c.dx.fill(1.0);
-  EvaluateSe3(c.k, MakeSe3KernelParams(Se3Gains{}), c.x.data(), AttitudeTrig<double>(c.x.data() + kAtt),
-              c.d, c.acc, c.dx.data(), c.out);
+  c.Se3(Se3Gains{});
   EXPECT_DOUBLE_EQ(c.out.u[0], c.plant.mass * c.plant.gravity);
   for (int i = 1; i < 4; ++i) EXPECT_EQ(c.out.u[i], 0.0);
   for (int i = 12; i < 24; ++i) EXPECT_EQ(c.dx[i], 0.0);
@@ -144,8 +150,7 @@ TEST(Se3, AttitudeErrorOfAPureRollIsItsSine) {
   const double phi = 0.7;
   c.x[kAtt] = phi;
   // F along e3 exactly: zero position and velocity errors, ẍ_d = 0
-  EvaluateSe3(c.k, MakeSe3KernelParams(g), c.x.data(), AttitudeTrig<double>(c.x.data() + kAtt), c.d,
-              c.acc, c.dx.data(), c.out);
+  c.Se3(g);
   EXPECT_NEAR(c.out.u[1], -g.kr[0] * std::sin(phi), kTol);
   EXPECT_NEAR(c.out.u[2], 0.0, kTol);
   EXPECT_NEAR(c.out.u[3], 0.0, kTol);
@@ -169,16 +174,15 @@ TEST(Se3, MatchesSpecSevenTermByTerm) {
     c.x[kRate + i] = w[i];
   }
   c.d = {{0.1, 0.2, 1.5}, {0.3, -0.1, 0.2}, 0.8, {}};
-  c.acc[0] = 0.4;
-  c.acc[1] = -0.5;
-  c.acc[2] = 0.6;
-  EvaluateSe3(c.k, MakeSe3KernelParams(g), c.x.data(), AttitudeTrig<double>(c.x.data() + kAtt), c.d,
-              c.acc, c.dx.data(), c.out);
+  c.d.a[0] = 0.4;
+  c.d.a[1] = -0.5;
+  c.d.a[2] = 0.6;
+  c.Se3(g);
   // SPEC §7 with plain matrices
   const double m = c.plant.mass, gr = c.plant.gravity;
   std::array<double, 3> f;
   for (int i = 0; i < 3; ++i) {
-    f[i] = -g.kx[i] * (p[i] - c.d.p[i]) - g.kv[i] * (v[i] - c.d.v[i]) + m * c.acc[i];
+    f[i] = -g.kx[i] * (p[i] - c.d.p[i]) - g.kv[i] * (v[i] - c.d.v[i]) + m * c.d.a[i];
   }
   f[2] += m * gr;
   const Mat3 r = Zyx(att[0], att[1], att[2]);
@@ -219,8 +223,7 @@ TEST(Se3, SafeguardActsOnTheCommandedAcceleration) {
   c.x[kPos + 2] = 6.0;
   c.x[kVel + 2] = 2.0;
   Se3Gains g;
-  EvaluateSe3(c.k, MakeSe3KernelParams(g), c.x.data(), AttitudeTrig<double>(c.x.data() + kAtt), c.d,
-              c.acc, c.dx.data(), c.out);
+  c.Se3(g);
   const double tilt = std::acos(std::cos(c.out.att_d[0]) * std::cos(c.out.att_d[1]));
   EXPECT_LE(tilt, c.options.tilt_max + 1e-12);
   EXPECT_GE(c.out.u[0], c.options.kappa * c.plant.mass * c.plant.gravity * (1 - 1e-12));
@@ -251,9 +254,9 @@ void ExpectLanesEqualScalar(Law law) {
     T* dst = reinterpret_cast<T*>(&kp);
     for (size_t i = 0; i < sizeof(ks) / sizeof(double); ++i) dst[i] = T(s[i]);
   }
-  T x[kStateSize], dx[kStateSize], acc[3];
+  T x[kStateSize], dx[kStateSize];
   DesiredT<T> d;
-  double xs[L][kStateSize], accs[L][3];
+  double xs[L][kStateSize];
   DesiredT<double> ds[L];
   for (int l = 0; l < L; ++l) {
     Rng rng(11, l);
@@ -261,23 +264,23 @@ void ExpectLanesEqualScalar(Law law) {
     for (int i = 0; i < 3; ++i) {
       ds[l].p[i] = rng.Uniform(-2, 2);
       ds[l].v[i] = rng.Uniform(-1, 1);
-      accs[l][i] = rng.Uniform(-1, 1);
+      ds[l].a[i] = rng.Uniform(-1, 1);
     }
     ds[l].yaw = rng.Uniform(-3, 3);
     for (int i = 0; i < kStateSize; ++i) x[i][l] = xs[l][i];
     for (int i = 0; i < 3; ++i) {
       d.p[i][l] = ds[l].p[i];
       d.v[i][l] = ds[l].v[i];
-      acc[i][l] = accs[l][i];
+      d.a[i][l] = ds[l].a[i];
     }
     d.yaw[l] = ds[l].yaw;
   }
   ControlOutput<T> out;
-  law(kp, x, d, acc, dx, out);
+  law(kp, x, d, dx, out);
   for (int l = 0; l < L; ++l) {
     double dxs[kStateSize];
     ControlOutput<double> os;
-    law(ks, xs[l], ds[l], accs[l], dxs, os);
+    law(ks, xs[l], ds[l], dxs, os);
     // the vector kernels (atan, asin, sincos, sqrt) are within 1 ulp of the library's
     constexpr double kRel = 1e-13;
     for (int i = 0; i < 4; ++i) EXPECT_LE(test::RelDiff(os.u[i], out.u[i][l]), kRel) << l << " u" << i;
@@ -287,22 +290,21 @@ void ExpectLanesEqualScalar(Law law) {
 }
 
 TEST(Baselines, PackLanesEqualTheScalarLaw) {
-  PidKernelParams<double> pid = MakePidKernelParams(PidGains{});
-  Se3KernelParams<double> se3 = MakeSe3KernelParams(Se3Gains{});
-  ExpectLanesEqualScalar([&](const auto& k, const auto* x, const auto& d, const auto* acc, auto* dx,
-                             auto& out) {
-    using P = std::decay_t<decltype(k.mass)>;
-    PidKernelParams<P> g;
-    ForEachPidField(g, pid, [](P* dst, const double* src) { for (int i = 0; i < 3; ++i) dst[i] = P(src[i]); });
-    EvaluatePid(k, g, x, d, acc, dx, out);
-  });
-  ExpectLanesEqualScalar([&](const auto& k, const auto* x, const auto& d, const auto* acc, auto* dx,
-                             auto& out) {
-    using P = std::decay_t<decltype(k.mass)>;
+  const PidGains pid;
+  const Se3Gains se3;
+  ExpectLanesEqualScalar([&](const auto& k, const auto* x, const auto& d, auto* dx, auto& out) {
+    using P = std::decay_t<decltype(k.gravity)>;
     using T = std::decay_t<decltype(*x)>;
-    Se3KernelParams<P> g;
-    ForEachSe3Field(g, se3, [](P* dst, const double* src) { for (int i = 0; i < 3; ++i) dst[i] = P(src[i]); });
-    EvaluateSe3(k, g, x, AttitudeTrig<T>(x + kAtt), d, acc, dx, out);
+    PidLaw::Params<P> g;
+    for (int l = 0; l < kLanesOf<P>; ++l) SetLawLane<PidLaw, P>(g, l, pid);
+    PidLaw::Evaluate<ReferenceMath>(k, g, x, AttitudeTrig<T>(x + kAtt), d, dx, out);
+  });
+  ExpectLanesEqualScalar([&](const auto& k, const auto* x, const auto& d, auto* dx, auto& out) {
+    using P = std::decay_t<decltype(k.gravity)>;
+    using T = std::decay_t<decltype(*x)>;
+    Se3Law::Params<P> g;
+    for (int l = 0; l < kLanesOf<P>; ++l) SetLawLane<Se3Law, P>(g, l, se3);
+    Se3Law::Evaluate<ReferenceMath>(k, g, x, AttitudeTrig<T>(x + kAtt), d, dx, out);
   });
 }
 

@@ -39,49 +39,18 @@ namespace ftq {
 /// Controller states of the pid law inside the 24-number state (see above).
 enum PidStateIndex : int { kPidPosIntegral = 12, kPidAttIntegral = 15 };
 
-/// PID gains as the kernel consumes them (one P per axis and gain).
-template <class P>
-struct PidKernelParams {
-  P kp_pos[3], kd_pos[3], ki_pos[3];
-  P kp_att[3], kd_att[3], ki_att[3];
-};
-
-/// SE(3) gains as the kernel consumes them.
-template <class P>
-struct Se3KernelParams {
-  P kx[3], kv[3], kr[3], komega[3];
-};
-
-/// Every field of the kernel gain structs, once (lane fill and construction).
-template <class K, class G, class F>
-void ForEachPidField(K& k, G& g, F&& f) {
-  f(k.kp_pos, g.kp_pos);
-  f(k.kd_pos, g.kd_pos);
-  f(k.ki_pos, g.ki_pos);
-  f(k.kp_att, g.kp_att);
-  f(k.kd_att, g.kd_att);
-  f(k.ki_att, g.ki_att);
-}
-template <class K, class G, class F>
-void ForEachSe3Field(K& k, G& g, F&& f) {
-  f(k.kx, g.kx);
-  f(k.kv, g.kv);
-  f(k.kr, g.kr);
-  f(k.komega, g.komega);
-}
-
-inline PidKernelParams<double> MakePidKernelParams(const PidGains& g) {
-  PidKernelParams<double> k{};
-  ForEachPidField(k, g, [](double* dst, const Vec3& src) {
-    for (int i = 0; i < 3; ++i) dst[i] = src[i];
+/// Lane `lane` of a law's gains as the kernel consumes them (Law::Params<P>, P = Pack<L> or double)
+/// from its gain block of the scenario (PidGains, Se3Gains), through the law's field list.
+template <class Law, class P, class Gains>
+void SetLawLane(typename Law::template Params<P>& dst, int lane, const Gains& g) {
+  Law::ForEachField(dst, g, [lane](P* d, const auto& src) {
+    for (int i = 0; i < 3; ++i) LaneRef(d[i], lane) = src[i];
   });
-  return k;
 }
-inline Se3KernelParams<double> MakeSe3KernelParams(const Se3Gains& g) {
-  Se3KernelParams<double> k{};
-  ForEachSe3Field(k, g, [](double* dst, const Vec3& src) {
-    for (int i = 0; i < 3; ++i) dst[i] = src[i];
-  });
+template <class Law, class Gains>
+typename Law::template Params<double> MakeLawParams(const Gains& g) {
+  typename Law::template Params<double> k{};
+  SetLawLane<Law, double>(k, 0, g);
   return k;
 }
 
@@ -93,125 +62,122 @@ inline T Atan2(const T& y, const T& x) {
   return base + Select(x < 0.0, CopySign(T(M_PI), y), T(0.0));
 }
 
-/// Cascaded PID of SPEC §7. `acc_d` is Ẍ_d. Writes U1..U4 (out.u), ξ1 = p − x_d, Z1 = Θ − Θ_d
-/// (yaw wrapped), Θ_d, and the integrator derivatives into dx[12..24) (unused slots 0).
-template <class T, class P>
-inline void EvaluatePid(const KernelParams<P>& k, const PidKernelParams<P>& g, const T* x,
-                        const DesiredT<T>& d, const T* acc_d, T* dx, ControlOutput<T>& out) {
-  // position: Ũ = ẍ_d + K_p (x_d − p) + K_d (ẋ_d − v) + K_i ∫(x_d − p) dt
-  T ut[3];
-  for (int i = 0; i < 3; ++i) {
-    const T e = d.p[i] - x[kPos + i];
-    out.xi1[i] = -e;
-    ut[i] = acc_d[i] + g.kp_pos[i] * e + g.kd_pos[i] * (d.v[i] - x[kVel + i]) +
-            g.ki_pos[i] * x[kPidPosIntegral + i];
-    dx[kPidPosIntegral + i] = e;
-  }
-  // the safeguard and eq. (3), as for ftbnn
-  ThrustAndDesiredAngles(k, ut, d.yaw, out);
-  // attitude: U_j = J_j [k_p,j (Θ_d,j − Θ_j) − k_d,j Ω_j + k_i,j ∫(Θ_d,j − Θ_j) dt]
-  out.z1[0] = x[kAtt + 0] - out.att_d[0];
-  out.z1[1] = x[kAtt + 1] - out.att_d[1];
-  out.z1[2] = WrapAngle(x[kAtt + 2] - out.att_d[2]);
-  for (int j = 0; j < 3; ++j) {
-    const T e = -out.z1[j];
-    out.u[1 + j] = k.model_inertia[j] * (g.kp_att[j] * e - g.kd_att[j] * x[kRate + j] +
-                                         g.ki_att[j] * x[kPidAttIntegral + j]);
-    dx[kPidAttIntegral + j] = e;
-  }
-  for (int i = kZeta1; i < kStateSize; ++i) dx[i] = T(0.0);
-}
-
-/// Geometric SE(3) tracking controller of SPEC §7 (Lee, Leok, McClamroch, CDC 2010), z up.
-/// `tr` is the trigonometry of the (measured) attitude x[6..9), `acc_d` is Ẍ_d. Writes U1..U4,
-/// ξ1 = e_x, Z1 = Θ − Θ_d(R_d) (yaw wrapped), Θ_d = ZYX angles of R_d, and dx[12..24) = 0.
-template <class T, class P>
-inline void EvaluateSe3(const KernelParams<P>& k, const Se3KernelParams<P>& g, const T* x,
-                        const AttitudeTrig<T>& tr, const DesiredT<T>& d, const T* acc_d, T* dx,
-                        ControlOutput<T>& out) {
-  // F/m − g e3 = (−k_x e_x − k_v e_v)/m + ẍ_d, the commanded acceleration the safeguard acts on
-  T ut[3];
-  const T inv_m = 1.0 / T(k.model_mass);
-  for (int i = 0; i < 3; ++i) {
-    const T ex = x[kPos + i] - d.p[i];
-    const T ev = x[kVel + i] - d.v[i];
-    out.xi1[i] = ex;
-    ut[i] = (-g.kx[i] * ex - g.kv[i] * ev) * inv_m + acc_d[i];
-  }
-  const T uz_g = ThrustSafeguard(k, ut);
-  const T f[3] = {k.model_mass * ut[0], k.model_mass * ut[1], k.model_mass * uz_g};  // F
-  // R = Rz(ψ) Ry(θ) Rx(φ), columns r1, r2, r3 (r3 = R e3 of SPEC §2)
-  const T r1[3] = {tr.cpsi * tr.ctheta, tr.spsi * tr.ctheta, -tr.stheta};
-  const T r2[3] = {tr.cpsi * tr.stheta * tr.sphi - tr.spsi * tr.cphi,
-                   tr.spsi * tr.stheta * tr.sphi + tr.cpsi * tr.cphi, tr.ctheta * tr.sphi};
-  const T r3[3] = {tr.cpsi * tr.stheta * tr.cphi + tr.spsi * tr.sphi,
-                   tr.spsi * tr.stheta * tr.cphi - tr.cpsi * tr.sphi, tr.ctheta * tr.cphi};
-  out.u[0] = f[0] * r3[0] + f[1] * r3[1] + f[2] * r3[2];  // U1 = F·(R e3)
-  // desired frame: b3d = F/‖F‖, b2d = b3d × b1c/‖·‖, b1d = b2d × b3d
-  const T inv_f = 1.0 / Sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-  const T b3[3] = {f[0] * inv_f, f[1] * inv_f, f[2] * inv_f};
-  T s_yaw, c_yaw;
-  SinCos(d.yaw, s_yaw, c_yaw);
-  // b3d × (cψd, sψd, 0)
-  const T c[3] = {-b3[2] * s_yaw, b3[2] * c_yaw, b3[0] * s_yaw - b3[1] * c_yaw};
-  const T inv_c = 1.0 / Sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-  const T b2[3] = {c[0] * inv_c, c[1] * inv_c, c[2] * inv_c};
-  const T b1[3] = {b2[1] * b3[2] - b2[2] * b3[1], b2[2] * b3[0] - b2[0] * b3[2],
-                   b2[0] * b3[1] - b2[1] * b3[0]};
-  // e_R = ½ (M − Mᵀ)^∨ with M = R_dᵀR, M_ab = (column a of R_d)·(column b of R);
-  // (S)^∨ = (S_32, S_13, S_21) for a skew-symmetric S
-  const auto dot = [](const T* a, const T* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-  const T e_r[3] = {0.5 * (dot(b3, r2) - dot(b2, r3)), 0.5 * (dot(b1, r3) - dot(b3, r1)),
-                    0.5 * (dot(b2, r1) - dot(b1, r2))};
-  // (U2, U3, U4) = −k_R e_R − k_Ω Ω + Ω × JΩ (the model's J)
-  const T* w = x + kRate;
-  const T jw[3] = {k.model_inertia[0] * w[0], k.model_inertia[1] * w[1], k.model_inertia[2] * w[2]};
-  const T gyro[3] = {w[1] * jw[2] - w[2] * jw[1], w[2] * jw[0] - w[0] * jw[2],
-                     w[0] * jw[1] - w[1] * jw[0]};
-  for (int j = 0; j < 3; ++j) out.u[1 + j] = -g.kr[j] * e_r[j] - g.komega[j] * w[j] + gyro[j];
-  // Θ_d: ZYX angles of R_d = [b1d, b2d, b3d]: φ = atan2(R32, R33), θ = −asin(R31), ψ = atan2(R21, R11)
-  out.att_d[0] = Atan2(b2[2], b3[2]);
-  out.att_d[1] = -Asin(Min(Max(b1[2], T(-1.0)), T(1.0)));
-  out.att_d[2] = Atan2(b1[1], b1[0]);
-  out.asin_ok = T(1.0);  // no arcsin of eq. (3); a degenerate F shows as a non-finite control
-  out.z1[0] = x[kAtt + 0] - out.att_d[0];
-  out.z1[1] = x[kAtt + 1] - out.att_d[1];
-  out.z1[2] = WrapAngle(x[kAtt + 2] - out.att_d[2]);
-  for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
-}
-
-/// The pid law as a policy of the block runner (see FtbnnLaw in closed_loop.h).
+/// The cascaded PID of SPEC §7 as a policy of the block runner (see FtbnnLaw in closed_loop.h).
 struct PidLaw {
   static constexpr ControllerType kType = ControllerType::kPid;
   static constexpr bool kCommandFilter = false;
+  /// One P per axis and gain.
   template <class P>
-  using Params = PidKernelParams<P>;
+  struct Params {
+    P kp_pos[3], kd_pos[3], ki_pos[3];
+    P kp_att[3], kd_att[3], ki_att[3];
+  };
+  /// Every gain field once (lane fill and construction): f(field of a, field of b).
   template <class A, class B, class F>
   static void ForEachField(A& a, B& b, F&& f) {
-    ForEachPidField(a, b, f);
+    f(a.kp_pos, b.kp_pos);
+    f(a.kd_pos, b.kd_pos);
+    f(a.ki_pos, b.ki_pos);
+    f(a.kp_att, b.kp_att);
+    f(a.kd_att, b.kd_att);
+    f(a.ki_att, b.ki_att);
   }
+  /// Writes U1..U4 (out.u), ξ1 = p − x_d, Z1 = Θ − Θ_d (yaw wrapped), Θ_d, and the integrator
+  /// derivatives into dx[12..24) (unused slots 0).
   template <class Math, class T, class P>
   static void Evaluate(const KernelParams<P>& k, const Params<P>& g, const T* x,
                        const AttitudeTrig<T>&, const DesiredT<T>& d, T* dx, ControlOutput<T>& out) {
-    EvaluatePid(k, g, x, d, d.a, dx, out);
+    // position: Ũ = ẍ_d + K_p (x_d − p) + K_d (ẋ_d − v) + K_i ∫(x_d − p) dt
+    T ut[3];
+    for (int i = 0; i < 3; ++i) {
+      const T e = d.p[i] - x[kPos + i];
+      out.xi1[i] = -e;
+      ut[i] = d.a[i] + g.kp_pos[i] * e + g.kd_pos[i] * (d.v[i] - x[kVel + i]) +
+              g.ki_pos[i] * x[kPidPosIntegral + i];
+      dx[kPidPosIntegral + i] = e;
+    }
+    // the safeguard and eq. (3), as for ftbnn
+    ThrustAndDesiredAngles(k, ut, d.yaw, out);
+    // attitude: U_j = J_j [k_p,j (Θ_d,j − Θ_j) − k_d,j Ω_j + k_i,j ∫(Θ_d,j − Θ_j) dt]
+    AttitudeError(x + kAtt, out.att_d, out.z1);
+    for (int j = 0; j < 3; ++j) {
+      const T e = -out.z1[j];
+      out.u[1 + j] = k.model_inertia[j] * (g.kp_att[j] * e - g.kd_att[j] * x[kRate + j] +
+                                           g.ki_att[j] * x[kPidAttIntegral + j]);
+      dx[kPidAttIntegral + j] = e;
+    }
+    for (int i = kZeta1; i < kStateSize; ++i) dx[i] = T(0.0);
   }
 };
 
-/// The se3 law as a policy of the block runner.
+/// The geometric SE(3) tracking controller of SPEC §7 (Lee, Leok, McClamroch, CDC 2010), z up, as
+/// a policy of the block runner.
 struct Se3Law {
   static constexpr ControllerType kType = ControllerType::kSe3;
   static constexpr bool kCommandFilter = false;
   template <class P>
-  using Params = Se3KernelParams<P>;
+  struct Params {
+    P kx[3], kv[3], kr[3], komega[3];
+  };
   template <class A, class B, class F>
   static void ForEachField(A& a, B& b, F&& f) {
-    ForEachSe3Field(a, b, f);
+    f(a.kx, b.kx);
+    f(a.kv, b.kv);
+    f(a.kr, b.kr);
+    f(a.komega, b.komega);
   }
+  /// `tr` is the trigonometry of the (measured) attitude x[6..9). Writes U1..U4, ξ1 = e_x,
+  /// Z1 = Θ − Θ_d(R_d) (yaw wrapped), Θ_d = ZYX angles of R_d, and dx[12..24) = 0.
   template <class Math, class T, class P>
   static void Evaluate(const KernelParams<P>& k, const Params<P>& g, const T* x,
-                       const AttitudeTrig<T>& tr, const DesiredT<T>& d, T* dx,
-                       ControlOutput<T>& out) {
-    EvaluateSe3(k, g, x, tr, d, d.a, dx, out);
+                       const AttitudeTrig<T>& tr, const DesiredT<T>& d, T* dx, ControlOutput<T>& out) {
+    // F/m − g e3 = (−k_x e_x − k_v e_v)/m + ẍ_d, the commanded acceleration the safeguard acts on
+    T ut[3];
+    const T inv_m = 1.0 / T(k.model_mass);
+    for (int i = 0; i < 3; ++i) {
+      const T ex = x[kPos + i] - d.p[i];
+      const T ev = x[kVel + i] - d.v[i];
+      out.xi1[i] = ex;
+      ut[i] = (-g.kx[i] * ex - g.kv[i] * ev) * inv_m + d.a[i];
+    }
+    const T uz_g = ThrustSafeguard(k, ut);
+    const T f[3] = {k.model_mass * ut[0], k.model_mass * ut[1], k.model_mass * uz_g};  // F
+    // R = Rz(ψ) Ry(θ) Rx(φ), columns r1, r2, r3 (r3 = R e3 of SPEC §2)
+    const T r1[3] = {tr.cpsi * tr.ctheta, tr.spsi * tr.ctheta, -tr.stheta};
+    const T r2[3] = {tr.cpsi * tr.stheta * tr.sphi - tr.spsi * tr.cphi,
+                     tr.spsi * tr.stheta * tr.sphi + tr.cpsi * tr.cphi, tr.ctheta * tr.sphi};
+    const T r3[3] = {tr.cpsi * tr.stheta * tr.cphi + tr.spsi * tr.sphi,
+                     tr.spsi * tr.stheta * tr.cphi - tr.cpsi * tr.sphi, tr.ctheta * tr.cphi};
+    out.u[0] = f[0] * r3[0] + f[1] * r3[1] + f[2] * r3[2];  // U1 = F·(R e3)
+    // desired frame: b3d = F/‖F‖, b2d = b3d × b1c/‖·‖, b1d = b2d × b3d
+    const T inv_f = 1.0 / Sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    const T b3[3] = {f[0] * inv_f, f[1] * inv_f, f[2] * inv_f};
+    T s_yaw, c_yaw;
+    SinCos(d.yaw, s_yaw, c_yaw);
+    // b3d × (cψd, sψd, 0)
+    const T c[3] = {-b3[2] * s_yaw, b3[2] * c_yaw, b3[0] * s_yaw - b3[1] * c_yaw};
+    const T inv_c = 1.0 / Sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const T b2[3] = {c[0] * inv_c, c[1] * inv_c, c[2] * inv_c};
+    const T b1[3] = {b2[1] * b3[2] - b2[2] * b3[1], b2[2] * b3[0] - b2[0] * b3[2],
+                     b2[0] * b3[1] - b2[1] * b3[0]};
+    // e_R = ½ (M − Mᵀ)^∨ with M = R_dᵀR, M_ab = (column a of R_d)·(column b of R);
+    // (S)^∨ = (S_32, S_13, S_21) for a skew-symmetric S
+    const auto dot = [](const T* a, const T* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    const T e_r[3] = {0.5 * (dot(b3, r2) - dot(b2, r3)), 0.5 * (dot(b1, r3) - dot(b3, r1)),
+                      0.5 * (dot(b2, r1) - dot(b1, r2))};
+    // (U2, U3, U4) = −k_R e_R − k_Ω Ω + Ω × JΩ (the model's J)
+    const T* w = x + kRate;
+    const T jw[3] = {k.model_inertia[0] * w[0], k.model_inertia[1] * w[1], k.model_inertia[2] * w[2]};
+    const T gyro[3] = {w[1] * jw[2] - w[2] * jw[1], w[2] * jw[0] - w[0] * jw[2],
+                       w[0] * jw[1] - w[1] * jw[0]};
+    for (int j = 0; j < 3; ++j) out.u[1 + j] = -g.kr[j] * e_r[j] - g.komega[j] * w[j] + gyro[j];
+    // Θ_d: ZYX angles of R_d = [b1d, b2d, b3d]: φ = atan2(R32, R33), θ = −asin(R31), ψ = atan2(R21, R11)
+    out.att_d[0] = Atan2(b2[2], b3[2]);
+    out.att_d[1] = -Asin(Min(Max(b1[2], T(-1.0)), T(1.0)));
+    out.att_d[2] = Atan2(b1[1], b1[0]);
+    out.asin_ok = T(1.0);  // no arcsin of eq. (3); a degenerate F shows as a non-finite control
+    AttitudeError(x + kAtt, out.att_d, out.z1);
+    for (int i = kVarthetaHat; i < kStateSize; ++i) dx[i] = T(0.0);
   }
 };
 

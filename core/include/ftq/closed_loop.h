@@ -23,19 +23,13 @@
 #include "ftq/kernel_params.h"
 #include "ftq/pack.h"
 #include "ftq/params.h"
+#include "ftq/trajectory.h"
 
 namespace ftq {
 
 inline constexpr int kStateSize = 24;
 enum StateIndex : int {
   kPos = 0, kVel = 3, kAtt = 6, kRate = 9, kVarthetaHat = 12, kThetaHat = 15, kZeta1 = 18, kZeta2 = 21
-};
-
-/// Desired signals as the equations consume them (trajectory already evaluated at the stage time).
-template <class T>
-struct DesiredT {
-  T p[3], v[3], yaw;
-  T a[3]{};  ///< Ẍ_d: the feed-forward of the pid and se3 laws (SPEC §7); ftbnn does not read it
 };
 
 /// What one evaluation of the controller produces besides the derivatives.
@@ -135,6 +129,12 @@ inline T SwitchedTerm(const T& z, const T& sig_nu, const P& k2, const P& beta1, 
 template <class T>
 inline T WrapAngle(const T& x) {
   return x - (2.0 * M_PI) * Ceil((x - M_PI) / (2.0 * M_PI));
+}
+
+/// Z1 = Θ − Θ_d [rad], the yaw error wrapped to (−π, π].
+template <class T>
+inline void AttitudeError(const T* att, const T* att_d, T* z1) {
+  for (int j = 0; j < 3; ++j) z1[j] = j < 2 ? att[j] - att_d[j] : WrapAngle(att[j] - att_d[j]);
 }
 
 /// Exogenous inputs held over one RK4 step: random force and torque, and the measurement noise
@@ -297,8 +297,6 @@ struct FtbnnLaw {
   static constexpr bool kCommandFilter = true;  ///< ζ1 starts at Θ_d(t0)
   template <class P>
   struct Params {};
-  template <class A, class B, class F>
-  static void ForEachField(A&, B&, F&&) {}
   template <class Math, class T, class P, class Out>
   static void Evaluate(const KernelParams<P>& k, const Params<P>&, const T* x,
                        const AttitudeTrig<T>& tr, const DesiredT<T>& d, T* dx, Out& out) {
