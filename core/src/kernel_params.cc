@@ -9,14 +9,10 @@ KernelParams<double> MakeKernelParams(const PlantParams& pl, const Gains& g,
   KernelParams<double> k{};
   k.model_mass = model.mass;
   for (int i = 0; i < 3; ++i) k.model_inertia[i] = model.inertia[i];
-  k.mass = pl.mass;
   k.inv_mass = 1.0 / pl.mass;
   k.gravity = pl.gravity;
   const auto& J = pl.inertia;
-  for (int i = 0; i < 3; ++i) {
-    k.inertia[i] = J[i];
-    k.inv_inertia[i] = 1.0 / J[i];
-  }
+  for (int i = 0; i < 3; ++i) k.inv_inertia[i] = 1.0 / J[i];
   k.coriolis[0] = (J[1] - J[2]) / J[0];
   k.coriolis[1] = (J[2] - J[0]) / J[1];
   k.coriolis[2] = (J[0] - J[1]) / J[2];
@@ -71,7 +67,6 @@ KernelParams<double> MakeKernelParams(const PlantParams& pl, const Gains& g,
   k.safeguard = c.safeguard ? 1.0 : 0.0;
   k.kappa_g = c.kappa * pl.gravity;
   k.tan_tilt_max = std::tan(c.tilt_max);
-  k.filter_s = c.filter_bandwidth;
   k.filter_2s = 2.0 * c.filter_bandwidth;
   k.filter_2s2 = 2.0 * c.filter_bandwidth * c.filter_bandwidth;
   return k;

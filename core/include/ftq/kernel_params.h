@@ -2,6 +2,8 @@
 // field list through which every lane of a batched block is filled.
 #pragma once
 
+#include <type_traits>
+
 #include "ftq/pack.h"
 #include "ftq/params.h"
 
@@ -13,8 +15,8 @@ namespace ftq {
 template <class P>
 struct KernelParams {
   // plant (SPEC §2)
-  P mass, inv_mass, gravity;
-  P inertia[3], inv_inertia[3];
+  P inv_mass, gravity;
+  P inv_inertia[3];
   P coriolis[3];  ///< ((Jy − Jz)/Jx, (Jz − Jx)/Jy, (Jx − Jy)/Jz), eq. (4)
   P rotor_inertia;
   P inv_4ct, inv_2lct, inv_4cq;  ///< the mixer, eq. (46), with the controller model's C_T, l, C_Q
@@ -42,7 +44,7 @@ struct KernelParams {
   P safeguard;       ///< flag
   P kappa_g;         ///< κ g
   P tan_tilt_max;
-  P filter_s, filter_2s, filter_2s2;
+  P filter_2s, filter_2s2;  ///< 2s, 2s² of the command filter (Remark 3)
 };
 
 /// `model` is the plant the controller was designed for (mass and inertia enter eqs. (3), (31));
@@ -54,56 +56,21 @@ KernelParams<double> MakeKernelParams(const PlantParams& plant, const Gains& gai
 /// order: the one list of KernelParams' fields. K is KernelParams<P> or const KernelParams<P>.
 template <class K, class F>
 constexpr void ForEachKernelField(K& k, F&& f) {
-  f(k.mass);
-  f(k.inv_mass);
-  f(k.gravity);
-  for (auto& v : k.inertia) f(v);
-  for (auto& v : k.inv_inertia) f(v);
-  for (auto& v : k.coriolis) f(v);
-  f(k.rotor_inertia);
-  f(k.inv_4ct);
-  f(k.inv_2lct);
-  f(k.inv_4cq);
-  f(k.thrust_coefficient);
-  f(k.arm_ct);
-  f(k.torque_coefficient);
-  f(k.mixer_mismatch);
-  f(k.drag_over_mass);
-  f(k.gyro_paper);
-  f(k.actuator_limits);
-  f(k.max_rotor_speed_sq);
-  for (auto& v : k.wind_accel) f(v);
-  for (auto& v : k.body_torque) f(v);
-  f(k.model_mass);
-  for (auto& v : k.model_inertia) f(v);
-  for (auto& v : k.rho11) f(v);
-  for (auto& v : k.rho12) f(v);
-  for (auto& v : k.rho21) f(v);
-  for (auto& v : k.rho22) f(v);
-  for (auto& v : k.lambda11) f(v);
-  for (auto& v : k.lambda12) f(v);
-  for (auto& v : k.lambda21) f(v);
-  for (auto& v : k.lambda22) f(v);
-  for (auto& v : k.beta_att) f(v);
-  for (auto& v : k.beta_pos) f(v);
-  f(k.exp_mu);
-  f(k.exp_nu);
-  f(k.eps1);
-  f(k.eps2);
-  for (auto& v : k.att_beta1) f(v);
-  for (auto& v : k.att_beta2) f(v);
-  for (auto& v : k.pos_beta1) f(v);
-  for (auto& v : k.pos_beta2) f(v);
-  f(k.inv_2a);
-  f(k.inv_2a_tilde);
-  f(k.norm_switching);
-  f(k.network);
-  f(k.safeguard);
-  f(k.kappa_g);
-  f(k.tan_tilt_max);
-  f(k.filter_s);
-  f(k.filter_2s);
-  f(k.filter_2s2);
+  const auto one = [&](auto& v) {
+    if constexpr (std::is_array_v<std::remove_reference_t<decltype(v)>>) {
+      for (auto& e : v) f(e);
+    } else {
+      f(v);
+    }
+  };
+  const auto all = [&](auto&... v) { (one(v), ...); };
+  all(k.inv_mass, k.gravity, k.inv_inertia, k.coriolis, k.rotor_inertia, k.inv_4ct, k.inv_2lct, k.inv_4cq,
+      k.thrust_coefficient, k.arm_ct, k.torque_coefficient, k.mixer_mismatch, k.drag_over_mass, k.gyro_paper,
+      k.actuator_limits, k.max_rotor_speed_sq, k.wind_accel, k.body_torque, k.model_mass, k.model_inertia,
+      k.rho11, k.rho12, k.rho21, k.rho22, k.lambda11, k.lambda12, k.lambda21, k.lambda22, k.beta_att,
+      k.beta_pos, k.exp_mu, k.exp_nu, k.eps1, k.eps2, k.att_beta1, k.att_beta2, k.pos_beta1, k.pos_beta2,
+      k.inv_2a, k.inv_2a_tilde, k.norm_switching, k.network, k.safeguard, k.kappa_g, k.tan_tilt_max,
+      k.filter_2s, k.filter_2s2);
 }
 
 /// Number of fields ForEachKernelField visits.
