@@ -205,7 +205,8 @@ FixedTimeBounds ComputeFixedTimeBounds(const Gains& g, double eta) {
     } catch (const BoundOverflow& e) {
       // Name the scenario key that drives the overflow, with its value.
       const Vec3* vectors[5] = {&k11, &k12, &k21, &k22, &beta};
-      const char* const key[8] = {keys.k[0], keys.k[1], keys.k[2], keys.k[3], keys.beta, keys.epsilon, "mu", "nu"};
+      const char* const key[8] = {keys.k[0], keys.k[1], keys.k[2], keys.k[3],
+                                  keys.beta, keys.epsilon, "mu", "nu"};
       const double scalar[3] = {epsilon, g.mu, g.nu};
       const double value = e.input <= kBeta ? (*vectors[e.input])[std::max(e.component, 0)]
                                             : scalar[e.input - kEpsilon];

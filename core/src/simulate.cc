@@ -214,8 +214,7 @@ void CheckInstanceParts(const Instance& in, Check&& check) {
 
 /// Runs `validate(prefix)` for a part of instances[i] (or trajectories[i]) under an empty prefix;
 /// only when that fails is the full "instances[i].field" built and the part validated again under
-/// it, so that the error names the instance. A valid part builds no string (issue 13: validation
-/// made ~4000 allocations per SimulateBatch call).
+/// it, so that the error names the instance. A valid part builds no string (no allocation).
 template <class F>
 void ValidatePart(const char* array, std::size_t i, const char* field, F&& validate) {
   try {

@@ -55,12 +55,12 @@ struct Case {
   Case() { options.safeguard = false; Remake(); }
   void Remake() { k = MakeKernelParams(plant, Gains{}, options, plant); }
   void Pid(const PidGains& g) {
-    PidLaw::Evaluate<ReferenceMath>(k, MakeLawParams<PidLaw>(g), x.data(), AttitudeTrig<double>(x.data() + kAtt), d,
-                                    dx.data(), out);
+    PidLaw::Evaluate<ReferenceMath>(k, MakeLawParams<PidLaw>(g), x.data(),
+                                    AttitudeTrig<double>(x.data() + kAtt), d, dx.data(), out);
   }
   void Se3(const Se3Gains& g) {
-    Se3Law::Evaluate<ReferenceMath>(k, MakeLawParams<Se3Law>(g), x.data(), AttitudeTrig<double>(x.data() + kAtt), d,
-                                    dx.data(), out);
+    Se3Law::Evaluate<ReferenceMath>(k, MakeLawParams<Se3Law>(g), x.data(),
+                                    AttitudeTrig<double>(x.data() + kAtt), d, dx.data(), out);
   }
 };
 

@@ -12,7 +12,7 @@ struct DesiredT {
   T p[3];    ///< X_d [m]
   T v[3];    ///< Ẋ_d [m/s]
   T yaw;     ///< ψ_d [rad]
-  T a[3]{};  ///< Ẍ_d [m/s²], analytic inside each piece (SPEC §7: the pid and se3 feed-forward; ftbnn does not read it)
+  T a[3]{};  ///< Ẍ_d [m/s²], analytic inside each piece (SPEC §7: pid and se3 feed-forward; not ftbnn)
 };
 using Desired = DesiredT<double>;
 
