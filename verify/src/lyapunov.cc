@@ -30,19 +30,8 @@ std::array<double, kNodes> Basis(double e1, double e2) {
   return s;
 }
 
-DesiredT<double> DesiredAt(const TrajectorySpec& spec, double t) {
-  const Desired d = EvaluateTrajectory(spec, t);
-  DesiredT<double> out{};
-  for (int i = 0; i < 3; ++i) {
-    out.p[i] = d.p[i];
-    out.v[i] = d.v[i];
-  }
-  out.yaw = d.yaw;
-  return out;
-}
-
 /// One closed-loop right-hand side as the simulator evaluates it, continuous control, no noise.
-void ClosedLoopRhs(const KernelParams<double>& k, const double* x, const DesiredT<double>& d, double* dx,
+void ClosedLoopRhs(const KernelParams<double>& k, const double* x, const Desired& d, double* dx,
                    ControlDetail<double>& out) {
   double applied[4];
   const Exogenous<double>* exo = nullptr;     // no noise (RunLyapunovCheck refuses it)
@@ -219,7 +208,7 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
   ControlDetail<double> o;  // with ξ2, Z2
   {  // the controller's states at t_0, as the driver sets them (command filter at Θ_d(t_0))
     full_state(rows[0], c, x);
-    StartControllerStates<ReferenceMath>(k, {}, x, DesiredAt(traj, rows[0][0]), dx, o);
+    StartControllerStates<ReferenceMath>(k, {}, x, EvaluateTrajectory(traj, rows[0][0]), dx, o);
     for (int i = 0; i < 12; ++i) c[i] = x[12 + i];
   }
   SubsystemSeries& ps = out.position;
@@ -234,7 +223,7 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
   for (size_t r = 0; r < n; ++r) {
     const RecordRow& row = rows[r];
     const double t = row[0];
-    const DesiredT<double> d = DesiredAt(traj, t);
+    const Desired d = EvaluateTrajectory(traj, t);
     full_state(row, c, x);
     ClosedLoopRhs(k, x, d, dx, o);
     for (int j = 0; j < 3; ++j) {
@@ -253,7 +242,7 @@ RunReconstruction Reconstruct(const Instance& in, const TrajectorySpec& traj, co
     // One RK4 step of the closed loop from the recorded plant state (core's step, as the
     // simulator takes it); keep the controller part.
     const auto rhs = [&](double ts, const double* xs, double* dxs) {
-      ClosedLoopRhs(k, xs, DesiredAt(traj, ts), dxs, o);
+      ClosedLoopRhs(k, xs, EvaluateTrajectory(traj, ts), dxs, o);
     };
     double next[kStateSize], k_stage[kStateSize], k_sum[kStateSize];
     Rk4Step<kStateSize>(rhs, t, sim.dt, rows[r + 1][0], x, dx, next, k_stage, k_sum);
