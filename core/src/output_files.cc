@@ -1,7 +1,6 @@
 #include "ftq/output_files.h"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,8 +13,6 @@ namespace ftq {
 namespace {
 
 std::string Errno(int err) { return std::strerror(err); }
-
-std::filesystem::path TempName(const std::filesystem::path& path) { return path.string() + ".tmp"; }
 
 constexpr std::array<std::uint32_t, 64> kK = {
     0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
@@ -95,10 +92,8 @@ void Sha256::Update(std::string_view bytes) {
 
 std::string Sha256::HexDigest() {
   const std::uint64_t bits = length_ * 8;
-  const unsigned char pad = 0x80;
-  Update(std::string_view(reinterpret_cast<const char*>(&pad), 1));
-  const unsigned char zero = 0;
-  while (fill_ != 56) Update(std::string_view(reinterpret_cast<const char*>(&zero), 1));
+  Update("\x80");
+  while (fill_ != 56) Update(std::string_view("", 1));  // the terminating NUL: one zero byte
   unsigned char len[8];
   for (int i = 0; i < 8; ++i) len[i] = static_cast<unsigned char>(bits >> (56 - 8 * i));
   Update(std::string_view(reinterpret_cast<const char*>(len), 8));
@@ -135,14 +130,6 @@ CheckedWriter::CheckedWriter(std::filesystem::path path, std::filesystem::path f
   fd_ = ::open(file_.c_str(), flags | O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw OutputError(path_, "cannot create (" + Errno(errno) + ")");
   buffer_.reserve(1 << 16);
-}
-
-CheckedWriter::CheckedWriter(CheckedWriter&& o) noexcept
-    : path_(std::move(o.path_)), file_(std::move(o.file_)), fd_(o.fd_), buffer_(std::move(o.buffer_)),
-      bytes_(o.bytes_), hash_(o.hash_) {
-  o.fd_ = -1;
-  o.path_.clear();
-  o.file_.clear();
 }
 
 CheckedWriter::~CheckedWriter() { CloseQuietly(); }
@@ -190,29 +177,27 @@ void CheckedWriter::SyncAndClose() {
 // ---- AtomicFile, AppendFile -----------------------------------------------------------------
 
 AtomicFile::AtomicFile(std::filesystem::path path)
-    : CheckedWriter(path, TempName(path), O_TRUNC) {}
+    : CheckedWriter(path, path.string() + ".tmp", O_TRUNC) {}
 
 AtomicFile::~AtomicFile() {
-  if (committed_ || file_.empty()) return;
+  if (committed_) return;
   CloseQuietly();
   ::unlink(file_.c_str());
 }
 
 FileRecord AtomicFile::Commit() {
+  committed_ = true;  // from here on the temp file is renamed into place or removed
   try {
     SyncAndClose();
   } catch (...) {
     ::unlink(file_.c_str());
-    committed_ = true;  // nothing left to remove
     throw;
   }
   if (::rename(file_.c_str(), path_.c_str()) != 0) {
     const int err = errno;
     ::unlink(file_.c_str());
-    committed_ = true;
     throw OutputError(path_, "cannot rename the finished temp file into place (" + Errno(err) + ")");
   }
-  committed_ = true;
   return {path_.string(), bytes_, hash_.HexDigest()};
 }
 
@@ -223,13 +208,6 @@ AppendFile::~AppendFile() {
   try {
     Flush();
   } catch (...) {  // a destructor cannot report; Close() is the checked way to end
-  }
-}
-
-void AppendFile::Sync() {
-  Flush();
-  if (fd_ >= 0 && ::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS) {
-    throw OutputError(path_, "fsync failed (" + Errno(errno) + ")");
   }
 }
 

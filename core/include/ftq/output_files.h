@@ -7,7 +7,7 @@
 //                by a failure this process survives.
 //   AppendFile   a journal or a checkpoint stream: records appended in place, every write checked,
 //                Flush() pushes them to the kernel (a killed process loses at most the record in
-//                flight), Sync() also to the disk.
+//                flight).
 //   FileRecord   what was written (size, SHA-256): the command's run directory
 //                (experiments/ftquad/output_dir.h) lists every file in its manifest.
 //
@@ -76,12 +76,10 @@ class CheckedWriter {
   }
   /// Hands the buffered bytes to the kernel (write(2)), checked.
   void Flush();
-  std::uint64_t bytes() const { return bytes_; }
   const std::filesystem::path& path() const { return path_; }
 
  protected:
   CheckedWriter(std::filesystem::path path, std::filesystem::path file, int flags);
-  CheckedWriter(CheckedWriter&& other) noexcept;
   ~CheckedWriter();
   void SyncAndClose();  ///< Flush, fsync, close: each checked
   void CloseQuietly() noexcept;
@@ -98,7 +96,6 @@ class AtomicFile : public CheckedWriter {
  public:
   /// Opens "<path>.tmp" for writing (truncating a stale one).
   explicit AtomicFile(std::filesystem::path path);
-  AtomicFile(AtomicFile&&) noexcept = default;
   ~AtomicFile();  ///< not committed: closes and removes the temp file
   /// Flush, fsync, close and rename into place; returns the size and hash of what was written.
   FileRecord Commit();
@@ -111,10 +108,8 @@ class AppendFile : public CheckedWriter {
  public:
   /// Opens `path` for appending (created when absent; `truncate` empties it first).
   AppendFile(std::filesystem::path path, bool truncate);
-  AppendFile(AppendFile&&) noexcept = default;
   ~AppendFile();
-  void Sync();   ///< Flush and fsync
-  void Close();  ///< Sync and close, checked
+  void Close();  ///< Flush, fsync and close, checked
 };
 
 /// Writes `text` to `path` atomically (AtomicFile, committed).
