@@ -21,10 +21,10 @@ RecordBytesFile::RecordBytesFile(const std::filesystem::path& path, std::string_
     if (fd < 0) throw OutputError(path, std::string("cannot create a temporary file (") + std::strerror(errno) + ")");
     ::close(fd);
     path_ = name;
-  } else if (open == Open::kCreate) {
+  } else {
     offset_ = header.size() + 1;
-  } else {  // kContinue: whole records after the header line
-    offset_ = header.size() + 1;
+  }
+  if (open == Open::kContinue) {  // whole records after the header line
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(path_, ec);
     if (ec) throw OutputError(path_, "cannot read (" + ec.message() + ")");

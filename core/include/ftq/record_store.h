@@ -86,44 +86,38 @@ class RecordBytesFile {
 /// A RecordStore of trivially copyable records kept in a RecordBytesFile: memory does not grow with
 /// the number of records (ForEach reads blocks of kBlock records).
 template <class Record>
-class RecordFile : public RecordStore<Record> {
+class RecordFile : public RecordStore<Record>, private RecordBytesFile {
   static_assert(std::is_trivially_copyable_v<Record>, "records are stored as bytes");
 
  public:
-  using Open = RecordBytesFile::Open;
+  using RecordBytesFile::Open, RecordBytesFile::Flush, RecordBytesFile::Close, RecordBytesFile::Remove,
+      RecordBytesFile::path;
   static constexpr long long kBlock = 4096;
 
   /// An anonymous file in the temp directory (TMPDIR, else /tmp), gone when this is destroyed.
-  RecordFile() : bytes_(RecordBytesFile::TempDirectory(), "", sizeof(Record), Open::kTemporary) {}
+  RecordFile() : RecordBytesFile(TempDirectory(), "", sizeof(Record), Open::kTemporary) {}
   RecordFile(const std::filesystem::path& path, std::string_view header, Open open)
-      : bytes_(path, header, sizeof(Record), open) {}
+      : RecordBytesFile(path, header, sizeof(Record), open) {}
 
-  void Append(const Record& r) { bytes_.Append(&r, 1); }
+  void Append(const Record& r) { RecordBytesFile::Append(&r, 1); }
   void Append(const std::vector<Record>& records) {
-    bytes_.Append(records.data(), static_cast<long long>(records.size()));
+    RecordBytesFile::Append(records.data(), static_cast<long long>(records.size()));
   }
-  void Flush() { bytes_.Flush(); }
-  void Close() { bytes_.Close(); }
-  void Remove() { bytes_.Remove(); }
-  const std::filesystem::path& path() const { return bytes_.path(); }
 
-  long long size() const override { return bytes_.size(); }
+  long long size() const override { return RecordBytesFile::size(); }
   Record At(long long index) const override {
     Record r;
-    bytes_.Read(index, 1, &r);
+    Read(index, 1, &r);
     return r;
   }
   void ForEach(const std::function<void(long long, const Record&)>& f) const override {
     std::vector<Record> block;
     for (long long first = 0; first < size(); first += kBlock) {
       block.resize(static_cast<size_t>(std::min(kBlock, size() - first)));
-      bytes_.Read(first, static_cast<long long>(block.size()), block.data());
+      Read(first, static_cast<long long>(block.size()), block.data());
       for (size_t k = 0; k < block.size(); ++k) f(first + static_cast<long long>(k), block[k]);
     }
   }
-
- private:
-  RecordBytesFile bytes_;
 };
 
 }  // namespace ftq
