@@ -9,6 +9,22 @@
 #include <string>
 
 namespace ftq {
+namespace {
+
+void RequireConfidence(double c) {
+  if (!(c > 0.0 && c < 1.0)) {
+    throw std::invalid_argument("confidence = " + std::to_string(c) + " violates 0 < confidence < 1");
+  }
+}
+
+void RequireCount(long long k, long long n) {
+  if (k < 0 || k > n) {
+    throw std::invalid_argument("violations = " + std::to_string(k) + " is not in [0, samples = " +
+                                std::to_string(n) + "]");
+  }
+}
+
+}  // namespace
 
 double NearestRankPercentile(const std::vector<double>& sorted, double p) {
   if (sorted.empty()) throw std::invalid_argument("NearestRankPercentile of no values");
@@ -43,23 +59,15 @@ nlohmann::json StatsToJson(const Stats& s) {
 }
 
 double ClopperPearsonUpper(long long k, long long n, double c) {
-  if (!(c > 0.0 && c < 1.0)) {
-    throw std::invalid_argument("confidence = " + std::to_string(c) + " violates 0 < confidence < 1");
-  }
-  if (k < 0 || k > n) {
-    throw std::invalid_argument("violations = " + std::to_string(k) + " is not in [0, samples = " +
-                                std::to_string(n) + "]");
-  }
+  RequireConfidence(c);
+  RequireCount(k, n);
   if (n == 0 || k == n) return 1.0;
   if (k == 0) return -std::expm1(std::log1p(-c) / static_cast<double>(n));  // 1 − (1 − c)^(1/n)
   return boost::math::ibeta_inv(static_cast<double>(k + 1), static_cast<double>(n - k), c);
 }
 
 double ClopperPearsonLower(long long k, long long n, double c) {
-  if (k < 0 || k > n) {
-    throw std::invalid_argument("violations = " + std::to_string(k) + " is not in [0, samples = " +
-                                std::to_string(n) + "]");
-  }
+  RequireCount(k, n);
   if (n == 0 || k == 0) return 0.0;
   return 1.0 - ClopperPearsonUpper(n - k, n, c);  // the bound on the complementary event
 }
@@ -68,9 +76,7 @@ long long SamplesForZeroViolations(double eps, double c) {
   if (!(eps > 0.0 && eps < 1.0)) {
     throw std::invalid_argument("epsilon = " + std::to_string(eps) + " violates 0 < epsilon < 1");
   }
-  if (!(c > 0.0 && c < 1.0)) {
-    throw std::invalid_argument("confidence = " + std::to_string(c) + " violates 0 < confidence < 1");
-  }
+  RequireConfidence(c);
   // A relative guard keeps ln(0.05)/ln(0.99) = 298.07.. from rounding across an integer.
   const double n = std::ceil(std::log1p(-c) / std::log1p(-eps) * (1.0 - 1e-12));
   if (!(n < 0x1.0p62)) {
@@ -122,29 +128,6 @@ std::optional<double> SpearmanCorrelation(const std::vector<double>& x,
   }
   if (sxx <= 0.0 || syy <= 0.0) return std::nullopt;
   return std::clamp(sxy / std::sqrt(sxx * syy), -1.0, 1.0);
-}
-
-Histogram MakeHistogram(const std::vector<double>& values, int bins, double lo, double hi) {
-  if (bins < 1 || !(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) {
-    throw std::invalid_argument("MakeHistogram: need bins >= 1 and finite lo < hi");
-  }
-  Histogram h;
-  h.lo = lo;
-  h.hi = hi;
-  h.counts.assign(static_cast<size_t>(bins), 0);
-  const double width = (hi - lo) / bins;
-  for (double v : values) {
-    if (std::isnan(v)) continue;
-    if (v < lo) {
-      ++h.below;
-    } else if (v > hi) {
-      ++h.above;
-    } else {
-      const int b = std::min(bins - 1, static_cast<int>((v - lo) / width));
-      ++h.counts[static_cast<size_t>(b)];
-    }
-  }
-  return h;
 }
 
 }  // namespace ftq

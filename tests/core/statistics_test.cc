@@ -174,14 +174,5 @@ TEST(Statistics, WilsonIntervalMatchesTheClosedForm) {
   EXPECT_NEAR(hi1, 1.0, kExact);
 }
 
-TEST(Statistics, HistogramCountsEveryValueOnce) {
-  const Histogram h = MakeHistogram({0.0, 0.1, 0.5, 0.99, 1.0, -1.0, 2.0, std::nan("")}, 4, 0.0, 1.0);
-  EXPECT_EQ(h.counts, (std::vector<long long>{2, 0, 1, 2}));  // 1.0 falls in the last, closed bin
-  EXPECT_EQ(h.below, 1);
-  EXPECT_EQ(h.above, 1);
-  EXPECT_THROW(MakeHistogram({}, 0, 0.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(MakeHistogram({}, 3, 1.0, 1.0), std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace ftq

@@ -1,5 +1,5 @@
 // The statistics of every report (verify, montecarlo, tune): one percentile definition, one
-// distribution summary, binomial bounds, rank correlation and histograms.
+// distribution summary, binomial bounds and rank correlation.
 //
 // Percentiles are nearest-rank: the p-th percentile of n values is the ⌈p n⌉-th smallest (1-based),
 // an observed value, never an interpolation (Hyndman–Fan type 1). Every report that prints a
@@ -58,14 +58,5 @@ std::vector<double> FractionalRanks(const std::vector<double>& x);
 /// Spearman's ρ: Pearson correlation of the fractional ranks (the tie-correct form; without ties it
 /// equals 1 − 6 Σ d² / (n (n² − 1))). Nothing when n < 3 or either variable is constant.
 std::optional<double> SpearmanCorrelation(const std::vector<double>& x, const std::vector<double>& y);
-
-/// Counts of values in `bins` equal bins over [lo, hi] (the last bin closed); values outside are
-/// counted in `below` and `above`, NaN in neither.
-struct Histogram {
-  double lo = 0, hi = 1;
-  std::vector<long long> counts;
-  long long below = 0, above = 0;
-};
-Histogram MakeHistogram(const std::vector<double>& values, int bins, double lo, double hi);
 
 }  // namespace ftq
