@@ -17,6 +17,18 @@ namespace {
 /// Largest double below 1: erf⁻¹ stays finite.
 constexpr double kAlmostOne = 1.0 - 0x1.0p-53;
 
+/// Rng stream of the Sobol digital shift (sample streams are the sample indices, far below it).
+constexpr std::uint64_t kSobolShiftStream = 0xFFFFFFFFFFFF0001ULL;
+
+/// U ∈ (0, 1) from the 53 high bits of a draw, centred in their cell.
+double UnitFromBits(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53; }
+
+/// The four 3-vectors of an initial state or its sampling box, in offset order (Δp, Δv, ΔΘ, ΔΩ).
+template <class S>
+auto Parts(S& s) {
+  return std::array{&s.position, &s.velocity, &s.attitude, &s.body_rates};
+}
+
 /// The standardised draw z of one parameter: 2U − 1, or N(0, 1) redrawn until |z| ≤ truncate
 /// (acceptance ≥ 68 % for truncate ≥ 1, so the loop is short).
 double StandardDraw(Rng& rng, const UncertainParameter& u) {
@@ -44,12 +56,9 @@ void InitialStateSampling::Validate(const std::string& p) const {
 
 OffsetVector InitialStateSampling::HalfWidths() const {
   OffsetVector h{};
-  for (int i = 0; i < 3; ++i) {
-    h[i] = shells > 0 ? shell_max : position[i];
-    h[3 + i] = velocity[i];
-    h[6 + i] = attitude[i];
-    h[9 + i] = body_rates[i];
-  }
+  const auto parts = Parts(*this);
+  for (int i = 0; i < kOffsetDims; ++i) h[i] = (*parts[i / 3])[i % 3];
+  if (shells > 0) h[0] = h[1] = h[2] = shell_max;
   return h;
 }
 
@@ -105,23 +114,15 @@ OffsetVector SampleOffsets(const InitialStateSampling& s, std::uint64_t seed, st
 
 InitialState ApplyOffsets(const InitialState& base, const OffsetVector& d) {
   InitialState s = base;
-  for (int i = 0; i < 3; ++i) {
-    s.position[i] += d[i];
-    s.velocity[i] += d[3 + i];
-    s.attitude[i] += d[6 + i];
-    s.body_rates[i] += d[9 + i];
-  }
+  const auto parts = Parts(s);
+  for (int i = 0; i < kOffsetDims; ++i) (*parts[i / 3])[i % 3] += d[i];
   return s;
 }
 
 OffsetVector OffsetsBetween(const InitialState& base, const InitialState& s) {
   OffsetVector d{};
-  for (int i = 0; i < 3; ++i) {
-    d[i] = s.position[i] - base.position[i];
-    d[3 + i] = s.velocity[i] - base.velocity[i];
-    d[6 + i] = s.attitude[i] - base.attitude[i];
-    d[9 + i] = s.body_rates[i] - base.body_rates[i];
-  }
+  const auto from = Parts(base), to = Parts(s);
+  for (int i = 0; i < kOffsetDims; ++i) d[i] = (*to[i / 3])[i % 3] - (*from[i / 3])[i % 3];
   return d;
 }
 
@@ -242,7 +243,6 @@ long long RunMonteCarlo(const MonteCarloModel& m, long long begin, long long end
   batch.threads = options.threads;
   std::vector<SampleDraw> draws;
   for (long long first = begin; first < end; first += m.chunk) {
-    if (options.cancel && options.cancel->load()) return first;
     const long long last = std::min(end, first + m.chunk);
     draws.clear();
     for (long long i = first; i < last; ++i) draws.push_back(DrawSample(m, static_cast<std::uint64_t>(i)));

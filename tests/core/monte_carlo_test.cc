@@ -1,10 +1,8 @@
 // The Monte-Carlo engine (ftq/monte_carlo.h): any sample rebuilt alone equals its place in a run,
 // bit for bit; ranges, chunks and threads do not change a byte; the sink sees every sample exactly
-// once, in index order, as chunks complete (the engine keeps no per-sample buffer); cancel stops at
-// a chunk boundary.
+// once, in index order, as chunks complete (the engine keeps no per-sample buffer).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstring>
 #include <vector>
 
@@ -118,20 +116,6 @@ TEST(MonteCarloEngine, SinkSeesEverySampleOnceInOrderAsChunksComplete) {
     EXPECT_EQ(progress_at_sink[k], static_cast<long long>(k / 7) * 7);
   }
   EXPECT_EQ(progress, 37);
-}
-
-TEST(MonteCarloEngine, CancelStopsAtAChunkBoundaryWithEverythingBeforeItSunk) {
-  const MonteCarloModel m = Model();
-  std::atomic<bool> cancel{false};
-  long long sunk = 0;
-  EngineOptions o;
-  o.threads = 1;
-  o.cancel = &cancel;
-  const long long done = RunMonteCarlo(m, 0, 100, o, [&](const SampleDraw&, const InstanceResult&) {
-    if (++sunk == 10) cancel = true;  // during the second chunk
-  });
-  EXPECT_EQ(done, 14);
-  EXPECT_EQ(sunk, 14);
 }
 
 TEST(MonteCarloEngine, DrawsFollowTheDeclaredOrderAndStreams) {

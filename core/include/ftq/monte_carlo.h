@@ -37,7 +37,6 @@
 #pragma once
 
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -60,9 +59,6 @@ using OffsetVector = std::array<double, kOffsetDims>;
 /// Names of the 12 offsets, the column names of samples.csv.
 extern const std::array<const char*, kOffsetDims> kOffsetNames;
 
-/// Rng stream of the Sobol digital shift (sample streams are the sample indices, far below it).
-inline constexpr std::uint64_t kSobolShiftStream = 0xFFFFFFFFFFFF0001ULL;
-
 struct InitialStateSampling {
   SampleMode mode = SampleMode::kUniform;
   Vec3 position{1.0, 1.0, 1.0};    ///< half-widths of Δp [m], ≥ 0
@@ -79,10 +75,6 @@ struct InitialStateSampling {
   OffsetVector HalfWidths() const;
 };
 
-/// U ∈ (0, 1) from the 53 high bits of a draw, centred in their cell.
-inline double UnitFromBits(std::uint64_t bits) {
-  return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53;
-}
 /// The unit point of sample `index`; uniform mode takes 12 draws from `rng`.
 OffsetVector UnitSample(const InitialStateSampling& s, std::uint64_t seed, std::uint64_t index, Rng& rng);
 /// The offsets of sample `index`; uniform mode takes 12 draws from `rng` (= Rng(seed, index) for
@@ -195,15 +187,13 @@ using SampleSink = std::function<void(const SampleDraw& draw, const InstanceResu
 
 struct EngineOptions {
   int threads = 0;  ///< TBB worker threads per SimulateBatch call; 0 = all cores
-  /// Checked before every chunk: when it reads true the run stops (what is done was sunk).
-  const std::atomic<bool>* cancel = nullptr;
   /// Called after every chunk with the number of samples of this call finished so far.
   std::function<void(long long done)> progress;
 };
 
-/// Flies samples [begin, end) in chunks of m.chunk and sinks them. Returns the end of what was
-/// done: `end`, or less when cancelled. The results do not depend on threads, chunking or range
-/// boundaries: [0, k) then [k, n) sink the bytes of [0, n).
+/// Flies samples [begin, end) in chunks of m.chunk and sinks them; returns max(begin, end). The
+/// results do not depend on threads, chunking or range boundaries: [0, k) then [k, n) sink the
+/// bytes of [0, n).
 long long RunMonteCarlo(const MonteCarloModel& m, long long begin, long long end,
                         const EngineOptions& options, const SampleSink& sink);
 
