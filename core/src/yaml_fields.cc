@@ -14,32 +14,10 @@
 #include "ftq/limits.h"
 
 namespace ftq {
-
-std::string YamlSource::Where(const YAML::Node& node, const std::string& path) const {
-  // An overridden key, or anything below it, came from the command line.
-  for (const auto& [o, flag] : overridden) {
-    // the override itself, anything below it, or a section it created
-    if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0 ||
-        o.rfind(path + ".", 0) == 0) {
-      return flag;
-    }
-  }
-  if (node && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
-  return file;
-}
-
-void YamlSource::Fail(const YAML::Node& node, const std::string& path,
-                      const std::string& message) const {
-  throw ConfigError(Where(node, path), path, message);
-}
-
 namespace {
 
-std::string JoinKey(const std::string& prefix, const std::string& key);
-
-/// 1-based line of byte `offset` in text.
-long long LineOf(const std::string& text, size_t offset) {
-  return 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n');
+std::string JoinKey(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
 }
 
 /// Offset of the first byte that does not belong to a well-formed UTF-8 sequence (RFC 3629: no
@@ -74,6 +52,17 @@ size_t InvalidUtf8(std::string_view s) {
     i += n + 1;
   }
   return std::string_view::npos;
+}
+
+/// Rejects text that is not UTF-8 at `where` (with the line of the bad byte when `with_line`).
+void RequireUtf8(const std::string& text, const std::string& where, const std::string& key, bool with_line) {
+  const size_t bad = InvalidUtf8(text);
+  if (bad == std::string_view::npos) return;
+  const long long line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
+  throw ConfigError(with_line ? where + ":" + std::to_string(line) : where, key,
+                    "byte " + std::string(hex) + " is not UTF-8; text must be valid UTF-8");
 }
 
 /// Counts the documents of a YAML stream (the event parser's view) and where the second starts.
@@ -117,63 +106,6 @@ void CheckUniqueKeys(const YAML::Node& node, const std::string& path, const std:
   }
 }
 
-
-void RequireUtf8(const std::string& text, const std::string& where, const std::string& key) {
-  const size_t bad = InvalidUtf8(text);
-  if (bad == std::string_view::npos) return;
-  char hex[8];
-  std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
-  throw ConfigError(where, key, "byte " + std::string(hex) + " is not UTF-8; text must be valid UTF-8");
-}
-
-}  // namespace
-
-YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
-  const size_t bad = InvalidUtf8(text);
-  if (bad != std::string_view::npos) {
-    RequireUtf8(text, file + ":" + std::to_string(LineOf(text, bad)), "");
-  }
-  YAML::Node root;
-  DocumentCounter counter;
-  try {
-    root = YAML::Load(text);
-    // Count the documents with the event parser, at most two: YAML::LoadAll loops for ever on a
-    // stray ',' at the top level (a fuzzer found it), the bounded count cannot.
-    std::stringstream in(text);
-    YAML::Parser parser(in);
-    for (int k = 0; k < 2 && parser.HandleNextDocument(counter); ++k) {
-    }
-  } catch (const YAML::DeepRecursion& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
-                      "nesting deeper than " + std::to_string(e.depth() - 1) +
-                          " levels of lists and mappings: not a configuration file");
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
-                      "YAML syntax error: " + e.msg);
-  }
-  if (counter.documents > 1) {
-    // the line of the "---" that starts the second document: the last marker up to its start
-    const long long content = counter.second.line + 1;
-    long long line = content, at_line = 1;
-    for (size_t i = 0; i < text.size() && at_line <= content; ++at_line) {
-      if (text.compare(i, 3, "---") == 0) line = at_line;
-      const size_t nl = text.find('\n', i);
-      if (nl == std::string::npos) break;
-      i = nl + 1;
-    }
-    throw ConfigError(file + ":" + std::to_string(line), "",
-                      "a second YAML document ('---', or text that does not continue the first): "
-                      "a configuration file holds one document");
-  }
-  if (!root || root.IsNull()) return YAML::Node(YAML::NodeType::Map);
-  CheckUniqueKeys(root, "", file);
-  return root;
-}
-
-namespace {
-
-YAML::Node LoadYamlFile(const std::string& path) { return LoadYamlText(ReadTextFile(path), path); }
-
 /// Applies "a.b.c=value" to the tree (value parsed as YAML, so lists work: "gains.rho11=[1,2,3]").
 /// Records the path in source.overridden; messages about it name `flag` when given (a dedicated
 /// flag such as "--samples" that the command turned into this assignment), else
@@ -188,7 +120,7 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& 
   const std::string path = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
   const std::string where = flag.empty() ? source.override_flag + " " + path : flag;
-  RequireUtf8(assignment, where, path);
+  RequireUtf8(assignment, where, path, false);
   YAML::Node value;
   try {
     value = YAML::Load(text);
@@ -224,18 +156,6 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment, YamlSource& 
   source.overridden[path] = where;
 }
 
-}  // namespace
-
-std::string Describe(const YAML::Node& n) {
-  if (!n) return "(nothing)";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
-  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
-  if (n.IsMap()) return "a mapping";
-  return "null";
-}
-
-namespace {
-
 /// A scalar converted by yaml-cpp, or the error `path = value violates path is <what>`.
 template <class T>
 T ReadScalar(const YAML::Node& n, const std::string& path, const YamlSource& src, const char* what) {
@@ -251,21 +171,11 @@ T ReadScalar(const YAML::Node& n, const std::string& path, const YamlSource& src
 double ReadDouble(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   return ReadScalar<double>(n, path, src, "a number");
 }
-long long ReadInteger(const YAML::Node& n, const std::string& path, const YamlSource& src) {
-  return ReadScalar<long long>(n, path, src, "a whole number");
-}
-bool ReadBool(const YAML::Node& n, const std::string& path, const YamlSource& src) {
-  return ReadScalar<bool>(n, path, src, "true or false");
-}
-
-}  // namespace
 
 std::string ReadString(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   if (!n.IsScalar()) src.Fail(n, path, Violation(path, Describe(n), path + " is a string"));
   return n.Scalar();
 }
-
-namespace {
 
 Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& src) {
   if (n.IsScalar()) {
@@ -282,34 +192,18 @@ Vec3 ReadVec3(const YAML::Node& n, const std::string& path, const YamlSource& sr
   return out;
 }
 
-}  // namespace
-
-void RequireMap(const YAML::Node& n, const std::string& path, const YamlSource& src) {
-  if (n && !n.IsNull() && !n.IsMap()) {
-    src.Fail(n, path, Violation(path, Describe(n), path + " is a mapping of keys"));
-  }
-}
-
-namespace {
-
 void CheckKeys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& known,
                const YamlSource& src) {
   if (!map || !map.IsMap()) return;
   for (const auto& kv : map) {
     const std::string key = kv.first.Scalar();
-    bool found = false;
-    for (const auto& k : known) found = found || k == key;
-    if (!found) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
       std::string list;
       for (size_t i = 0; i < known.size(); ++i) list += (i ? ", " : "") + known[i];
-      const std::string full = path.empty() ? key : path + "." + key;
+      const std::string full = JoinKey(path, key);
       src.Fail(kv.first, full, "unknown key '" + full + "' (known here: " + list + ")");
     }
   }
-}
-
-std::string JoinKey(const std::string& prefix, const std::string& key) {
-  return prefix.empty() ? key : prefix + "." + key;
 }
 
 /// The key node of `key` in a mapping (its line is the key's even when the value is a block that
@@ -319,19 +213,6 @@ YAML::Node KeyOf(const YAML::Node& map, const std::string& key) {
     if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.first;
   }
   return YAML::Node(YAML::NodeType::Undefined);
-}
-
-std::optional<YAML::Node> ChildOf(const YAML::Node& map, const std::string& key,
-                                  const std::string& path, const YamlSource& src) {
-  if (!map.IsDefined() || !map.IsMap()) return std::nullopt;
-  const YAML::Node n = map[key];
-  if (!n.IsDefined()) return std::nullopt;
-  if (n.IsNull()) {
-    // yaml-cpp marks an empty value at the next line; point at the key instead
-    const YAML::Node at = KeyOf(map, key);
-    src.Fail(at.IsDefined() ? at : n, path, path + " has no value");
-  }
-  return n;
 }
 
 /// The walk of NodeAt; `line_node` receives the node that gives the line of the path's last step:
@@ -371,11 +252,82 @@ YAML::Node LineNodeAt(const YAML::Node& root, const std::string& dotted) {
 
 }  // namespace
 
+std::string YamlSource::Where(const YAML::Node& node, const std::string& path) const {
+  // An overridden key, or anything below it, came from the command line.
+  for (const auto& [o, flag] : overridden) {
+    // the override itself, anything below it, or a section it created
+    if (path == o || path.rfind(o + ".", 0) == 0 || path.rfind(o + "[", 0) == 0 ||
+        o.rfind(path + ".", 0) == 0) {
+      return flag;
+    }
+  }
+  if (node && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
+  return file;
+}
+
+void YamlSource::Fail(const YAML::Node& node, const std::string& path,
+                      const std::string& message) const {
+  throw ConfigError(Where(node, path), path, message);
+}
+
+YAML::Node LoadYamlText(const std::string& text, const std::string& file) {
+  RequireUtf8(text, file, "", true);
+  YAML::Node root;
+  DocumentCounter counter;
+  try {
+    root = YAML::Load(text);
+    // Count the documents with the event parser, at most two: YAML::LoadAll loops for ever on a
+    // stray ',' at the top level (a fuzzer found it), the bounded count cannot.
+    std::stringstream in(text);
+    YAML::Parser parser(in);
+    for (int k = 0; k < 2 && parser.HandleNextDocument(counter); ++k) {
+    }
+  } catch (const YAML::DeepRecursion& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
+                      "nesting deeper than " + std::to_string(e.depth() - 1) +
+                          " levels of lists and mappings: not a configuration file");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1), "",
+                      "YAML syntax error: " + e.msg);
+  }
+  if (counter.documents > 1) {
+    // the line of the "---" that starts the second document: the last marker up to its start
+    const long long content = counter.second.line + 1;
+    long long line = content, at_line = 1;
+    for (size_t i = 0; i < text.size() && at_line <= content; ++at_line) {
+      if (text.compare(i, 3, "---") == 0) line = at_line;
+      const size_t nl = text.find('\n', i);
+      if (nl == std::string::npos) break;
+      i = nl + 1;
+    }
+    throw ConfigError(file + ":" + std::to_string(line), "",
+                      "a second YAML document ('---', or text that does not continue the first): "
+                      "a configuration file holds one document");
+  }
+  if (!root || root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  CheckUniqueKeys(root, "", file);
+  return root;
+}
+
+std::string Describe(const YAML::Node& n) {
+  if (!n) return "(nothing)";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list of " + std::to_string(n.size());
+  if (n.IsMap()) return "a mapping";
+  return "null";
+}
+
+void RequireMap(const YAML::Node& n, const std::string& path, const YamlSource& src) {
+  if (n && !n.IsNull() && !n.IsMap()) {
+    src.Fail(n, path, Violation(path, Describe(n), path + " is a mapping of keys"));
+  }
+}
+
 YAML::Node NodeAt(const YAML::Node& root, const std::string& dotted) { return Walk(root, dotted, nullptr); }
 
 std::string WhereInFile(const std::string& file, const std::string& dotted) {
   try {
-    const YAML::Node node = LineNodeAt(LoadYamlFile(file), dotted);
+    const YAML::Node node = LineNodeAt(LoadYamlText(ReadTextFile(file), file), dotted);
     if (node.IsDefined() && node.Mark().line >= 0) return file + ":" + std::to_string(node.Mark().line + 1);
   } catch (const std::exception&) {  // the file was read once already; anything now is no line
   }
@@ -407,33 +359,40 @@ YamlReader::YamlReader(const YAML::Node& map, std::string prefix, const YamlSour
     : map_(map), prefix_(std::move(prefix)), src_(src) {}
 
 std::optional<YAML::Node> YamlReader::Child(const char* key) const {
-  return ChildOf(map_, key, Path(key), src_);
+  if (!map_.IsDefined() || !map_.IsMap()) return std::nullopt;
+  const YAML::Node n = map_[key];
+  if (!n.IsDefined()) return std::nullopt;
+  if (n.IsNull()) {
+    // yaml-cpp marks an empty value at the next line; point at the key instead
+    const YAML::Node at = KeyOf(map_, key);
+    src_.Fail(at.IsDefined() ? at : n, Path(key), Path(key) + " has no value");
+  }
+  return n;
+}
+
+std::optional<YAML::Node> YamlReader::Take(const char* key) {
+  keys_.push_back(key);
+  return Child(key);
 }
 
 void YamlReader::Field(const char* key, double& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) v = ReadDouble(*n, Path(key), src_);
+  if (const auto n = Take(key)) v = ReadDouble(*n, Path(key), src_);
 }
 void YamlReader::Field(const char* key, Vec3& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) v = ReadVec3(*n, Path(key), src_);
+  if (const auto n = Take(key)) v = ReadVec3(*n, Path(key), src_);
 }
 void YamlReader::Field(const char* key, bool& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) v = ReadBool(*n, Path(key), src_);
+  if (const auto n = Take(key)) v = ReadScalar<bool>(*n, Path(key), src_, "true or false");
 }
 void YamlReader::Field(const char* key, std::string& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) v = ReadString(*n, Path(key), src_);
+  if (const auto n = Take(key)) v = ReadString(*n, Path(key), src_);
 }
 void YamlReader::Field(const char* key, long long& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) v = ReadInteger(*n, Path(key), src_);
+  if (const auto n = Take(key)) v = ReadScalar<long long>(*n, Path(key), src_, "a whole number");
 }
 void YamlReader::Field(const char* key, int& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) {
-    const long long x = ReadInteger(*n, Path(key), src_);
+  if (const auto n = Take(key)) {
+    const long long x = ReadScalar<long long>(*n, Path(key), src_, "a whole number");
     if (x < -2147483647LL || x > 2147483647LL) {
       src_.Fail(*n, Path(key), Violation(Path(key), Describe(*n), Path(key) + " is within the range of int"));
     }
@@ -441,20 +400,17 @@ void YamlReader::Field(const char* key, int& v) {
   }
 }
 void YamlReader::Field(const char* key, std::uint64_t& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) {
-    const long long x = ReadInteger(*n, Path(key), src_);
+  if (const auto n = Take(key)) {
+    const long long x = ReadScalar<long long>(*n, Path(key), src_, "a whole number");
     if (x < 0) src_.Fail(*n, Path(key), Violation(Path(key), std::to_string(x), Path(key) + " >= 0"));
     v = static_cast<std::uint64_t>(x);
   }
 }
 void YamlReader::Field(const char* key, std::optional<double>& v) {
-  keys_.push_back(key);
-  if (const auto n = Child(key)) v = ReadDouble(*n, Path(key), src_);
+  if (const auto n = Take(key)) v = ReadDouble(*n, Path(key), src_);
 }
 void YamlReader::Field(const char* key, std::vector<std::pair<std::string, double>>& v) {
-  keys_.push_back(key);
-  const auto n = Child(key);
+  const auto n = Take(key);
   if (!n) return;
   RequireMap(*n, Path(key), src_);
   v.clear();
@@ -463,6 +419,16 @@ void YamlReader::Field(const char* key, std::vector<std::pair<std::string, doubl
     if (kv.second.IsNull()) src_.Fail(kv.first, path, path + " has no value");
     v.emplace_back(kv.first.Scalar(), ReadDouble(kv.second, path, src_));
   }
+}
+size_t YamlReader::EnumIndex(const YAML::Node& n, const std::string& path, const char* const* names,
+                             size_t count) const {
+  const std::string s = ReadString(n, path, src_);
+  for (size_t i = 0; i < count; ++i) {
+    if (s == names[i]) return i;
+  }
+  std::string list;
+  for (size_t i = 0; i < count; ++i) list += (i ? ", " : "") + std::string(names[i]);
+  src_.Fail(n, path, Violation(path, "'" + s + "'", path + " is one of " + list));
 }
 void YamlReader::RequireList(const YAML::Node& n, const std::string& path) const {
   if (!n.IsSequence()) src_.Fail(n, path, Violation(path, Describe(n), path + " is a list"));
@@ -485,24 +451,9 @@ void ConfigDocument::Fail(const std::string& dotted, const std::string& message)
   src_.Fail(LineNodeAt(root_, dotted), dotted, message);
 }
 
-void YamlWriter::Field(const char* key, double v) {
-  out_ << YAML::Key << key << YAML::Value << v;
-}
 void YamlWriter::Field(const char* key, const Vec3& v) {
   out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << v[0] << v[1] << v[2]
        << YAML::EndSeq;
-}
-void YamlWriter::Field(const char* key, long long v) {
-  out_ << YAML::Key << key << YAML::Value << v;
-}
-void YamlWriter::Field(const char* key, int v) {
-  out_ << YAML::Key << key << YAML::Value << v;
-}
-void YamlWriter::Field(const char* key, bool v) {
-  out_ << YAML::Key << key << YAML::Value << v;
-}
-void YamlWriter::Field(const char* key, const std::string& v) {
-  out_ << YAML::Key << key << YAML::Value << v;
 }
 
 }  // namespace ftq

@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <optional>
 #include <map>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,8 +58,6 @@ struct FlagValue {
 /// Text of a scalar node, or a short description of a non-scalar one, for messages.
 std::string Describe(const YAML::Node& node);
 
-class YamlReader;
-
 /// What sets the keys of a configuration file besides the file itself.
 struct ConfigInputs {
   std::vector<std::string> overrides;   ///< "key.path=value", given with `override_flag`
@@ -103,21 +100,6 @@ class ConfigDocument {
   YAML::Node root_;
 };
 
-/// The text of a scalar node, or a ConfigError naming file:line, key, value and the rule. (The
-/// other typed reads are the YamlReader's Field overloads.)
-std::string ReadString(const YAML::Node& n, const std::string& path, const YamlSource& src);
-template <class E, size_t N>
-E ReadEnum(const YAML::Node& n, const std::string& path, const YamlSource& src,
-           const std::array<const char*, N>& names) {
-  const std::string s = ReadString(n, path, src);
-  for (size_t i = 0; i < N; ++i) {
-    if (s == names[i]) return static_cast<E>(i);
-  }
-  std::string list;
-  for (size_t i = 0; i < N; ++i) list += (i ? ", " : "") + std::string(names[i]);
-  src.Fail(n, path, Violation(path, "'" + s + "'", path + " is one of " + list));
-}
-
 /// The node a dotted path ("gains.rho11", "algorithm.stages[1].name", "parameters.rho11[1]" when
 /// that key is written with its brackets) names in a tree, or an
 /// undefined node: for pointing a Validate() error (FieldError::path) at its line.
@@ -150,34 +132,23 @@ class YamlReader {
   void Field(const char* key, std::vector<std::pair<std::string, double>>& v);
   template <class E, size_t N>
   void Enum(const char* key, E& v, const std::array<const char*, N>& names) {
-    keys_.push_back(key);
-    if (const auto n = Child(key)) v = ReadEnum<E>(*n, Path(key), src_, names);
+    if (const auto n = Take(key)) v = static_cast<E>(EnumIndex(*n, Path(key), names.data(), N));
   }
   template <class F>
   void Section(const char* key, F&& visit) {
-    keys_.push_back(key);
-    const auto n = Child(key);
-    if (!n) return;
-    RequireMap(*n, Path(key), src_);
-    YamlReader child(*n, Path(key), src_);
-    visit(child);
-    child.Finish();
+    if (const auto n = Take(key)) ReadMap(*n, Path(key), visit);
   }
   /// A list of mappings, each read by visit(reader, item) into a default T; replaces `items`
   /// when the key is present.
   template <class T, class F>
   void List(const char* key, std::vector<T>& items, F&& visit) {
-    keys_.push_back(key);
-    const auto n = Child(key);
+    const auto n = Take(key);
     if (!n) return;
     RequireList(*n, Path(key));
     items.clear();
     for (size_t i = 0; i < n->size(); ++i) {
-      const std::string path = Path(key) + "[" + std::to_string(i) + "]";
-      RequireMap((*n)[i], path, src_);
-      YamlReader child((*n)[i], path, src_);
-      visit(child, items.emplace_back());
-      child.Finish();
+      ReadMap((*n)[i], Path(key) + "[" + std::to_string(i) + "]",
+              [&](YamlReader& child) { visit(child, items.emplace_back()); });
     }
   }
   /// A mapping of name -> mapping (the free parameters of a tuning file, a study's uncertain
@@ -185,20 +156,16 @@ class YamlReader {
   /// item); replaces `items`, in file order.
   template <class T, class F>
   void Entries(const char* key, std::vector<T>& items, std::string T::*name, F&& visit) {
-    keys_.push_back(key);
-    const auto n = Child(key);
+    const auto n = Take(key);
     if (!n) return;
     RequireMap(*n, Path(key), src_);
     items.clear();
     for (const auto& kv : *n) {
       const std::string path = Path(key) + "." + kv.first.Scalar();
-      RequireMap(kv.second, path, src_);
       if (kv.second.IsNull()) src_.Fail(kv.first, path, path + " has no value");
       T& item = items.emplace_back();
       item.*name = kv.first.Scalar();
-      YamlReader child(kv.second, path, src_);
-      visit(child, item);
-      child.Finish();
+      ReadMap(kv.second, path, [&](YamlReader& child) { visit(child, item); });
     }
   }
   /// Whether the mapping has `key` (for rules such as "lower and upper are both given").
@@ -209,7 +176,19 @@ class YamlReader {
  private:
   /// The value under key, or nothing when the key is absent (a present null is an error).
   std::optional<YAML::Node> Child(const char* key) const;
+  /// Child(key), and `key` is one the field list asked for.
+  std::optional<YAML::Node> Take(const char* key);
   std::string Path(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  /// visit(reader) over the mapping `n` at `path`, which may hold no other keys.
+  template <class F>
+  void ReadMap(const YAML::Node& n, const std::string& path, F&& visit) const {
+    RequireMap(n, path, src_);
+    YamlReader child(n, path, src_);
+    visit(child);
+    child.Finish();
+  }
+  /// Index of the scalar `n` in names[0, count), or a ConfigError listing them.
+  size_t EnumIndex(const YAML::Node& n, const std::string& path, const char* const* names, size_t count) const;
   void RequireList(const YAML::Node& n, const std::string& path) const;
   YAML::Node map_;
   std::string prefix_;
@@ -228,12 +207,10 @@ void ConfigDocument::Read(T& value, F&& visit) const {
 class YamlWriter {
  public:
   explicit YamlWriter(YAML::Emitter& out) : out_(out) {}
-  void Field(const char* key, double v);
+  /// Numbers, bools and strings as scalars; a Vec3 as a flow list of three.
+  template <class T>
+  void Field(const char* key, const T& v) { out_ << YAML::Key << key << YAML::Value << v; }
   void Field(const char* key, const Vec3& v);
-  void Field(const char* key, bool v);
-  void Field(const char* key, const std::string& v);
-  void Field(const char* key, long long v);
-  void Field(const char* key, int v);
   template <class E, size_t N>
   void Enum(const char* key, E v, const std::array<const char*, N>& names) {
     out_ << YAML::Key << key << YAML::Value << names[static_cast<size_t>(v)];
