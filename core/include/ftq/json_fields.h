@@ -38,12 +38,7 @@ class JsonWriter {
   template <class T, class F>
   void List(const char* key, const std::vector<T>& items, F&& visit) {
     nlohmann::json a = nlohmann::json::array();
-    for (const T& item : items) {
-      nlohmann::json child = nlohmann::json::object();
-      JsonWriter w(child);
-      visit(w, item);
-      a.push_back(child);
-    }
+    for (const T& item : items) a.push_back(Object([&](JsonWriter& w) { visit(w, item); }));
     j_[key] = a;
   }
   template <class E, std::size_t N>
@@ -51,11 +46,14 @@ class JsonWriter {
     j_[key] = names[static_cast<std::size_t>(v)];
   }
   template <class F>
-  void Section(const char* key, F&& visit) {
-    nlohmann::json child = nlohmann::json::object();
-    JsonWriter w(child);
+  void Section(const char* key, F&& visit) { j_[key] = Object(visit); }
+  /// The object that visit(writer) writes.
+  template <class F>
+  static nlohmann::json Object(F&& visit) {
+    nlohmann::json j = nlohmann::json::object();
+    JsonWriter w(j);
     visit(w);
-    j_[key] = child;
+    return j;
   }
 
  private:
@@ -66,10 +64,7 @@ class JsonWriter {
 /// VisitScenario(w, s); }).
 template <class T, class F>
 nlohmann::json ToJson(const T& value, F&& visit) {
-  nlohmann::json j = nlohmann::json::object();
-  JsonWriter w(j);
-  visit(w, value);
-  return j;
+  return JsonWriter::Object([&](JsonWriter& w) { visit(w, value); });
 }
 
 }  // namespace ftq
