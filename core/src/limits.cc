@@ -7,6 +7,7 @@
 #include "ftq/params.h"
 
 namespace ftq {
+namespace {
 
 double LimitValue(const SizeLimit& limit) {
   if (const char* env = std::getenv(limit.env)) {
@@ -16,6 +17,8 @@ double LimitValue(const SizeLimit& limit) {
   }
   return limit.fallback;
 }
+
+}  // namespace
 
 bool WithinLimit(const SizeLimit& limit, double value) {
   return std::isfinite(value) && value <= LimitValue(limit);
@@ -29,10 +32,9 @@ std::string LimitRule(const SizeLimit& limit, const std::string& quantity) {
 void RequireStudySize(double samples, double steps_per_sample) {
   const double total = samples * steps_per_sample;
   if (WithinLimit(kMaxInstanceSteps, total)) return;
-  throw FieldError("samples", "samples = " + FormatNumber(samples) + " violates " +
-                                  LimitRule(kMaxInstanceSteps, "samples x steps") + "; here it is " +
-                                  FormatNumber(samples) + " x " + FormatNumber(steps_per_sample) +
-                                  " = " + FormatNumber(total));
+  RequireField(false, "samples", samples,
+               LimitRule(kMaxInstanceSteps, "samples x steps") + "; here it is " + FormatNumber(samples) +
+                   " x " + FormatNumber(steps_per_sample) + " = " + FormatNumber(total));
 }
 
 }  // namespace ftq

@@ -4,12 +4,6 @@
 
 namespace ftq {
 
-nlohmann::json ReplayToJson(const ReplayRecord& r) {
-  return {{"command", r.command},
-          {"seed", OrNull(r.seed)},
-          {"index", OrNull(r.index)}};
-}
-
 nlohmann::json ResultRecordJson(const InstanceResult& r, const SimOptions& sim, const ReplayRecord& replay) {
   const bool div = r.diverged();
   return {{"status", div ? "diverged" : "ok"},
@@ -17,7 +11,8 @@ nlohmann::json ResultRecordJson(const InstanceResult& r, const SimOptions& sim, 
           {"cause", div ? nlohmann::json(CauseName(r.cause)) : nlohmann::json(nullptr)},
           {"cause_text", div ? nlohmann::json(DescribeCause(r, sim)) : nlohmann::json(nullptr)},
           {"metrics", MetricsToJson(r.metrics)},
-          {"replay", ReplayToJson(replay)}};
+          {"replay",
+           {{"command", replay.command}, {"seed", OrNull(replay.seed)}, {"index", OrNull(replay.index)}}}};
 }
 
 std::string ShellWord(const std::string& s) {

@@ -1,8 +1,5 @@
 #include "ftq/scenario_io.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "ftq/json_fields.h"
 #include "ftq/metric_table.h"
 #include "ftq/result_record.h"

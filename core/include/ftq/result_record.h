@@ -29,7 +29,6 @@ struct ReplayRecord {
   std::optional<std::uint64_t> seed;
   std::optional<long long> index;
 };
-nlohmann::json ReplayToJson(const ReplayRecord& replay);
 
 /// The record of one run (the fields above).
 nlohmann::json ResultRecordJson(const InstanceResult& r, const SimOptions& sim, const ReplayRecord& replay);
