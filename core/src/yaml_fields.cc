@@ -410,15 +410,9 @@ void YamlReader::Field(const char* key, std::optional<double>& v) {
   if (const auto n = Take(key)) v = ReadDouble(*n, Path(key), src_);
 }
 void YamlReader::Field(const char* key, std::vector<std::pair<std::string, double>>& v) {
-  const auto n = Take(key);
-  if (!n) return;
-  RequireMap(*n, Path(key), src_);
-  v.clear();
-  for (const auto& kv : *n) {
-    const std::string path = Path(key) + "." + kv.first.Scalar();
-    if (kv.second.IsNull()) src_.Fail(kv.first, path, path + " has no value");
-    v.emplace_back(kv.first.Scalar(), ReadDouble(kv.second, path, src_));
-  }
+  EachEntry(key, v, [&](const std::string& name, const YAML::Node& n, const std::string& path) {
+    v.emplace_back(name, ReadDouble(n, path, src_));
+  });
 }
 size_t YamlReader::EnumIndex(const YAML::Node& n, const std::string& path, const char* const* names,
                              size_t count) const {

@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <optional>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -156,17 +155,11 @@ class YamlReader {
   /// item); replaces `items`, in file order.
   template <class T, class F>
   void Entries(const char* key, std::vector<T>& items, std::string T::*name, F&& visit) {
-    const auto n = Take(key);
-    if (!n) return;
-    RequireMap(*n, Path(key), src_);
-    items.clear();
-    for (const auto& kv : *n) {
-      const std::string path = Path(key) + "." + kv.first.Scalar();
-      if (kv.second.IsNull()) src_.Fail(kv.first, path, path + " has no value");
+    EachEntry(key, items, [&](const std::string& entry, const YAML::Node& n, const std::string& path) {
       T& item = items.emplace_back();
-      item.*name = kv.first.Scalar();
-      ReadMap(kv.second, path, [&](YamlReader& child) { visit(child, item); });
-    }
+      item.*name = entry;
+      ReadMap(n, path, [&](YamlReader& child) { visit(child, item); });
+    });
   }
   /// Whether the mapping has `key` (for rules such as "lower and upper are both given").
   bool Has(const char* key) const { return Child(key).has_value(); }
@@ -186,6 +179,20 @@ class YamlReader {
     YamlReader child(n, path, src_);
     visit(child);
     child.Finish();
+  }
+  /// The mapping under `key` (absent: `items` are kept) replaces `items`: add(name, value, path)
+  /// for each entry, in file order; an entry without a value is an error.
+  template <class Items, class F>
+  void EachEntry(const char* key, Items& items, F&& add) {
+    const auto n = Take(key);
+    if (!n) return;
+    RequireMap(*n, Path(key), src_);
+    items.clear();
+    for (const auto& kv : *n) {
+      const std::string path = Path(key) + "." + kv.first.Scalar();
+      if (kv.second.IsNull()) src_.Fail(kv.first, path, path + " has no value");
+      add(kv.first.Scalar(), kv.second, path);
+    }
   }
   /// Index of the scalar `n` in names[0, count), or a ConfigError listing them.
   size_t EnumIndex(const YAML::Node& n, const std::string& path, const char* const* names, size_t count) const;
