@@ -22,9 +22,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace ftq {
 
