@@ -119,13 +119,6 @@ InitialState ApplyOffsets(const InitialState& base, const OffsetVector& d) {
   return s;
 }
 
-OffsetVector OffsetsBetween(const InitialState& base, const InitialState& s) {
-  OffsetVector d{};
-  const auto from = Parts(base), to = Parts(s);
-  for (int i = 0; i < kOffsetDims; ++i) d[i] = (*to[i / 3])[i % 3] - (*from[i / 3])[i % 3];
-  return d;
-}
-
 const std::array<FieldInfo, kUncertainFieldCount>& UncertainFields() {
   static const std::array<FieldInfo, kUncertainFieldCount> fields{{
       {UncertainField::kMass, "mass", "kg", false, FieldInfo::kPositive},

@@ -106,15 +106,19 @@ TEST(Sampling, ShellDirectionsAreIsotropic) {
   }
 }
 
-TEST(Sampling, ApplyAndInvertOffsets) {
+TEST(Sampling, ApplyOffsetsAddsThemAndKeepsTheEstimates) {
   InitialState base;
   base.position = {1, 2, 3};
   base.theta_hat = {0.5, 0.5, 0.5};
   const OffsetVector d = SampleOffsets(Box(), 1, 0);
   const InitialState s = ApplyOffsets(base, d);
   EXPECT_EQ(s.theta_hat, base.theta_hat);
-  const OffsetVector back = OffsetsBetween(base, s);
-  for (int k = 0; k < kOffsetDims; ++k) EXPECT_NEAR(back[k], d[k], 1e-15 * 4);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(s.position[k], base.position[k] + d[k]);
+    EXPECT_EQ(s.velocity[k], d[3 + k]);
+    EXPECT_EQ(s.attitude[k], d[6 + k]);
+    EXPECT_EQ(s.body_rates[k], d[9 + k]);
+  }
 }
 
 TEST(Sampling, ValidateNamesTheField) {

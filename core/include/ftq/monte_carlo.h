@@ -85,9 +85,8 @@ OffsetVector SampleOffsets(const InitialStateSampling& s, std::uint64_t seed, st
 /// Shell of sample `index` (−1 in box mode) and the radius of shell k [m].
 int ShellOf(const InitialStateSampling& s, std::uint64_t index);
 double ShellRadius(const InitialStateSampling& s, int shell);
-/// base + Δ (ϑ̂(0), θ̂(0) are kept), and its inverse.
+/// base + Δ (ϑ̂(0), θ̂(0) are kept).
 InitialState ApplyOffsets(const InitialState& base, const OffsetVector& offsets);
-OffsetVector OffsetsBetween(const InitialState& base, const InitialState& state);
 
 // ---- plant parameters ----------------------------------------------------------------------------
 
