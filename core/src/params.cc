@@ -15,38 +15,33 @@ bool IsPositive(double x) { return x > 0.0 && std::isfinite(x); }
 bool IsNonNegative(double x) { return x >= 0.0 && std::isfinite(x); }
 bool IsFinite(double x) { return std::isfinite(x); }
 
-/// The text of a broken rule, joined only when it is reported: "rho11" + " > 0".
-struct Rule {
-  const char* head;
-  const char* tail = "";
-};
-
 /// The rules of one struct's fields, "prefix.field = value violates rule" (and the component of a
-/// vector): the path is joined only on failure, so a batch of thousands of instances validates
-/// without allocating. A NaN never passes.
+/// vector): the path and the rule (rule + tail: "rho11" + " > 0") are joined only on failure, so a
+/// batch of thousands of instances validates without allocating. A NaN never passes.
 struct Fields {
   const std::string& prefix;
 
-  void Require(bool ok, const char* field, double value, Rule rule, int component = -1) const {
+  void Require(bool ok, const char* field, double value, const char* rule, const char* tail = "",
+               int component = -1) const {
     if (ok && !std::isnan(value)) return;
     const std::string path = prefix + "." + field;
-    std::string message = Violation(path, Num(value), std::string(rule.head) + rule.tail);
+    std::string message = Violation(path, Num(value), std::string(rule) + tail);
     if (component >= 0) message += " (component " + std::to_string(component) + ")";
     throw FieldError(path, message);
   }
-  void Each(const char* field, double x, bool (*ok)(double), Rule rule) const {
-    Require(ok(x), field, x, rule);
+  void Each(const char* field, double x, bool (*ok)(double), const char* rule, const char* tail) const {
+    Require(ok(x), field, x, rule, tail);
   }
-  void Each(const char* field, const Vec3& v, bool (*ok)(double), Rule rule) const {
-    for (int i = 0; i < 3; ++i) Require(ok(v[i]), field, v[i], rule, i);
+  void Each(const char* field, const Vec3& v, bool (*ok)(double), const char* rule, const char* tail) const {
+    for (int i = 0; i < 3; ++i) Require(ok(v[i]), field, v[i], rule, tail, i);
   }
   /// "field > 0", "field >= 0", "a finite value": for a number or each component of a Vec3.
   template <class X>
-  void Positive(const char* field, const X& x) const { Each(field, x, IsPositive, {field, " > 0"}); }
+  void Positive(const char* field, const X& x) const { Each(field, x, IsPositive, field, " > 0"); }
   template <class X>
-  void NonNegative(const char* field, const X& x) const { Each(field, x, IsNonNegative, {field, " >= 0"}); }
+  void NonNegative(const char* field, const X& x) const { Each(field, x, IsNonNegative, field, " >= 0"); }
   template <class X>
-  void Finite(const char* field, const X& x) const { Each(field, x, IsFinite, {"a finite value"}); }
+  void Finite(const char* field, const X& x) const { Each(field, x, IsFinite, "a finite value", ""); }
 };
 
 /// n·step ≈ span for a whole n ≥ 1 (relative 1e-9), the rule for dt and every interval built on it.
@@ -103,10 +98,10 @@ void Gains::Validate(const std::string& p) const {
   for (const auto& [name, v] : vectors) f.Positive(name, *v);
   // μ = ν = 1 together is the linear ablation of SPEC §7 (simulation only; no T_max exists)
   if (!linear_ablation()) {
-    f.Require(mu > 1.0 && std::isfinite(mu), "mu", mu, {"mu > 1 (or mu = nu = 1, the linear ablation)"});
-    f.Require(nu > 0.0 && nu < 1.0, "nu", nu, {"0 < nu < 1 (or mu = nu = 1, the linear ablation)"});
+    f.Require(mu > 1.0 && std::isfinite(mu), "mu", mu, "mu > 1 (or mu = nu = 1, the linear ablation)");
+    f.Require(nu > 0.0 && nu < 1.0, "nu", nu, "0 < nu < 1 (or mu = nu = 1, the linear ablation)");
     // sig^(2ν−1) needs 2ν − 1 > 0 to vanish at 0 (otherwise the law is singular at the origin).
-    f.Require(nu > 0.5, "nu", nu, {"nu > 0.5 (the exponent 2nu-1 must be positive)"});
+    f.Require(nu > 0.5, "nu", nu, "nu > 0.5 (the exponent 2nu-1 must be positive)");
   }
   f.Positive("eps1", eps1);
   f.Positive("eps2", eps2);
@@ -134,11 +129,11 @@ void Se3Gains::Validate(const std::string& p) const {
 
 void ControllerOptions::Validate(const std::string& p) const {
   const Fields f{p};
-  f.Require(kappa > 0.0 && kappa <= 1.0, "kappa", kappa, {"0 < kappa <= 1"});
-  f.Require(tilt_max > 0.0 && tilt_max < M_PI / 2, "tilt_max", tilt_max, {"0 < tilt_max < pi/2"});
+  f.Require(kappa > 0.0 && kappa <= 1.0, "kappa", kappa, "0 < kappa <= 1");
+  f.Require(tilt_max > 0.0 && tilt_max < M_PI / 2, "tilt_max", tilt_max, "0 < tilt_max < pi/2");
   f.Positive("filter_bandwidth", filter_bandwidth);
   f.Require(IsNonNegative(control_rate), "control_rate", control_rate,
-            {"control_rate >= 0 (0 = continuous)"});
+            "control_rate >= 0 (0 = continuous)");
 }
 
 void TrajectorySpec::Validate(const std::string& p) const {
@@ -147,7 +142,7 @@ void TrajectorySpec::Validate(const std::string& p) const {
   f.Finite("yaw", yaw);
   f.Positive("radius", radius);
   f.Require(IsFinite(angular_rate) && angular_rate != 0.0, "angular_rate", angular_rate,
-            {"angular_rate != 0"});
+            "angular_rate != 0");
   f.Finite("climb_rate", climb_rate);
 }
 
@@ -164,7 +159,7 @@ void InitialState::Validate(const std::string& p) const {
 void SimOptions::Validate(const std::string& p) const {
   const Fields f{p};
   f.Finite("t_start", t_start);
-  f.Require(IsFinite(t_end) && t_end > t_start, "t_end", t_end, {"t_end > t_start"});
+  f.Require(IsFinite(t_end) && t_end > t_start, "t_end", t_end, "t_end > t_start");
   f.Positive("dt", dt);
   // Bounded before anything is allocated or simulated: dt: 1e-300 or t_end: 1e12 would otherwise
   // run for ever (and overflow llround in steps()).
@@ -186,9 +181,9 @@ void SimOptions::Validate(const std::string& p) const {
                      " s apart, more than dt/1e6 = " + Num(dt * 1e-6) +
                      " s (move the time origin closer to 0)");
   }
-  f.Require(WholeMultiple(t_end - t_start, dt), "dt", dt, {"(t_end - t_start)/dt is a whole number"});
+  f.Require(WholeMultiple(t_end - t_start, dt), "dt", dt, "(t_end - t_start)/dt is a whole number");
   f.Require(WholeMultiple(record_interval, dt), "record_interval", record_interval,
-            {"record_interval is a whole multiple of dt"});
+            "record_interval is a whole multiple of dt");
   const double rows = n_steps / std::round(record_interval / dt) + 1;
   if (!WithinLimit(kMaxRecordedRows, rows)) {
     RequireField(false, p + ".record_interval", record_interval,
@@ -197,7 +192,7 @@ void SimOptions::Validate(const std::string& p) const {
   }
   f.Positive("max_position_error", max_position_error);
   f.Require(divergence_angle_deg > 0.0 && divergence_angle_deg < 90.0, "divergence_angle_deg",
-            divergence_angle_deg, {"0 < divergence_angle_deg < 90"});
+            divergence_angle_deg, "0 < divergence_angle_deg < 90");
 }
 
 long long SimOptions::steps() const { return std::llround((t_end - t_start) / dt); }
@@ -219,7 +214,7 @@ bool DisturbanceParams::any() const {
 void DisturbanceParams::Validate(const std::string& p) const {
   const Fields f{p};
   f.Require(seed >= 0 && seed == std::floor(seed) && seed < 9.007199254740992e15, "seed", seed,
-            {"a whole number >= 0"});
+            "a whole number >= 0");
   f.NonNegative("gust_sigma", gust_sigma);
   f.Positive("gust_time_constant", gust_time_constant);
   f.NonNegative("torque_sigma", torque_sigma);
@@ -243,12 +238,12 @@ void Scenario::Validate() const {
   const double limit = simulation.divergence_angle_deg * M_PI / 180.0;
   for (int i = 0; i < 2; ++i) {
     Fields{"initial"}.Require(std::fabs(initial.attitude[i]) < limit, "attitude", initial.attitude[i],
-                              {"|roll|, |pitch| < simulation.divergence_angle_deg"});
+                              "|roll|, |pitch| < simulation.divergence_angle_deg");
   }
   if (controller.control_rate > 0.0) {
     Fields{"controller"}.Require(WholeMultiple(1.0 / controller.control_rate, simulation.dt), "control_rate",
                                  controller.control_rate,
-                                 {"1/control_rate is a whole multiple of simulation.dt"});
+                                 "1/control_rate is a whole multiple of simulation.dt");
   }
 }
 
