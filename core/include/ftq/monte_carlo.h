@@ -8,7 +8,7 @@
 // through SimulateBatch (TBB) and hands every (draw, result) to a sink in index order as each chunk
 // completes: the engine keeps one chunk, never a per-sample buffer, so memory does not grow with N.
 // Ranges are the MPI shard hook (experiments/ftquad/mpi_shard.h splits [0, N) across ranks; the
-// core knows nothing of MPI). A cancel flag stops it at the next chunk boundary.
+// core knows nothing of MPI).
 //
 // Draws of sample i, all from one generator Rng(seed, i), in this order:
 //   1. the initial-state offset Δ = (Δp, Δv, ΔΘ, ΔΩ) ∈ R^12 (when `initial` is declared):
