@@ -69,6 +69,12 @@ def main():
       f"(load average before {machine.get('load_before', '?')}, after {machine.get('load_after', '?')}); "
       f"commit {machine.get('commit', '?')}, {machine.get('date', '?')}.")
     w("")
+    w("The numbers reproduce bit for bit with the same binary on the same instruction set. The default "
+      "build uses `-march=native`, and a last-digit difference in one evaluation's cost changes the path "
+      "DIRECT takes, so a build for another CPU can end at other gains of about the same cost (built for "
+      "an AMD EPYC with AVX-512, this run ends at 19.32). Build with `-DFTQ_NATIVE=OFF` to compare runs "
+      "across machines.")
+    w("")
     w("## Setup")
     w("")
     n = paper["instances"]
